@@ -1,0 +1,56 @@
+# Verstak — engineering workbench. GPL-3.0-or-later.
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because VTK's CMake package asks for MPI's C component.
+project(Verstak VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Engineering workbench: SDRE, Column, Cluster, Lamps, Dock, ...")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+
+option(VERSTAK_BUILD_TESTS "Build the test suite" ON)
+option(VERSTAK_WERROR "Treat warnings in our code as errors" OFF)
+
+# Warnings for our targets only (third-party headers are included as SYSTEM).
+add_library(verstak_warnings INTERFACE)
+target_compile_options(verstak_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+                       $<$<BOOL:${VERSTAK_WERROR}>:-Werror>)
+
+# ---- third-party -------------------------------------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(muparser REQUIRED)
+find_package(LAPACK REQUIRED)
+find_library(SUNDIALS_CVODE sundials_cvode REQUIRED)
+find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)
+find_library(SUNDIALS_SUNMATRIXDENSE sundials_sunmatrixdense REQUIRED)
+find_library(SUNDIALS_SUNLINSOLDENSE sundials_sunlinsoldense REQUIRED)
+add_library(verstak_sundials INTERFACE)
+target_link_libraries(verstak_sundials INTERFACE ${SUNDIALS_CVODE} ${SUNDIALS_NVECSERIAL}
+                      ${SUNDIALS_SUNMATRIXDENSE} ${SUNDIALS_SUNLINSOLDENSE})
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport Concurrent Svg
+             LinguistTools Test)
+find_package(QCustomPlotQt6 REQUIRED)
+find_package(MPI REQUIRED COMPONENTS C)
+# Only rendering modules: Debian's VTK::GUISupportQt is built for Qt5 and must not be linked.
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor FiltersSources FiltersCore
+             FiltersGeneral RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
+             InteractionStyle InteractionWidgets IOImage)
+
+qt_standard_project_setup()
+
+add_subdirectory(core)
+add_subdirectory(widgets)
+add_subdirectory(app)
+
+if(VERSTAK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,33 @@
+# The Qt shell (main window + one workspace per domain) and the command-line tool.
+file(GLOB_RECURSE VERSTAK_APP_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.h
+     ${CMAKE_CURRENT_SOURCE_DIR}/sdre/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sdre/*.h)
+add_library(verstak_app_lib STATIC ${VERSTAK_APP_SOURCES})
+target_include_directories(verstak_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(verstak_app_lib PUBLIC verstak_widgets PRIVATE verstak_warnings)
+target_compile_definitions(verstak_app_lib PUBLIC VERSTAK_RESOURCE_DIR="${CMAKE_SOURCE_DIR}/resources")
+
+# Example studies and translations are compiled in as Qt resources, so the binaries
+# work from any directory.
+file(GLOB_RECURSE VERSTAK_STUDY_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/resources
+     ${CMAKE_SOURCE_DIR}/resources/studies/*.json)
+set(VERSTAK_RESOURCE_FILES ${VERSTAK_STUDY_FILES})
+foreach(f ${VERSTAK_RESOURCE_FILES})
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/resources/${f} PROPERTIES QT_RESOURCE_ALIAS ${f})
+endforeach()
+list(TRANSFORM VERSTAK_RESOURCE_FILES PREPEND ${CMAKE_SOURCE_DIR}/resources/)
+qt_add_resources(verstak_app_lib "verstak_studies" PREFIX "/" FILES ${VERSTAK_RESOURCE_FILES})
+
+file(GLOB VERSTAK_TS_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/translations/*.ts)
+if(VERSTAK_TS_FILES)
+  qt_add_translations(verstak_app_lib TS_FILES ${VERSTAK_TS_FILES} RESOURCE_PREFIX /i18n
+                      LUPDATE_OPTIONS -no-obsolete)
+endif()
+
+add_executable(verstak main.cpp)
+target_link_libraries(verstak PRIVATE verstak_app_lib verstak_warnings)
+vtk_module_autoinit(TARGETS verstak MODULES ${VTK_LIBRARIES})
+
+add_executable(verstak-cli cli/main.cpp cli/cli.cpp cli/cli.h)
+target_link_libraries(verstak-cli PRIVATE verstak_app_lib verstak_warnings)
+vtk_module_autoinit(TARGETS verstak-cli MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,46 @@
+// The domain registry: one entry per workbench domain, shared by the CLI, the GUI and
+// the tests, so that "verstak-cli <domain> <command>" and the tab run the same code.
+#pragma once
+
+#include "common/output.h"
+#include "common/progress.h"
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace verstak {
+
+/// Input of one command: the file the user named, its parsed JSON (for studies), and
+/// command-specific options ("--power 21.19" → options["power"] = "21.19").
+struct CommandInput
+{
+    std::string path;
+    Json study;                                  ///< null unless the file is a JSON study
+    std::map<std::string, std::string> options;
+};
+
+struct Command
+{
+    std::string name;                            ///< "run", "analyze", "search-layout"
+    std::string usage;                           ///< argument synopsis for --help
+    std::string summary;
+    bool inputIsStudy = true;                    ///< parse the input as a JSON study (and apply --set)
+    std::vector<std::string> options;            ///< extra "--name value" options it accepts
+    std::function<RunOutput(const CommandInput&, Progress&)> run;
+};
+
+struct Domain
+{
+    std::string id;                              ///< "sdre"
+    std::string title;                           ///< "SDRE — optimal and suboptimal control"
+    std::vector<Command> commands;
+};
+
+/// All domains compiled into this program, in tab order.
+const std::vector<Domain>& domains();
+const Domain* findDomain(const std::string& id);
+const Command* findCommand(const Domain& domain, const std::string& name);
+
+} // namespace verstak

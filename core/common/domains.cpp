@@ -1,0 +1,29 @@
+#include "common/domain.h"
+
+#include "sdre/run.h"
+
+namespace verstak {
+
+const std::vector<Domain>& domains()
+{
+    static const std::vector<Domain> all = {sdre::domain()};
+    return all;
+}
+
+const Domain* findDomain(const std::string& id)
+{
+    for (const auto& d : domains())
+        if (d.id == id)
+            return &d;
+    return nullptr;
+}
+
+const Command* findCommand(const Domain& domain, const std::string& name)
+{
+    for (const auto& c : domain.commands)
+        if (c.name == name)
+            return &c;
+    return nullptr;
+}
+
+} // namespace verstak
