@@ -36,6 +36,9 @@ struct Domain
     std::string id;                              ///< "sdre"
     std::string title;                           ///< "SDRE — optimal and suboptimal control"
     std::vector<Command> commands;
+    /// Check a study of this domain without running it (throws InputError naming the
+    /// field). The GUI validates every edit with it.
+    std::function<void(const Json& study, const std::string& source)> validate;
 };
 
 /// All domains compiled into this program, in tab order.

@@ -1,0 +1,325 @@
+#include "cli/cli.h"
+
+#include "FigureExport.h"
+#include "ReportWriter.h"
+#include "SceneRenderer.h"
+#include "common/domain.h"
+#include "shell/StudyFile.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QImage>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace cli {
+
+namespace {
+
+verstak::Progress* g_progress = nullptr;
+
+extern "C" void onInterrupt(int)
+{
+    // Only an atomic store: the job notices at its next progress report.
+    if (g_progress)
+        g_progress->cancel();
+}
+
+struct Arguments
+{
+    std::string domain;
+    std::string command;
+    std::string input;
+    std::vector<std::string> overrides;
+    std::map<std::string, std::string> options;
+    std::string outDir;
+    bool printJson = false;
+    bool quiet = false;
+    bool svg = false;
+    bool figures = true;
+};
+
+void printHelp()
+{
+    std::cout << "verstak-cli " VERSTAK_VERSION " — run Verstak studies without the GUI\n\n"
+                 "usage: verstak-cli <domain> <command> INPUT [options]\n"
+                 "       verstak-cli --help | --version\n\n"
+                 "common options:\n"
+                 "  --set key=value   override a study field (dotted path, [i] for arrays; value as JSON)\n"
+                 "  --out DIR         output directory (default: ./<input name>-<domain>)\n"
+                 "  --json            print result.json on stdout\n"
+                 "  --svg             also write figures as SVG\n"
+                 "  --no-figures      write result.json and CSV only\n"
+                 "  --quiet           no progress on stderr\n\n"
+                 "outputs: DIR/result.json, DIR/<table>.csv, DIR/<figure>.png|.pdf, DIR/<scene>.png (needs a display),\n"
+                 "         DIR/report.pdf\n\n"
+                 "domains and commands:\n";
+    for (const auto& d : verstak::domains())
+    {
+        std::cout << "  " << d.id << "  —  " << d.title << "\n";
+        for (const auto& c : d.commands)
+        {
+            std::cout << "      " << d.id << " " << c.name << " " << c.usage;
+            for (const auto& o : c.options)
+                std::cout << " [--" << o << " VALUE]";
+            std::cout << "\n          " << c.summary << "\n";
+        }
+    }
+    std::cout << "\nexit status: 0 ok, 64 usage, 65 bad input, 70 run failed, 73 cannot write, 130 cancelled\n";
+}
+
+[[noreturn]] void usageError(const std::string& message)
+{
+    std::cerr << "verstak-cli: " << message << " (see verstak-cli --help)\n";
+    std::exit(BadUsage);
+}
+
+Arguments parse(int argc, char** argv)
+{
+    Arguments a;
+    std::vector<std::string> positional;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string arg = argv[i];
+        auto value = [&](const std::string& name) -> std::string {
+            if (i + 1 >= argc)
+                usageError(name + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--help" || arg == "-h")
+        {
+            printHelp();
+            std::exit(Ok);
+        }
+        else if (arg == "--version")
+        {
+            std::cout << "verstak-cli " VERSTAK_VERSION "\n";
+            std::exit(Ok);
+        }
+        else if (arg == "--set")
+            a.overrides.push_back(value(arg));
+        else if (arg.rfind("--set=", 0) == 0)
+            a.overrides.push_back(arg.substr(6));
+        else if (arg == "--out")
+            a.outDir = value(arg);
+        else if (arg == "--json")
+            a.printJson = true;
+        else if (arg == "--quiet")
+            a.quiet = true;
+        else if (arg == "--svg")
+            a.svg = true;
+        else if (arg == "--no-figures")
+            a.figures = false;
+        else if (arg.rfind("--", 0) == 0 && arg.size() > 2)
+        {
+            const auto eq = arg.find('=');
+            if (eq != std::string::npos)
+                a.options[arg.substr(2, eq - 2)] = arg.substr(eq + 1);
+            else
+                a.options[arg.substr(2)] = value(arg);
+        }
+        else
+            positional.push_back(arg);
+    }
+    if (positional.empty())
+    {
+        printHelp();
+        std::exit(BadUsage);
+    }
+    if (positional.size() != 3)
+        usageError("expected <domain> <command> INPUT, got " + std::to_string(positional.size()) + " arguments");
+    a.domain = positional[0];
+    a.command = positional[1];
+    a.input = positional[2];
+    return a;
+}
+
+/// Progress on stderr: a rewritten line on a terminal, a line per 10 % otherwise.
+verstak::Progress::Callback stderrProgress(bool quiet)
+{
+    if (quiet)
+        return {};
+    const bool tty = isatty(fileno(stderr));
+    auto lastDecile = std::make_shared<int>(-1);
+    auto lastMessage = std::make_shared<std::string>();
+    return [tty, lastDecile, lastMessage](double fraction, const std::string& message) {
+        const int percent = static_cast<int>(fraction * 100.0 + 0.5);
+        if (!message.empty())
+            *lastMessage = message;
+        if (tty)
+        {
+            std::fprintf(stderr, "\r[%3d%%] %-60.60s", percent, lastMessage->c_str());
+            if (percent >= 100)
+                std::fputc('\n', stderr);
+        }
+        else if (percent / 10 != *lastDecile)
+        {
+            *lastDecile = percent / 10;
+            std::fprintf(stderr, "[%3d%%] %s\n", percent, lastMessage->c_str());
+        }
+        std::fflush(stderr);
+    };
+}
+
+bool writeOutputs(const verstak::RunOutput& output, const Arguments& a, const QString& dir, QStringList& written,
+                  QString& error)
+{
+    if (!QDir().mkpath(dir))
+    {
+        error = QStringLiteral("%1: cannot create the output directory").arg(dir);
+        return false;
+    }
+    const QString resultPath = QDir(dir).filePath(QStringLiteral("result.json"));
+    if (!studyfile::writeBytes(QByteArray::fromStdString(output.result.dump(1) + "\n"), resultPath, &error))
+        return false;
+    written << resultPath;
+
+    for (const auto& table : output.tables)
+    {
+        const QString path = QDir(dir).filePath(QString::fromStdString(table.id) + QStringLiteral(".csv"));
+        if (!writeTableCsv(table, path, &error))
+            return false;
+        written << path;
+    }
+    if (!a.figures)
+        return true;
+
+    QStringList formats = {QStringLiteral("png"), QStringLiteral("pdf")};
+    if (a.svg)
+        formats << QStringLiteral("svg");
+    for (const auto& figure : output.figures)
+    {
+        const QStringList files = exportFigureFiles(figure, dir, formats, QSize(1000, 650), &error);
+        if (files.isEmpty())
+            return false;
+        written << files;
+    }
+    QList<QImage> sceneImages;
+    for (const auto& scene : output.scenes)
+    {
+        QString sceneError;
+        const QImage image = renderSceneToImage(scene, QSize(1000, 800), &sceneError);
+        if (image.isNull())
+        {
+            std::cerr << "verstak-cli: note: 3D view '" << scene.id << "' not rendered (" << sceneError.toStdString()
+                      << "); run under xvfb-run for 3D images\n";
+            continue;
+        }
+        const QString path = QDir(dir).filePath(QString::fromStdString(scene.id) + QStringLiteral(".png"));
+        if (!image.save(path))
+        {
+            error = QStringLiteral("%1: cannot write the image").arg(path);
+            return false;
+        }
+        sceneImages << image;
+        written << path;
+    }
+    const QString reportPath = QDir(dir).filePath(QStringLiteral("report.pdf"));
+    if (!writeRunReport(output, sceneImages, reportPath, &error))
+        return false;
+    written << reportPath;
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    // Figures are drawn by the same QWidget code as in the GUI, on the offscreen platform.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    Arguments a = parse(argc, argv);
+
+    const verstak::Domain* domain = verstak::findDomain(a.domain);
+    if (!domain)
+    {
+        std::string known;
+        for (const auto& d : verstak::domains())
+            known += (known.empty() ? "" : ", ") + d.id;
+        usageError("unknown domain '" + a.domain + "' (known: " + known + ")");
+    }
+    const verstak::Command* command = verstak::findCommand(*domain, a.command);
+    if (!command)
+    {
+        std::string known;
+        for (const auto& c : domain->commands)
+            known += (known.empty() ? "" : ", ") + c.name;
+        usageError("domain '" + a.domain + "' has no command '" + a.command + "' (known: " + known + ")");
+    }
+    for (const auto& [name, value] : a.options)
+        if (std::find(command->options.begin(), command->options.end(), name) == command->options.end())
+            usageError("unknown option --" + name + " for '" + a.domain + " " + a.command + "'");
+
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("verstak-cli"));
+    QApplication::setApplicationVersion(QStringLiteral(VERSTAK_VERSION));
+
+    verstak::CommandInput input;
+    input.path = a.input;
+    input.options = a.options;
+    verstak::Progress progress(stderrProgress(a.quiet));
+    verstak::RunOutput output;
+    try
+    {
+        if (command->inputIsStudy)
+        {
+            input.study = studyfile::read(QString::fromStdString(a.input));
+            verstak::checkStudyHeader(input.study, a.input, domain->id);
+            for (const auto& assignment : a.overrides)
+                verstak::applyOverride(input.study, assignment);
+            if (domain->validate)
+                domain->validate(input.study, a.input);
+        }
+        else if (!a.overrides.empty())
+            usageError("--set applies to studies; '" + a.command + "' reads " + command->usage);
+        else if (!QFileInfo::exists(QString::fromStdString(a.input)))
+            throw verstak::InputError(a.input, "no such file");
+
+        g_progress = &progress;
+        std::signal(SIGINT, onInterrupt);
+        std::signal(SIGTERM, onInterrupt);
+        output = command->run(input, progress);
+        g_progress = nullptr;
+    }
+    catch (const verstak::InputError& e)
+    {
+        std::cerr << "verstak-cli: error: " << e.what() << "\n";
+        return BadInput;
+    }
+    catch (const verstak::Cancelled&)
+    {
+        std::cerr << "\nverstak-cli: cancelled\n";
+        return Cancelled;
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "verstak-cli: error: " << e.what() << "\n";
+        return RunFailed;
+    }
+
+    const QString dir = a.outDir.empty()
+                            ? QStringLiteral("%1-%2").arg(QFileInfo(QString::fromStdString(a.input)).completeBaseName(),
+                                                          QString::fromStdString(a.domain))
+                            : QString::fromStdString(a.outDir);
+    QStringList written;
+    QString error;
+    if (!writeOutputs(output, a, dir, written, error))
+    {
+        std::cerr << "verstak-cli: error: " << error.toStdString() << "\n";
+        return CannotWrite;
+    }
+    if (!a.quiet)
+        std::cerr << "verstak-cli: wrote " << written.size() << " files to " << QDir(dir).absolutePath().toStdString() << "\n";
+    if (a.printJson)
+        std::cout << output.result.dump(1) << std::endl;
+    return Ok;
+}
+
+} // namespace cli

@@ -1,0 +1,28 @@
+// verstak: the workbench GUI. Arguments: study files to open.
+#include "shell/Language.h"
+#include "shell/MainWindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+
+int main(int argc, char** argv)
+{
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Verstak"));
+    QApplication::setApplicationName(QStringLiteral("Verstak"));
+    QApplication::setApplicationVersion(QStringLiteral(VERSTAK_VERSION));
+    language::install(app);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QApplication::translate("main", "Verstak engineering workbench"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("study"), QApplication::translate("main", "Study files to open."), QStringLiteral("[study.json...]"));
+    parser.process(app);
+
+    MainWindow window;
+    window.show();
+    for (const QString& path : parser.positionalArguments())
+        window.openStudy(path);
+    return app.exec();
+}

@@ -1,0 +1,100 @@
+#include "shell/Workspace.h"
+
+#include "ReportWriter.h"
+#include "TaskRunner.h"
+
+#include <QDir>
+#include <QUndoCommand>
+
+class StudySnapshotCommand : public QUndoCommand
+{
+public:
+    StudySnapshotCommand(Workspace* workspace, verstak::Json before, verstak::Json after, const QString& text)
+        : QUndoCommand(text), workspace_(workspace), before_(std::move(before)), after_(std::move(after))
+    {
+    }
+    void undo() override { workspace_->applySnapshot(before_); }
+    void redo() override { workspace_->applySnapshot(after_); }
+
+private:
+    Workspace* workspace_;
+    verstak::Json before_;
+    verstak::Json after_;
+};
+
+Workspace::Workspace(const verstak::Domain& domain, QWidget* parent)
+    : QWidget(parent), domain_(domain), runner_(new TaskRunner(this))
+{
+    connect(runner_, &TaskRunner::succeeded, this, [this](const verstak::RunOutput& output) {
+        output_ = output;
+        hasOutput_ = true;
+        showOutput(output_);
+        emit runFinished();
+        emit statusMessage(tr("Run finished"));
+    });
+    connect(runner_, &TaskRunner::failed, this, [this](const QString& error) { emit statusMessage(error); });
+}
+
+void Workspace::loadStudy(const verstak::Json& study, const QString& source)
+{
+    verstak::checkStudyHeader(study, source.toStdString(), domain_.id);
+    validateStudy(study, source);
+    study_ = study;
+    source_ = source;
+    undoStack_.clear();
+    showStudy();
+    emit studyChanged();
+}
+
+void Workspace::validateStudy(const verstak::Json& study, const QString& source) const
+{
+    if (domain_.validate)
+        domain_.validate(study, source.toStdString());
+}
+
+QStringList Workspace::exampleStudies() const
+{
+    QDir dir(QStringLiteral(":/studies/") + domainId());
+    QStringList files;
+    for (const QString& name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+        files << dir.filePath(name);
+    return files;
+}
+
+void Workspace::commitStudy(const verstak::Json& edited, const QString& description)
+{
+    if (edited == study_)
+        return;
+    undoStack_.push(new StudySnapshotCommand(this, study_, edited, description));
+}
+
+void Workspace::applySnapshot(const verstak::Json& study)
+{
+    study_ = study;
+    showStudy();
+    emit studyChanged();
+}
+
+void Workspace::runStudy()
+{
+    const verstak::Command* command = verstak::findCommand(domain_, "run");
+    if (!command || runner_->isRunning())
+        return;
+    verstak::CommandInput input;
+    input.path = source_.toStdString();
+    input.study = study_;
+    // The job owns copies: the user may keep editing while it runs.
+    runner_->start(tr("Running %1…").arg(tabTitle()),
+                   [run = command->run, input](verstak::Progress& progress) { return run(input, progress); });
+}
+
+bool Workspace::writeReport(const QString& path, QString* error)
+{
+    if (!hasOutput_)
+    {
+        if (error)
+            *error = tr("Run the study first: the report shows the results of the last run.");
+        return false;
+    }
+    return writeRunReport(output_, sceneImages(), path, error);
+}

@@ -1,0 +1,80 @@
+// Base class of a domain tab. A workspace edits a study (JSON), runs the domain's core
+// command through a TaskRunner and shows the RunOutput. It never computes physics.
+//
+// Edits go through commitStudy(), which pushes a snapshot command on the undo stack;
+// undo/redo call showStudy() to bring the editors back in line.
+#pragma once
+
+#include "common/domain.h"
+#include "io/json.h"
+
+#include <QUndoStack>
+#include <QWidget>
+
+class PlotView;
+class TaskRunner;
+
+class Workspace : public QWidget
+{
+    Q_OBJECT
+public:
+    Workspace(const verstak::Domain& domain, QWidget* parent = nullptr);
+
+    const verstak::Domain& domain() const { return domain_; }
+    QString domainId() const { return QString::fromStdString(domain_.id); }
+    virtual QString tabTitle() const = 0;
+
+    /// Replace the study (File > Open, New, examples). Throws verstak::InputError if the
+    /// study does not validate; the undo history is cleared.
+    void loadStudy(const verstak::Json& study, const QString& source);
+    const verstak::Json& study() const { return study_; }
+    /// A fresh study of this domain (File > New).
+    virtual verstak::Json newStudy() const = 0;
+    /// Example studies shipped as resources (":/studies/<domain>/*.json").
+    QStringList exampleStudies() const;
+
+    QUndoStack* undoStack() { return &undoStack_; }
+    TaskRunner* taskRunner() { return runner_; }
+
+    /// The plot the user looks at now (File > Export plot), or nullptr.
+    virtual PlotView* currentPlot() const = 0;
+    /// The last run's output (empty title if nothing ran yet).
+    const verstak::RunOutput& lastOutput() const { return output_; }
+    bool hasOutput() const { return hasOutput_; }
+    /// Write the PDF report of the last run. Returns false with `error` set.
+    virtual bool writeReport(const QString& path, QString* error);
+
+public slots:
+    /// Validate the study and run the domain's "run" command off the GUI thread.
+    void runStudy();
+
+signals:
+    void studyChanged();
+    void runFinished();
+    void statusMessage(const QString& text);
+
+protected:
+    /// Validate `study` (throws InputError) with the domain's validator.
+    void validateStudy(const verstak::Json& study, const QString& source) const;
+    /// Bring the editors in line with study().
+    virtual void showStudy() = 0;
+    /// Show a new result.
+    virtual void showOutput(const verstak::RunOutput& output) = 0;
+    /// Images of 3D scenes for the report, in output().scenes order.
+    virtual QList<QImage> sceneImages() const { return {}; }
+    /// Record an edit (undoable). Editors call this with the edited study.
+    void commitStudy(const verstak::Json& edited, const QString& description);
+    QString source() const { return source_; }
+
+private:
+    friend class StudySnapshotCommand;
+    void applySnapshot(const verstak::Json& study);
+
+    const verstak::Domain& domain_;
+    verstak::Json study_;
+    QString source_;
+    QUndoStack undoStack_;
+    TaskRunner* runner_;
+    verstak::RunOutput output_;
+    bool hasOutput_ = false;
+};

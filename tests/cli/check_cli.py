@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""CLI tests: run the real verstak-cli binary and check what it writes.
+
+usage: check_cli.py CASE CLI SOURCE_DIR WORK_DIR
+"""
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+
+def run(cli, *args, expect=0):
+    proc = subprocess.run([cli, *args], capture_output=True, text=True, timeout=600)
+    if proc.returncode != expect:
+        sys.exit(f"FAIL: {' '.join(args)} exited {proc.returncode}, expected {expect}\n"
+                 f"stdout: {proc.stdout[-2000:]}\nstderr: {proc.stderr[-2000:]}")
+    return proc
+
+
+def check_file(path, magic=None, min_size=1):
+    if not os.path.isfile(path):
+        sys.exit(f"FAIL: {path} was not written")
+    size = os.path.getsize(path)
+    if size < min_size:
+        sys.exit(f"FAIL: {path} has {size} bytes, expected at least {min_size}")
+    if magic is not None:
+        with open(path, "rb") as f:
+            head = f.read(len(magic))
+        if head != magic:
+            sys.exit(f"FAIL: {path} starts with {head!r}, expected {magic!r}")
+
+
+PNG = b"\x89PNG\r\n\x1a\n"
+PDF = b"%PDF-"
+
+
+def case_article(cli, src, work):
+    """The article's example: files, JSON on stdout, J_opt against the closed form."""
+    out = os.path.join(work, "article")
+    shutil.rmtree(out, ignore_errors=True)
+    proc = run(cli, "sdre", "run", os.path.join(src, "resources/studies/sdre/article.json"), "--out", out, "--json")
+    result = json.loads(proc.stdout)
+    with open(os.path.join(out, "result.json")) as f:
+        on_disk = json.load(f)
+    if on_disk != result:
+        sys.exit("FAIL: --json output differs from result.json")
+    controllers = result["controllers"]
+    for name in ("sdre", "suboptimal", "lqr"):
+        c = controllers[name]
+        for key in ("t", "x", "u", "J", "H", "J_final"):
+            if key not in c:
+                sys.exit(f"FAIL: controllers.{name} has no '{key}'")
+        if len(c["t"]) != len(c["x"]) or len(c["t"]) != len(c["J"]):
+            sys.exit(f"FAIL: controllers.{name}: series lengths differ")
+    if "s" not in controllers["suboptimal"] or "s" in controllers["sdre"]:
+        sys.exit("FAIL: 's' must be present for the suboptimal controller only")
+    # Value function of dx/dt = x^2 + u, Q = 3, R = 1 from the closed form S(x) = x + sqrt(x^2 + 3).
+    x0 = 1.0
+    v = x0 ** 3 / 3 + ((x0 ** 2 + 3) ** 1.5 - 3 ** 1.5) / 3
+    j = controllers["sdre"]["J_final"]
+    if abs(j - v) > 1e-3 * v:
+        sys.exit(f"FAIL: J_final(sdre) = {j}, closed form V(x0) = {v}")
+    if not controllers["suboptimal"]["J_final"] > j:
+        sys.exit("FAIL: the suboptimal cost must exceed the optimal one (article fig. 2)")
+    # The article's three figures, as PNG and PDF, plus the report and the series CSV.
+    for stem in ("x_t", "J_t", "H_t", "u_t", "s_t"):
+        check_file(os.path.join(out, stem + ".png"), PNG, 2000)
+        check_file(os.path.join(out, stem + ".pdf"), PDF, 1000)
+    check_file(os.path.join(out, "report.pdf"), PDF, 5000)
+    csvs = [f for f in os.listdir(out) if f.endswith(".csv")]
+    if len(csvs) < 3:
+        sys.exit(f"FAIL: expected a CSV per controller, found {csvs}")
+    for name in csvs:
+        with open(os.path.join(out, name)) as f:
+            rows = f.read().strip().splitlines()
+        if len(rows) < 2:
+            sys.exit(f"FAIL: {name} has no data rows")
+    if "%" not in proc.stderr:
+        sys.exit("FAIL: no progress on stderr")
+
+
+def case_override(cli, src, work):
+    """--set changes the study: a longer horizon gives more time, x0 = 2 a higher cost."""
+    out = os.path.join(work, "override")
+    proc = run(cli, "sdre", "run", os.path.join(src, "resources/studies/sdre/article.json"), "--out", out,
+               "--json", "--no-figures", "--quiet", "--set", "x0=[2]", "--set", "controllers=[\"sdre\"]")
+    result = json.loads(proc.stdout)
+    if set(result["controllers"]) != {"sdre"}:
+        sys.exit(f"FAIL: --set controllers ignored: {list(result['controllers'])}")
+    x0 = 2.0
+    v = x0 ** 3 / 3 + ((x0 ** 2 + 3) ** 1.5 - 3 ** 1.5) / 3
+    j = result["controllers"]["sdre"]["J_final"]
+    if abs(j - v) > 1e-3 * v:
+        sys.exit(f"FAIL: with x0 = 2, J_final = {j}, closed form {v}")
+
+
+def case_bad_input(cli, src, work):
+    """Bad input: non-zero exit and one line naming the field."""
+    bad = os.path.join(work, "bad.json")
+    os.makedirs(work, exist_ok=True)
+    with open(os.path.join(src, "resources/studies/sdre/article.json")) as f:
+        study = json.load(f)
+    study["plant"]["A"] = [["x1 +* 2"]]
+    with open(bad, "w") as f:
+        json.dump(study, f)
+    proc = run(cli, "sdre", "run", bad, "--out", os.path.join(work, "bad"), expect=65)
+    lines = [l for l in proc.stderr.splitlines() if l.strip()]
+    if len(lines) != 1 or "plant.A" not in lines[0]:
+        sys.exit(f"FAIL: expected one line naming plant.A, got: {proc.stderr!r}")
+
+    proc = run(cli, "sdre", "run", os.path.join(src, "resources/studies/sdre/article.json"), "--set",
+               "horizon_s=-1", "--out", os.path.join(work, "bad"), expect=65)
+    if "horizon_s" not in proc.stderr:
+        sys.exit(f"FAIL: negative horizon not reported by field: {proc.stderr!r}")
+
+    with open(bad, "w") as f:
+        f.write('{"verstak": 1,\n "domain": "sdre",\n "plant": [1, 2,,]}')
+    proc = run(cli, "sdre", "run", bad, expect=65)
+    if "bad.json:3" not in proc.stderr:
+        sys.exit(f"FAIL: syntax error without file:line: {proc.stderr!r}")
+
+    proc = run(cli, "sdre", "run", os.path.join(work, "missing.json"), expect=65)
+    if "missing.json" not in proc.stderr:
+        sys.exit(f"FAIL: missing file not named: {proc.stderr!r}")
+
+
+def case_usage(cli, src, work):
+    proc = run(cli, "--help")
+    if "sdre" not in proc.stdout or "--set" not in proc.stdout:
+        sys.exit("FAIL: --help does not list the domains and options")
+    run(cli, "nosuchdomain", "run", "x.json", expect=64)
+    run(cli, "sdre", "nosuchcommand", "x.json", expect=64)
+    run(cli, "sdre", "run", "x.json", "--bogus", "1", expect=64)
+
+
+CASES = {"article": case_article, "override": case_override, "bad_input": case_bad_input, "usage": case_usage}
+
+if __name__ == "__main__":
+    case, cli, src, work = sys.argv[1:5]
+    CASES[case](cli, src, work)
+    print(f"{case}: ok")

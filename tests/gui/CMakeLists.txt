@@ -1,0 +1,1 @@
+verstak_qt_test(test_sdre_workspace test_sdre_workspace.cpp)

@@ -1,0 +1,203 @@
+#include "ResultsView.h"
+
+#include "FigureExport.h"
+#include "PlotView.h"
+#include "SceneRenderer.h"
+#include "VtkView.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QFileDialog>
+#include <QHeaderView>
+#include <QMenu>
+#include <QMessageBox>
+#include <QTableWidget>
+
+ResultsView::ResultsView(QWidget* parent) : QTabWidget(parent)
+{
+    setDocumentMode(true);
+}
+
+PlotView* ResultsView::currentPlot() const
+{
+    return qobject_cast<PlotView*>(currentWidget());
+}
+
+void ResultsView::clearOutput()
+{
+    while (count() > 0)
+    {
+        QWidget* w = widget(0);
+        removeTab(0);
+        w->deleteLater();
+    }
+    plots_.clear();
+    scenes_.clear();
+    tables_.clear();
+    sceneOrder_.clear();
+}
+
+void ResultsView::setOutput(const verstak::RunOutput& output)
+{
+    const QString current = currentIndex() >= 0 ? tabText(currentIndex()) : QString();
+    QSet<QWidget*> used;
+
+    int position = 0;
+    auto place = [&](QWidget* w, const QString& title) {
+        const int at = indexOf(w);
+        if (at < 0)
+            insertTab(position, w, title);
+        else
+        {
+            if (at != position)
+                tabBar()->moveTab(at, position);
+            setTabText(position, title);
+        }
+        used.insert(w);
+        ++position;
+    };
+
+    for (const auto& figure : output.figures)
+    {
+        const QString id = QString::fromStdString(figure.id);
+        PlotView* view = plots_.value(id);
+        if (!view)
+            plots_.insert(id, view = new PlotView(this));
+        view->setFigure(figure);
+        place(view, QString::fromStdString(figure.title));
+    }
+    sceneOrder_.clear();
+    for (const auto& scene : output.scenes)
+    {
+        const QString id = QString::fromStdString(scene.id);
+        VtkView* view = scenes_.value(id);
+        if (!view)
+            scenes_.insert(id, view = new VtkView(this));
+        populateRenderer(view->renderer(), scene);
+        view->resetCamera();
+        view->update();
+        sceneOrder_ << id;
+        place(view, QString::fromStdString(scene.title));
+    }
+    for (const auto& table : output.tables)
+    {
+        if (!table.inReport)
+            continue;
+        const QString id = QString::fromStdString(table.id);
+        QTableWidget* view = tables_.value(id);
+        if (!view)
+        {
+            view = new QTableWidget(this);
+            view->setEditTriggers(QAbstractItemView::NoEditTriggers);
+            view->setAlternatingRowColors(true);
+            view->setContextMenuPolicy(Qt::CustomContextMenu);
+            connect(view, &QWidget::customContextMenuRequested, this, [this, view, table](const QPoint& at) {
+                QMenu menu;
+                menu.addAction(tr("Copy table"), [view] {
+                    QString text;
+                    QStringList header;
+                    for (int k = 0; k < view->columnCount(); ++k)
+                        header << view->horizontalHeaderItem(k)->text();
+                    text += header.join(QLatin1Char('\t')) + QLatin1Char('\n');
+                    for (int i = 0; i < view->rowCount(); ++i)
+                    {
+                        QStringList row;
+                        for (int k = 0; k < view->columnCount(); ++k)
+                            row << (view->item(i, k) ? view->item(i, k)->text() : QString());
+                        text += row.join(QLatin1Char('\t')) + QLatin1Char('\n');
+                    }
+                    QApplication::clipboard()->setText(text);
+                });
+                menu.addAction(tr("Export CSV…"), [this, view] {
+                    const QString path = QFileDialog::getSaveFileName(this, tr("Export table"), view->objectName() + QStringLiteral(".csv"),
+                                                                      tr("CSV (*.csv)"));
+                    if (path.isEmpty())
+                        return;
+                    verstak::Table t;
+                    for (int k = 0; k < view->columnCount(); ++k)
+                        t.columns.push_back(view->horizontalHeaderItem(k)->text().toStdString());
+                    for (int i = 0; i < view->rowCount(); ++i)
+                    {
+                        std::vector<std::string> row;
+                        for (int k = 0; k < view->columnCount(); ++k)
+                            row.push_back(view->item(i, k) ? view->item(i, k)->text().toStdString() : std::string());
+                        t.rows.push_back(row);
+                    }
+                    QString error;
+                    if (!writeTableCsv(t, path, &error))
+                        QMessageBox::warning(this, tr("Export table"), error);
+                });
+                menu.exec(view->viewport()->mapToGlobal(at));
+            });
+            tables_.insert(id, view);
+        }
+        view->setObjectName(id);
+        fillTable(view, table);
+        place(view, QString::fromStdString(table.title));
+    }
+
+    // Views of figures/scenes/tables that this output no longer has.
+    for (int i = count() - 1; i >= 0; --i)
+    {
+        QWidget* w = widget(i);
+        if (used.contains(w))
+            continue;
+        removeTab(i);
+        for (auto it = plots_.begin(); it != plots_.end(); ++it)
+            if (it.value() == w)
+            {
+                plots_.erase(it);
+                break;
+            }
+        for (auto it = scenes_.begin(); it != scenes_.end(); ++it)
+            if (it.value() == w)
+            {
+                scenes_.erase(it);
+                break;
+            }
+        for (auto it = tables_.begin(); it != tables_.end(); ++it)
+            if (it.value() == w)
+            {
+                tables_.erase(it);
+                break;
+            }
+        w->deleteLater();
+    }
+    for (int i = 0; i < count(); ++i)
+        if (tabText(i) == current)
+            setCurrentIndex(i);
+}
+
+void ResultsView::fillTable(QTableWidget* view, const verstak::Table& table)
+{
+    view->clear();
+    view->setColumnCount(static_cast<int>(table.columns.size()));
+    view->setRowCount(static_cast<int>(table.rows.size()));
+    QStringList header;
+    for (const auto& c : table.columns)
+        header << QString::fromStdString(c);
+    view->setHorizontalHeaderLabels(header);
+    for (std::size_t i = 0; i < table.rows.size(); ++i)
+        for (std::size_t k = 0; k < table.rows[i].size() && k < table.columns.size(); ++k)
+        {
+            auto* item = new QTableWidgetItem(QString::fromStdString(table.rows[i][k]));
+            if (k > 0)
+                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            view->setItem(static_cast<int>(i), static_cast<int>(k), item);
+        }
+    view->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    view->horizontalHeader()->setStretchLastSection(true);
+}
+
+QList<QImage> ResultsView::sceneImages() const
+{
+    QList<QImage> images;
+    for (const QString& id : sceneOrder_)
+        if (VtkView* view = scenes_.value(id))
+        {
+            const QImage image = view->grabImage();
+            if (!image.isNull())
+                images << image;
+        }
+    return images;
+}
