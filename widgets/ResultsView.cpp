@@ -13,6 +13,8 @@
 #include <QMessageBox>
 #include <QTableWidget>
 
+using verstak::PlotView;
+
 ResultsView::ResultsView(QWidget* parent) : QTabWidget(parent)
 {
     setDocumentMode(true);
@@ -124,7 +126,7 @@ void ResultsView::setOutput(const verstak::RunOutput& output)
                         t.rows.push_back(row);
                     }
                     QString error;
-                    if (!writeTableCsv(t, path, &error))
+                    if (!verstak::writeTableCsv(t, path, &error))
                         QMessageBox::warning(this, tr("Export table"), error);
                 });
                 menu.exec(view->viewport()->mapToGlobal(at));

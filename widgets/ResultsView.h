@@ -9,7 +9,9 @@
 #include <QMap>
 #include <QTabWidget>
 
+namespace verstak {
 class PlotView;
+}
 class QTableWidget;
 class VtkView;
 
@@ -22,11 +24,11 @@ public:
     void setOutput(const verstak::RunOutput& output);
     void clearOutput();
 
-    PlotView* plot(const QString& figureId) const { return plots_.value(figureId); }
+    verstak::PlotView* plot(const QString& figureId) const { return plots_.value(figureId); }
     VtkView* scene(const QString& sceneId) const { return scenes_.value(sceneId); }
     QTableWidget* table(const QString& tableId) const { return tables_.value(tableId); }
     /// The plot in the current tab, or nullptr.
-    PlotView* currentPlot() const;
+    verstak::PlotView* currentPlot() const;
     /// Screenshots of the 3D views in output order (for the report).
     QList<QImage> sceneImages() const;
 
@@ -34,7 +36,7 @@ private:
     QWidget* tabFor(const QString& key, const QString& title, QWidget* (ResultsView::*create)());
     static void fillTable(QTableWidget* view, const verstak::Table& table);
 
-    QMap<QString, PlotView*> plots_;
+    QMap<QString, verstak::PlotView*> plots_;
     QMap<QString, VtkView*> scenes_;
     QMap<QString, QTableWidget*> tables_;
     QStringList sceneOrder_;

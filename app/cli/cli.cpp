@@ -184,7 +184,7 @@ bool writeOutputs(const verstak::RunOutput& output, const Arguments& a, const QS
     for (const auto& table : output.tables)
     {
         const QString path = QDir(dir).filePath(QString::fromStdString(table.id) + QStringLiteral(".csv"));
-        if (!writeTableCsv(table, path, &error))
+        if (!verstak::writeTableCsv(table, path, &error))
             return false;
         written << path;
     }
@@ -196,7 +196,7 @@ bool writeOutputs(const verstak::RunOutput& output, const Arguments& a, const QS
         formats << QStringLiteral("svg");
     for (const auto& figure : output.figures)
     {
-        const QStringList files = exportFigureFiles(figure, dir, formats, QSize(1000, 650), &error);
+        const QStringList files = verstak::exportFigureFiles(figure, dir, formats, QSize(1000, 650), &error);
         if (files.isEmpty())
             return false;
         written << files;

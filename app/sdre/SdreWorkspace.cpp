@@ -127,6 +127,7 @@ QWidget* SdreWorkspace::buildEditor()
     auto* simForm = new QFormLayout(simBox);
     x0_ = new MatrixEditor(MatrixEditor::Shape::Vector, simBox);
     horizon_ = new QDoubleSpinBox(simBox);
+    horizon_->setObjectName(QStringLiteral("horizon"));
     horizon_->setRange(1e-3, 1e6);
     horizon_->setDecimals(3);
     horizon_->setSuffix(tr(" s"));
@@ -201,7 +202,7 @@ verstak::Json SdreWorkspace::newStudy() const
       "integrator": {"method": "bdf", "rtol": 1e-8, "atol": 1e-10}})");
 }
 
-PlotView* SdreWorkspace::currentPlot() const
+verstak::PlotView* SdreWorkspace::currentPlot() const
 {
     return results_->currentPlot();
 }

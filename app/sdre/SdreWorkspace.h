@@ -24,7 +24,7 @@ public:
 
     QString tabTitle() const override { return tr("SDRE"); }
     verstak::Json newStudy() const override;
-    PlotView* currentPlot() const override;
+    verstak::PlotView* currentPlot() const override;
     ResultsView* results() const { return results_; }
 
 protected:

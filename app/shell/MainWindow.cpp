@@ -280,13 +280,13 @@ bool MainWindow::saveAs()
 void MainWindow::exportPlot()
 {
     Workspace* w = currentWorkspace();
-    PlotView* plot = w ? w->currentPlot() : nullptr;
+    verstak::PlotView* plot = w ? w->currentPlot() : nullptr;
     if (!plot)
     {
         QMessageBox::information(this, tr("Export plot"), tr("Show a plot first: this tab has no plot in view."));
         return;
     }
-    plot->exportDialog();
+    plot->exportImageInteractively();
 }
 
 void MainWindow::exportReport()

@@ -11,7 +11,9 @@
 #include <QUndoStack>
 #include <QWidget>
 
+namespace verstak {
 class PlotView;
+}
 class TaskRunner;
 
 class Workspace : public QWidget
@@ -37,7 +39,7 @@ public:
     TaskRunner* taskRunner() { return runner_; }
 
     /// The plot the user looks at now (File > Export plot), or nullptr.
-    virtual PlotView* currentPlot() const = 0;
+    virtual verstak::PlotView* currentPlot() const = 0;
     /// The last run's output (empty title if nothing ran yet).
     const verstak::RunOutput& lastOutput() const { return output_; }
     bool hasOutput() const { return hasOutput_; }

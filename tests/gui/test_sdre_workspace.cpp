@@ -13,6 +13,7 @@
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <qcustomplot.h>
 
 namespace {
 
@@ -87,21 +88,21 @@ private slots:
         // Every figure of the article (x, u, J, H, s) is shown and has data in every series.
         for (const char* id : {"x_t", "u_t", "J_t", "H_t", "s_t"})
         {
-            PlotView* plot = sdre->results()->plot(QLatin1String(id));
+            verstak::PlotView* plot = sdre->results()->plot(QLatin1String(id));
             QVERIFY2(plot, id);
             QVERIFY2(!plot->figure().series.empty(), id);
             for (const auto& series : plot->figure().series)
                 QVERIFY2(series.x.size() > 10 && series.x.size() == series.y.size(), series.name.c_str());
-            QVERIFY2(plot->graphCount() == int(plot->figure().series.size()), id);
+            QVERIFY2(plot->customPlot()->graphCount() == int(plot->figure().series.size()), id);
         }
         QVERIFY(sdre->results()->table(QStringLiteral("comparison")));
         QCOMPARE(sdre->results()->table(QStringLiteral("comparison"))->rowCount(), 3);
 
         QTemporaryDir dir;
-        PlotView* x = sdre->results()->plot(QStringLiteral("x_t"));
+        verstak::PlotView* x = sdre->results()->plot(QStringLiteral("x_t"));
         QVERIFY(x->exportPng(dir.filePath("x.png"), QSize(800, 500), 1.0));
         QVERIFY(x->exportSvg(dir.filePath("x.svg"), QSize(800, 500)));
-        QVERIFY(x->exportPdf(dir.filePath("x.pdf"), QSize(800, 500)));
+        QVERIFY(x->exportPdf(dir.filePath("x.pdf"), QSizeF(800, 500), verstak::PlotView::PageUnit::Pixel));
         QVERIFY(x->exportCsv(dir.filePath("x.csv")));
         QImage png(dir.filePath("x.png"));
         QCOMPARE(png.size(), QSize(800, 500));
@@ -147,9 +148,8 @@ private slots:
         QVERIFY(window.openStudy(studyPath("article.json"), false));
         auto* sdre = qobject_cast<SdreWorkspace*>(window.currentWorkspace());
         const verstak::Json original = sdre->study();
-        auto* horizon = sdre->findChild<QDoubleSpinBox*>();
+        auto* horizon = sdre->findChild<QDoubleSpinBox*>(QStringLiteral("horizon"));
         QVERIFY(horizon);
-        // The first QDoubleSpinBox in the editor is the horizon; any edit must be undoable.
         horizon->setValue(horizon->value() + 1.0);
         QVERIFY(sdre->undoStack()->count() >= 1);
         QVERIFY(sdre->study() != original);
