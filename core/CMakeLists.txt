@@ -6,3 +6,23 @@ target_compile_definitions(verstak_core PUBLIC VERSTAK_VERSION="${PROJECT_VERSIO
 target_link_libraries(verstak_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE verstak_warnings muparser::muparser verstak_sundials LAPACK::LAPACK)
+
+# ---- Lamps: CIE tables compiled into the core ----------------------------------
+# Each resources/colorimetry/*.csv becomes a generated .cpp in the build tree with a
+# function verstak::lamps::embedded::<stem>() returning the file's text (see
+# core/lamps/tables.cpp), so the core needs no resource files at run time.
+set(VERSTAK_LAMPS_TABLES cie1931_2deg_cmf cie1964_10deg_cmf cie_d_series_components cie_illuminant_A
+    cie_fl_F1_F12 cie_tcs_13_3 tm30_ces99 tm30_ces99_1nm)
+set(VERSTAK_LAMPS_TABLE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../resources/colorimetry)
+set(VERSTAK_LAMPS_EMBED_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/lamps/embed_csv.cmake)
+foreach(table ${VERSTAK_LAMPS_TABLES})
+  set(generated ${CMAKE_CURRENT_BINARY_DIR}/lamps_tables/${table}.cpp)
+  add_custom_command(
+    OUTPUT ${generated}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${VERSTAK_LAMPS_TABLE_DIR}/${table}.csv -DOUTPUT=${generated}
+            -DSYMBOL=${table} -P ${VERSTAK_LAMPS_EMBED_SCRIPT}
+    DEPENDS ${VERSTAK_LAMPS_TABLE_DIR}/${table}.csv ${VERSTAK_LAMPS_EMBED_SCRIPT}
+    COMMENT "Embedding colorimetry table ${table}.csv"
+    VERBATIM)
+  target_sources(verstak_core PRIVATE ${generated})
+endforeach()
