@@ -19,7 +19,10 @@ option(VERSTAK_WERROR "Treat warnings in our code as errors" OFF)
 
 # Warnings for our targets only (third-party headers are included as SYSTEM).
 add_library(verstak_warnings INTERFACE)
+# -Wno-restrict: GCC 12 reports a false -Wrestrict inside <bits/char_traits.h> for plain
+# std::string concatenation at -O2 (GCC bug 105329), which is not about our code.
 target_compile_options(verstak_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
                        $<$<BOOL:${VERSTAK_WERROR}>:-Werror>)
 
 # ---- third-party -------------------------------------------------------------

@@ -1,12 +1,16 @@
 // verstak: the workbench GUI. Arguments: study files to open.
 #include "shell/Language.h"
 #include "shell/MainWindow.h"
+#include "VtkView.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QSurfaceFormat>
 
 int main(int argc, char** argv)
 {
+    // The OpenGL format VTK needs must be the default before the first context exists.
+    QSurfaceFormat::setDefaultFormat(VtkView::defaultFormat());
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Verstak"));
     QApplication::setApplicationName(QStringLiteral("Verstak"));

@@ -1,5 +1,7 @@
 #include "MatrixEditor.h"
 
+#include "common/output.h"
+
 #include <QHeaderView>
 
 MatrixEditor::MatrixEditor(Shape shape, QWidget* parent) : QTableWidget(parent), shape_(shape)
