@@ -118,35 +118,51 @@ struct Line
     bool data = false; ///< at least two cells, the first two numbers
 };
 
-/// W/nm and its SI prefixes in the metadata and header text; nullopt if none.
+/// W/nm and its SI prefixes (mW, µW, uW, nW) in the metadata and header text; nullopt if
+/// none. Units per area or solid angle (W/(m²·nm), W/(sr·nm)) do not match: they are not
+/// spectral radiant flux.
 std::optional<std::pair<double, std::string>> detectFluxUnit(const std::vector<std::string>& metadata)
 {
-    struct Prefix
-    {
-        const char* text;
-        double scale;
-        const char* name;
-    };
-    static const Prefix prefixes[] = {{"mw/nm", 1e-3, "mW/nm"},         {"\xc2\xb5w/nm", 1e-6, "µW/nm"},
-                                      {"\xce\xbcw/nm", 1e-6, "µW/nm"},  {"\xb5w/nm", 1e-6, "µW/nm"},
-                                      {"uw/nm", 1e-6, "µW/nm"},         {"nw/nm", 1e-9, "nW/nm"},
-                                      {"w/nm", 1.0, "W/nm"}};
+    auto isLetter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
     for (const auto& line : metadata)
     {
-        std::string compact;
+        // Lower case, without spaces around '/', so "W / nm" reads as "w/nm".
+        std::string text;
         for (char c : lowercase(line))
-            if (!isSpace(c) && c != '[' && c != ']' && c != '(' && c != ')')
-                compact += c;
-        for (const auto& prefix : prefixes)
         {
-            const auto at = compact.find(prefix.text);
-            if (at == std::string::npos)
+            if (isSpace(c) && !text.empty() && text.back() == '/')
                 continue;
-            // "mw/nm" also contains "w/nm": prefixed forms are listed first. Make sure the
-            // unprefixed match is not the tail of another word ("kw/nm" is not a unit we know).
-            if (prefix.scale == 1.0 && at > 0 && std::isalpha(static_cast<unsigned char>(compact[at - 1])))
-                continue;
-            return std::make_pair(prefix.scale, std::string(prefix.name));
+            if (c == '/')
+                while (!text.empty() && isSpace(text.back()))
+                    text.pop_back();
+            text += c;
+        }
+        for (auto at = text.find("w/nm"); at != std::string::npos; at = text.find("w/nm", at + 1))
+        {
+            const auto after = at + 4;
+            if (after < text.size() && isLetter(text[after]))
+                continue; // "w/nmx": some other word
+            auto before = [&](std::size_t back) { return at >= back ? text[at - back] : ' '; };
+            if (!isLetter(before(1)) && static_cast<unsigned char>(before(1)) < 0x80)
+                return std::make_pair(1.0, std::string("W/nm"));
+            struct Prefix
+            {
+                const char* text;
+                double scale;
+                const char* name;
+            };
+            static const Prefix prefixes[] = {{"m", 1e-3, "mW/nm"},        {"u", 1e-6, "µW/nm"},
+                                              {"n", 1e-9, "nW/nm"},        {"\xc2\xb5", 1e-6, "µW/nm"},
+                                              {"\xce\xbc", 1e-6, "µW/nm"}, {"\xb5", 1e-6, "µW/nm"}};
+            for (const auto& prefix : prefixes)
+            {
+                const std::size_t length = std::char_traits<char>::length(prefix.text);
+                if (at < length || text.compare(at - length, length, prefix.text) != 0)
+                    continue;
+                const char preceding = at > length ? text[at - length - 1] : ' ';
+                if (!isLetter(preceding))
+                    return std::make_pair(prefix.scale, std::string(prefix.name));
+            }
         }
     }
     return std::nullopt;
