@@ -8,17 +8,26 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 namespace verstak::lamps {
 
-ObserverSamples observerOn(Observer observer, const WavelengthGrid& grid)
+const ObserverSamples& observerOn(Observer observer, const WavelengthGrid& grid)
 {
+    static std::mutex mutex;
+    static std::map<std::tuple<int, int, int, int>, ObserverSamples> cache; // nodes never move
+    const auto key = std::make_tuple(static_cast<int>(observer), grid.startNm, grid.endNm, grid.stepNm);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = cache.find(key); it != cache.end())
+        return it->second;
     const CieTable& table = observer == Observer::Cie1931TwoDegree ? cmf1931() : cmf1964();
     ObserverSamples out;
     out.x = sampleRegular(table.data[0], table.startNm, table.stepNm, grid, Interpolation::Linear);
     out.y = sampleRegular(table.data[1], table.startNm, table.stepNm, grid, Interpolation::Linear);
     out.z = sampleRegular(table.data[2], table.startNm, table.stepNm, grid, Interpolation::Linear);
-    return out;
+    return cache.emplace(key, std::move(out)).first->second;
 }
 
 XYZ integrate(const std::vector<double>& spd, const ObserverSamples& cmf, double stepNm)
@@ -118,21 +127,30 @@ struct PlanckEntry
     UV uv;
 };
 
-/// Ohno's base table: T_k = 1000 K · 1.01^k up to 100000 K.
+/// The fine Planckian table: T_k = 1000 K · 1.0005^k up to 100000 K (9213 entries,
+/// 0.05 % steps), computed once. On this spacing the triangular and parabolic solutions
+/// of Ohno's method are within 0.01 K of the exact CCT, so no cascade and no empirical
+/// correction factor are needed.
+constexpr double kTableRatio = 1.0005;
 const std::vector<PlanckEntry>& planckTable()
 {
     static const std::vector<PlanckEntry> table = [] {
         std::vector<PlanckEntry> entries;
-        for (double T = 1000.0; T < 100000.0 * 1.01; T *= 1.01)
+        for (double T = 1000.0; T < 100000.0 * kTableRatio; T *= kTableRatio)
             entries.push_back({T, planckianUv(T)});
         return entries;
     }();
     return table;
 }
 
+double squaredDistance(const UV& a, const UV& b)
+{
+    return (a.u - b.u) * (a.u - b.u) + (a.v - b.v) * (a.v - b.v);
+}
+
 double distance(const UV& a, const UV& b)
 {
-    return std::hypot(a.u - b.u, a.v - b.v);
+    return std::sqrt(squaredDistance(a, b));
 }
 
 } // namespace
@@ -158,50 +176,34 @@ std::optional<CctDuv> cctOhno2013(const UV& uv)
     if (!std::isfinite(uv.u) || !std::isfinite(uv.v))
         return std::nullopt;
     const auto& table = planckTable();
-    std::size_t best = 0;
-    double bestDistance = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < table.size(); ++i)
-    {
-        const double d = distance(uv, table[i].uv);
-        if (d < bestDistance)
+    // Nearest table entry: a coarse pass over every 32nd entry (1.6 % steps, where the
+    // distance is already unimodal around the minimum), then the neighbourhood.
+    constexpr std::size_t kStride = 32;
+    std::size_t coarse = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < table.size(); i += kStride)
+        if (const double d = squaredDistance(uv, table[i].uv); d < best)
         {
-            bestDistance = d;
-            best = i;
+            best = d;
+            coarse = i;
         }
-    }
-    if (best == 0 || best + 1 == table.size())
+    std::size_t nearest = coarse;
+    const std::size_t from = coarse > kStride ? coarse - kStride : 0;
+    const std::size_t to = std::min(table.size() - 1, coarse + kStride);
+    for (std::size_t i = from; i <= to; ++i)
+        if (const double d = squaredDistance(uv, table[i].uv); d < best)
+        {
+            best = d;
+            nearest = i;
+        }
+    if (nearest == 0 || nearest + 1 == table.size())
         return std::nullopt;
 
-    // Cascade (Ohno 2014 §3): a finer table between the neighbours of the minimum, twice,
-    // 1 % → 0.2 % → 0.04 % steps, so the triangular/parabolic solutions below have
-    // sub-0.01 K table error and need no empirical correction factor.
-    PlanckEntry lower = table[best - 1], middle = table[best], upper = table[best + 1];
-    constexpr int kSubdivisions = 10;
-    for (int cascade = 0; cascade < 2; ++cascade)
-    {
-        std::vector<PlanckEntry> fine;
-        const double ratio = std::pow(upper.T / lower.T, 1.0 / kSubdivisions);
-        double T = lower.T;
-        for (int k = 0; k <= kSubdivisions; ++k, T *= ratio)
-            fine.push_back({T, k == 0 ? lower.uv : k == kSubdivisions ? upper.uv : planckianUv(T)});
-        std::size_t j = 1;
-        double dj = std::numeric_limits<double>::infinity();
-        for (std::size_t k = 1; k + 1 < fine.size(); ++k)
-        {
-            const double d = distance(uv, fine[k].uv);
-            if (d < dj)
-            {
-                dj = d;
-                j = k;
-            }
-        }
-        lower = fine[j - 1];
-        middle = fine[j];
-        upper = fine[j + 1];
-    }
-
+    const PlanckEntry& lower = table[nearest - 1];
+    const PlanckEntry& middle = table[nearest];
+    const PlanckEntry& upper = table[nearest + 1];
     const double d0 = distance(uv, lower.uv), d1 = distance(uv, middle.uv), d2 = distance(uv, upper.uv);
-    // Triangular solution (Ohno 2014 eq. 4–7).
+    // Triangular solution (Ohno 2014, LEUKOS 10(1), eq. 4–7).
     const double l = distance(lower.uv, upper.uv);
     const double x = (d0 * d0 - d2 * d2 + l * l) / (2.0 * l);
     const double Tx = lower.T + (upper.T - lower.T) * x / l;

@@ -43,7 +43,8 @@ struct ObserverSamples
 {
     std::vector<double> x, y, z;
 };
-ObserverSamples observerOn(Observer observer, const WavelengthGrid& grid);
+/// Cached per grid (thread-safe): the analysis asks for the same few grids again and again.
+const ObserverSamples& observerOn(Observer observer, const WavelengthGrid& grid);
 
 /// Σ S(λ)·x̄(λ)·Δλ etc. on `grid`, unnormalised.
 XYZ integrate(const std::vector<double>& spd, const ObserverSamples& cmf, double stepNm);
@@ -69,10 +70,11 @@ struct CctDuv
 };
 
 /// Correlated colour temperature and Duv by Ohno (2013/2014, LEUKOS 10(1) 47–55): the
-/// combined triangular (|Duv| < 0.002) / parabolic solution on a Planckian table in
-/// (u, v) that is cascaded from 1 % steps down to 0.04 % around the minimum distance, so
-/// the table error is far below 0.1 K over 1000–100000 K. Returns nullopt when the
-/// nearest point of the locus is at an end of that range.
+/// combined triangular (|Duv| < 0.002) / parabolic solution on a fine Planckian table in
+/// CIE 1960 (u, v), 1000–100000 K in 0.05 % steps (built once from the 1 nm CIE 1931
+/// CMF, c2 = 1.4388e-2 m·K), so the table error is far below 0.1 K and Ohno's empirical
+/// correction factor is not needed. Returns nullopt when the nearest point of the locus
+/// is at an end of that range.
 std::optional<CctDuv> cctOhno2013(const UV& uv);
 
 /// Isotemperature line at T: points (u, v) at Duv = −extent … +extent perpendicular to

@@ -6,6 +6,9 @@
 #include "lamps/tables.h"
 
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 namespace verstak::lamps {
 
@@ -33,6 +36,22 @@ Spectrum criReferenceIlluminant(double cctK, const WavelengthGrid& grid)
 
 namespace {
 
+/// The 14 TCS on `grid` (Sprague from the 5 nm table), cached per grid.
+const std::vector<std::vector<double>>& tcsOn(const WavelengthGrid& grid)
+{
+    static std::mutex mutex;
+    static std::map<std::tuple<int, int, int>, std::vector<std::vector<double>>> cache;
+    const auto key = std::make_tuple(grid.startNm, grid.endNm, grid.stepNm);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = cache.find(key); it != cache.end())
+        return it->second;
+    const CieTable& tcs = tcs133();
+    std::vector<std::vector<double>> samples;
+    for (const auto& column : tcs.data)
+        samples.push_back(sampleRegular(column, tcs.startNm, tcs.stepNm, grid, Interpolation::Sprague));
+    return cache.emplace(key, std::move(samples)).first->second;
+}
+
 struct Source
 {
     double u, v, c, d;
@@ -56,7 +75,7 @@ CriResult colourRenderingIndex(const Spectrum& test)
     result.stepNm = grid.stepNm;
 
     const std::vector<double> spdTest = test.sample(grid);
-    const ObserverSamples cmf = observerOn(Observer::Cie1931TwoDegree, grid);
+    const ObserverSamples& cmf = observerOn(Observer::Cie1931TwoDegree, grid);
     const XYZ rawTest = integrate(spdTest, cmf, grid.stepNm);
     if (!(rawTest.Y > 0))
         throw NumericError(test.name() + ": no visible radiation in 380–780 nm");
@@ -75,7 +94,7 @@ CriResult colourRenderingIndex(const Spectrum& test)
     result.chromaticityDifference = std::hypot(k.u - r.u, k.v - r.v);
     result.referenceAcceptable = result.chromaticityDifference < 5.4e-3;
 
-    const CieTable& tcs = tcs133();
+    const auto& tcs = tcsOn(grid);
     const double kTest = 100.0 / rawTest.Y, kReference = 100.0 / rawReference.Y;
     std::vector<double> product(grid.size());
     auto sampleXyz = [&](const std::vector<double>& spd, const std::vector<double>& reflectance, double scale) {
@@ -92,8 +111,7 @@ CriResult colourRenderingIndex(const Spectrum& test)
     double sumR = 0.0;
     for (std::size_t i = 0; i < 14; ++i)
     {
-        const std::vector<double> reflectance =
-            sampleRegular(tcs.data[i], tcs.startNm, tcs.stepNm, grid, Interpolation::Sprague);
+        const std::vector<double>& reflectance = tcs[i];
         const XYZ underTest = sampleXyz(spdTest, reflectance, kTest);
         const XYZ underReference = sampleXyz(spdReference, reflectance, kReference);
 

@@ -239,7 +239,7 @@ Table summaryTable(const LampAnalysis& lamp)
     row("x, y", fixed(lamp.xy.x, 5) + ", " + fixed(lamp.xy.y, 5), "CIE 1931");
     row("u, v", fixed(lamp.uv.u, 5) + ", " + fixed(lamp.uv.v, 5), "CIE 1960 UCS");
     row("u', v'", fixed(lamp.uvPrime.u, 5) + ", " + fixed(lamp.uvPrime.v, 5), "CIE 1976 UCS");
-    row("CCT", lamp.cct ? fixed(lamp.cct->cctK, 1) + " K" : "—", "Ohno 2013 (cascaded table, triangular/parabolic)");
+    row("CCT", lamp.cct ? fixed(lamp.cct->cctK, 1) + " K" : "—", "Ohno 2013 (fine Planckian table, triangular/parabolic)");
     row("Duv", lamp.cct ? fixed(lamp.cct->duv, 5) : "—", "> 0 above the Planckian locus");
     if (lamp.dominant)
         row(lamp.dominant->complementary ? "complementary wavelength" : "dominant wavelength",

@@ -108,6 +108,19 @@ std::vector<double> sampleRegular(const std::vector<double>& values, double star
     const bool sprague = interpolation == Interpolation::Sprague && n >= 6;
     const std::vector<double> extended = sprague ? spragueExtended(values) : std::vector<double>{};
     std::vector<double> out(grid.size(), 0.0);
+    // Fast path: every grid point is a tabulated point (e.g. 5 nm out of a 1 nm table).
+    const double offset = (grid.startNm - startNm) / stepNm;
+    const double stride = grid.stepNm / stepNm;
+    if (offset == std::round(offset) && stride == std::round(stride))
+    {
+        for (std::size_t i = 0; i < out.size(); ++i)
+        {
+            const double index = offset + stride * static_cast<double>(i);
+            if (index >= 0 && index <= static_cast<double>(n - 1))
+                out[i] = values[static_cast<std::size_t>(index)];
+        }
+        return out;
+    }
     for (std::size_t i = 0; i < out.size(); ++i)
     {
         const double wavelength = grid.wavelength(i);

@@ -134,7 +134,7 @@ Spectrum tm30ReferenceIlluminant(double cctK, const WavelengthGrid& grid)
     // 4000–5000 K: both normalised to the same Y (CIE 1931) before mixing, so the blend
     // is not biased towards the brighter one.
     const Spectrum black = planckian(cctK, grid);
-    const ObserverSamples cmf = observerOn(Observer::Cie1931TwoDegree, grid);
+    const ObserverSamples& cmf = observerOn(Observer::Cie1931TwoDegree, grid);
     const double yBlack = integrate(black.values(), cmf, grid.stepNm).Y;
     const double yDay = integrate(day.values(), cmf, grid.stepNm).Y;
     const double m = (cctK - 4000.0) / 1000.0;
@@ -168,7 +168,7 @@ Tm30Result tm30(const Spectrum& test)
     result.reference = reference.name();
     const std::vector<double>& spdReference = reference.values();
 
-    const ObserverSamples cmf10 = observerOn(Observer::Cie1964TenDegree, grid);
+    const ObserverSamples& cmf10 = observerOn(Observer::Cie1964TenDegree, grid);
     const CieTable& ces = ces99(grid.stepNm);
     const std::size_t offset = static_cast<std::size_t>((grid.startNm - ces.startNm) / ces.stepNm);
 
@@ -177,17 +177,25 @@ Tm30Result tm30(const Spectrum& test)
         const double k = 100.0 / whiteRaw.Y;
         const XYZ white{whiteRaw.X * k, 100.0, whiteRaw.Z * k};
         const Cam02 model(white);
+        // S(λ)·x̄10(λ) etc. once, then one pass per sample.
+        const std::size_t n = spd.size();
+        std::vector<double> sx(n), sy(n), sz(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            sx[i] = spd[i] * cmf10.x[i];
+            sy[i] = spd[i] * cmf10.y[i];
+            sz[i] = spd[i] * cmf10.z[i];
+        }
         std::vector<Cam02Ucs> out(99);
         for (std::size_t s = 0; s < 99; ++s)
         {
-            const std::vector<double>& rho = ces.data[s];
+            const double* rho = ces.data[s].data() + offset;
             double X = 0.0, Y = 0.0, Z = 0.0;
-            for (std::size_t i = 0; i < spd.size(); ++i)
+            for (std::size_t i = 0; i < n; ++i)
             {
-                const double e = spd[i] * rho[offset + i];
-                X += e * cmf10.x[i];
-                Y += e * cmf10.y[i];
-                Z += e * cmf10.z[i];
+                X += rho[i] * sx[i];
+                Y += rho[i] * sy[i];
+                Z += rho[i] * sz[i];
             }
             const double scale = k * grid.stepNm;
             out[s] = model.ucs({X * scale, Y * scale, Z * scale});
