@@ -1,0 +1,5 @@
+# Lamps: full 1 nm spectrum analysis (CCT, CIE 13.3 Ra/R1-R14, TM-30) vs a NumPy peer,
+# run as: bench_lamps --python-peer tests/bench/lamps_numpy.py
+add_executable(bench_lamps bench_lamps.cpp)
+target_link_libraries(bench_lamps PRIVATE verstak_core verstak_warnings)
+target_compile_definitions(bench_lamps PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
