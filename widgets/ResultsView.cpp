@@ -55,6 +55,9 @@ void ResultsView::setOutput(const verstak::RunOutput& output)
                 tabBar()->moveTab(at, position);
             setTabText(position, title);
         }
+        // Long figure titles make tabs unreadable: elide them, full title in the tooltip.
+        setTabText(position, title.size() > 28 ? title.left(26) + QStringLiteral("…") : title);
+        setTabToolTip(position, title);
         used.insert(w);
         ++position;
     };

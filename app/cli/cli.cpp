@@ -222,7 +222,7 @@ bool writeOutputs(const verstak::RunOutput& output, const Arguments& a, const QS
         written << path;
     }
     const QString reportPath = QDir(dir).filePath(QStringLiteral("report.pdf"));
-    if (!writeRunReport(output, sceneImages, reportPath, &error))
+    if (!verstak::writeRunReport(output, sceneImages, reportPath, &error))
         return false;
     written << reportPath;
     return true;

@@ -3,7 +3,6 @@
 #include "MatrixEditor.h"
 #include "ResultsView.h"
 #include "TaskRunner.h"
-#include "sdre/run.h"
 #include "shell/StudyFile.h"
 
 #include <QCheckBox>
@@ -41,15 +40,23 @@ QString controllerKey(int which)
 
 } // namespace
 
-SdreWorkspace::SdreWorkspace(QWidget* parent) : Workspace(verstak::sdre::domain(), parent), results_(new ResultsView(this))
+SdreWorkspace::SdreWorkspace(QWidget* parent) : Workspace("sdre", parent), results_(new ResultsView(this))
 {
     setObjectName(QStringLiteral("SdreWorkspace"));
     auto* splitter = new QSplitter(Qt::Horizontal, this);
-    auto* scroll = new QScrollArea(splitter);
+    // Left: the editors scroll; validation, Run and progress stay in view below them.
+    auto* left = new QWidget(splitter);
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(left);
     scroll->setWidgetResizable(true);
     scroll->setWidget(buildEditor());
-    scroll->setMinimumWidth(380);
-    splitter->addWidget(scroll);
+    scroll->setMinimumWidth(400);
+    leftLayout->addWidget(scroll, 1);
+    leftLayout->addWidget(validation_);
+    leftLayout->addWidget(runButton_);
+    leftLayout->addWidget(new TaskProgressPanel(taskRunner(), left));
+    splitter->addWidget(left);
     splitter->addWidget(results_);
     splitter->setStretchFactor(0, 0);
     splitter->setStretchFactor(1, 1);
@@ -161,16 +168,12 @@ QWidget* SdreWorkspace::buildEditor()
     ctrlForm->addRow(useLqr_);
     column->addWidget(ctrlBox);
 
-    validation_ = new QLabel(panel);
+    validation_ = new QLabel(this);
     validation_->setWordWrap(true);
     validation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    column->addWidget(validation_);
-
-    runButton_ = new QPushButton(tr("Run  (F5)"), panel);
+    runButton_ = new QPushButton(tr("Run  (F5)"), this);
     runButton_->setObjectName(QStringLiteral("runButton"));
     connect(runButton_, &QPushButton::clicked, this, &Workspace::runStudy);
-    column->addWidget(runButton_);
-    column->addWidget(new TaskProgressPanel(taskRunner(), panel));
     column->addStretch(1);
 
     // Every editor change becomes one undoable study edit.

@@ -28,6 +28,7 @@ public:
     ResultsView* results() const { return results_; }
 
 protected:
+    bool runsOnLoad() const override { return true; }
     void showStudy() override;
     void showOutput(const verstak::RunOutput& output) override;
     QList<QImage> sceneImages() const override;

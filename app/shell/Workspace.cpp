@@ -4,6 +4,9 @@
 #include "TaskRunner.h"
 
 #include <QDir>
+#include <QMetaObject>
+
+#include <utility>
 #include <QUndoCommand>
 
 class StudySnapshotCommand : public QUndoCommand
@@ -22,10 +25,22 @@ private:
     verstak::Json after_;
 };
 
-Workspace::Workspace(const verstak::Domain& domain, QWidget* parent)
-    : QWidget(parent), domain_(domain), runner_(new TaskRunner(this))
+namespace {
+const verstak::Domain& registeredDomain(const std::string& id)
+{
+    const verstak::Domain* domain = verstak::findDomain(id);
+    if (!domain)
+        throw std::logic_error("workspace for unregistered domain '" + id + "'");
+    return *domain;
+}
+} // namespace
+
+Workspace::Workspace(const std::string& domainId, QWidget* parent)
+    : QWidget(parent), domain_(registeredDomain(domainId)), runner_(new TaskRunner(this))
 {
     connect(runner_, &TaskRunner::succeeded, this, [this](const verstak::RunOutput& output) {
+        if (rerunPending_)
+            return; // the study changed while this ran: its output is already stale
         output_ = output;
         hasOutput_ = true;
         showOutput(output_);
@@ -33,6 +48,10 @@ Workspace::Workspace(const verstak::Domain& domain, QWidget* parent)
         emit statusMessage(tr("Run finished"));
     });
     connect(runner_, &TaskRunner::failed, this, [this](const QString& error) { emit statusMessage(error); });
+    connect(runner_, &TaskRunner::finished, this, [this] {
+        if (std::exchange(rerunPending_, false))
+            QMetaObject::invokeMethod(this, &Workspace::runStudy, Qt::QueuedConnection);
+    });
 }
 
 void Workspace::loadStudy(const verstak::Json& study, const QString& source)
@@ -44,6 +63,9 @@ void Workspace::loadStudy(const verstak::Json& study, const QString& source)
     undoStack_.clear();
     showStudy();
     emit studyChanged();
+    // Quick domains show results as soon as a study is opened; long ones wait for Run.
+    if (runsOnLoad())
+        runStudy();
 }
 
 void Workspace::validateStudy(const verstak::Json& study, const QString& source) const
@@ -78,8 +100,15 @@ void Workspace::applySnapshot(const verstak::Json& study)
 void Workspace::runStudy()
 {
     const verstak::Command* command = verstak::findCommand(domain_, "run");
-    if (!command || runner_->isRunning())
+    if (!command)
         return;
+    if (runner_->isRunning())
+    {
+        // Run what the user sees now: stop the old job and start again when it has ended.
+        rerunPending_ = true;
+        runner_->cancel();
+        return;
+    }
     verstak::CommandInput input;
     input.path = source_.toStdString();
     input.study = study_;
@@ -96,5 +125,5 @@ bool Workspace::writeReport(const QString& path, QString* error)
             *error = tr("Run the study first: the report shows the results of the last run.");
         return false;
     }
-    return writeRunReport(output_, sceneImages(), path, error);
+    return verstak::writeRunReport(output_, sceneImages(), path, error);
 }

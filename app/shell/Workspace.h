@@ -20,7 +20,8 @@ class Workspace : public QWidget
 {
     Q_OBJECT
 public:
-    Workspace(const verstak::Domain& domain, QWidget* parent = nullptr);
+    /// `domainId` names an entry of verstak::domains(), which outlives every workspace.
+    Workspace(const std::string& domainId, QWidget* parent = nullptr);
 
     const verstak::Domain& domain() const { return domain_; }
     QString domainId() const { return QString::fromStdString(domain_.id); }
@@ -58,6 +59,8 @@ signals:
 protected:
     /// Validate `study` (throws InputError) with the domain's validator.
     void validateStudy(const verstak::Json& study, const QString& source) const;
+    /// Run the study as soon as it is loaded (for domains whose runs take a second or so).
+    virtual bool runsOnLoad() const { return false; }
     /// Bring the editors in line with study().
     virtual void showStudy() = 0;
     /// Show a new result.
@@ -79,4 +82,5 @@ private:
     TaskRunner* runner_;
     verstak::RunOutput output_;
     bool hasOutput_ = false;
+    bool rerunPending_ = false;
 };
