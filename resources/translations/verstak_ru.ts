@@ -1,0 +1,820 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ru" sourcelanguage="en">
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>Ready</source>
+        <translation>Готово</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Файл</translation>
+    </message>
+    <message>
+        <source>&amp;New study</source>
+        <translation>&amp;Новое исследование</translation>
+    </message>
+    <message>
+        <source>&amp;Open study…</source>
+        <translation>&amp;Открыть исследование…</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Открыть не&amp;давние</translation>
+    </message>
+    <message>
+        <source>Open &amp;example</source>
+        <translation>Открыть &amp;пример</translation>
+    </message>
+    <message>
+        <source>&amp;Save study</source>
+        <translation>&amp;Сохранить исследование</translation>
+    </message>
+    <message>
+        <source>Save study &amp;as…</source>
+        <translation>Сохранить исследование &amp;как…</translation>
+    </message>
+    <message>
+        <source>Export &amp;plot…</source>
+        <translation>Экспорт &amp;графика…</translation>
+    </message>
+    <message>
+        <source>Export &amp;report (PDF)…</source>
+        <translation>Экспорт о&amp;тчёта (PDF)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Выход</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Правка</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Отменить</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Повторить</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Запуск</translation>
+    </message>
+    <message>
+        <source>&amp;Run study</source>
+        <translation>&amp;Запустить исследование</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Отмена</translation>
+    </message>
+    <message>
+        <source>&amp;Settings</source>
+        <translation>&amp;Настройки</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Язык</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>Как в системе</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Справка</translation>
+    </message>
+    <message>
+        <source>&amp;About Verstak</source>
+        <translation>&amp;О программе Verstak</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>О &amp;Qt</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Несохранённые изменения</translation>
+    </message>
+    <message>
+        <source>The %1 study has unsaved changes. Save them first?</source>
+        <translation>В исследовании %1 есть несохранённые изменения. Сохранить их?</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>без названия</translation>
+    </message>
+    <message>
+        <source>New study</source>
+        <translation>Новое исследование</translation>
+    </message>
+    <message>
+        <source>Open study</source>
+        <translation>Открыть исследование</translation>
+    </message>
+    <message>
+        <source>Verstak studies (*.json);;All files (*)</source>
+        <translation>Исследования Verstak (*.json);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>Открыто: %1</translation>
+    </message>
+    <message>
+        <source>Cannot open study</source>
+        <translation>Не удалось открыть исследование</translation>
+    </message>
+    <message>
+        <source>Cannot save study</source>
+        <translation>Не удалось сохранить исследование</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Сохранено: %1</translation>
+    </message>
+    <message>
+        <source>Save study as</source>
+        <translation>Сохранить исследование как</translation>
+    </message>
+    <message>
+        <source>Verstak studies (*.json)</source>
+        <translation>Исследования Verstak (*.json)</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Экспорт графика</translation>
+    </message>
+    <message>
+        <source>Show a plot first: this tab has no plot in view.</source>
+        <translation>Сначала откройте график: на этой вкладке сейчас не показан ни один график.</translation>
+    </message>
+    <message>
+        <source>Export report</source>
+        <translation>Экспорт отчёта</translation>
+    </message>
+    <message>
+        <source>Run the study first: the report shows the results of the last run.</source>
+        <translation>Сначала запустите исследование: в отчёте приводятся результаты последнего расчёта.</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Отчёт записан в %1</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Verstak %1&lt;/h3&gt;&lt;p&gt;An engineering workbench: one workspace per domain on a shared numeric core.&lt;/p&gt;&lt;p&gt;Licence: GPL-3.0-or-later.&lt;/p&gt;&lt;table&gt;&lt;tr&gt;&lt;td&gt;Qt&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;VTK&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;QCustomPlot&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Eigen&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;SUNDIALS&lt;/td&gt;&lt;td&gt;%6&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;muparser&lt;/td&gt;&lt;td&gt;%7&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;nlohmann/json&lt;/td&gt;&lt;td&gt;%8&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <translation>&lt;h3&gt;Verstak %1&lt;/h3&gt;&lt;p&gt;Инженерная рабочая среда: отдельная вкладка для каждой предметной области на общем вычислительном ядре.&lt;/p&gt;&lt;p&gt;Лицензия: GPL-3.0-or-later.&lt;/p&gt;&lt;table&gt;&lt;tr&gt;&lt;td&gt;Qt&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;VTK&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;QCustomPlot&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Eigen&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;SUNDIALS&lt;/td&gt;&lt;td&gt;%6&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;muparser&lt;/td&gt;&lt;td&gt;%7&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;nlohmann/json&lt;/td&gt;&lt;td&gt;%8&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+    </message>
+    <message>
+        <source>About Verstak</source>
+        <translation>О программе Verstak</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Язык</translation>
+    </message>
+    <message>
+        <source>The new language is used from the next start of Verstak.</source>
+        <translation>Новый язык будет применён при следующем запуске Verstak.</translation>
+    </message>
+</context>
+<context>
+    <name>ResultsView</name>
+    <message>
+        <source>Copy table</source>
+        <translation>Копировать таблицу</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Экспорт в CSV…</translation>
+    </message>
+    <message>
+        <source>Export table</source>
+        <translation>Экспорт таблицы</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>SceneRenderer</name>
+    <message>
+        <source>3D scenes need an X display to render (DISPLAY is not set); run under xvfb-run for headless use.</source>
+        <translation>Для отрисовки 3D-сцен нужен X-дисплей (переменная DISPLAY не задана); для работы без дисплея запускайте программу через xvfb-run.</translation>
+    </message>
+    <message>
+        <source>Cannot connect to the X display &quot;%1&quot; to render the 3D scene.</source>
+        <translation>Не удаётся подключиться к X-дисплею «%1» для отрисовки 3D-сцены.</translation>
+    </message>
+    <message>
+        <source>The X display &quot;%1&quot; has no OpenGL (GLX) support; cannot render the 3D scene.</source>
+        <translation>X-дисплей «%1» не поддерживает OpenGL (GLX); отрисовать 3D-сцену невозможно.</translation>
+    </message>
+    <message>
+        <source>Cannot render a 3D scene into an empty image (%1 × %2).</source>
+        <translation>Невозможно отрисовать 3D-сцену в пустое изображение (%1 × %2).</translation>
+    </message>
+    <message>
+        <source>OpenGL 3.2 is not available for rendering the 3D scene: %1</source>
+        <translation>OpenGL 3.2 недоступен для отрисовки 3D-сцены: %1</translation>
+    </message>
+    <message>
+        <source>VTK could not render the 3D scene: %1</source>
+        <translation>VTK не удалось отрисовать 3D-сцену: %1</translation>
+    </message>
+    <message>
+        <source>no image was produced</source>
+        <translation>изображение не получено</translation>
+    </message>
+</context>
+<context>
+    <name>SdreWorkspace</name>
+    <message>
+        <source>Examples…</source>
+        <translation>Примеры…</translation>
+    </message>
+    <message>
+        <source>Study</source>
+        <translation>Исследование</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Название</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Описание</translation>
+    </message>
+    <message>
+        <source>Plant  dx/dt = f(x) + B(x)·u,  f(x) = A(x)·x</source>
+        <translation>Объект управления  dx/dt = f(x) + B(x)·u,  f(x) = A(x)·x</translation>
+    </message>
+    <message>
+        <source>Drift f(x): one expression per state in x1…xn (muparser syntax: sin, cos, sqrt, ^, a ? b : c)</source>
+        <translation>Дрейф f(x): по одному выражению от x1…xn на каждую переменную состояния (синтаксис muparser: sin, cos, sqrt, ^, a ? b : c)</translation>
+    </message>
+    <message>
+        <source>State-dependent coefficients A(x) with A(x)·x = f(x); must keep (A, B) controllable</source>
+        <translation>Зависящие от состояния коэффициенты A(x), такие что A(x)·x = f(x); пара (A, B) должна оставаться управляемой</translation>
+    </message>
+    <message>
+        <source>Input matrix B(x)</source>
+        <translation>Матрица входов B(x)</translation>
+    </message>
+    <message>
+        <source>States n</source>
+        <translation>Число состояний n</translation>
+    </message>
+    <message>
+        <source>Inputs r</source>
+        <translation>Число входов r</translation>
+    </message>
+    <message>
+        <source>f(x)</source>
+        <translation>f(x)</translation>
+    </message>
+    <message>
+        <source>A(x)</source>
+        <translation>A(x)</translation>
+    </message>
+    <message>
+        <source>B(x)</source>
+        <translation>B(x)</translation>
+    </message>
+    <message>
+        <source>Cost  J = ½∫(xᵀQx + uᵀRu) dt</source>
+        <translation>Функционал качества  J = ½∫(xᵀQx + uᵀRu) dt</translation>
+    </message>
+    <message>
+        <source>Q ≥ 0</source>
+        <translation>Q ≥ 0</translation>
+    </message>
+    <message>
+        <source>R &gt; 0</source>
+        <translation>R &gt; 0</translation>
+    </message>
+    <message>
+        <source>Simulation</source>
+        <translation>Моделирование</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> с</translation>
+    </message>
+    <message>
+        <source>BDF (stiff)</source>
+        <translation>BDF (жёсткие задачи)</translation>
+    </message>
+    <message>
+        <source>Adams (non-stiff)</source>
+        <translation>Адамса (нежёсткие задачи)</translation>
+    </message>
+    <message>
+        <source>x(0)</source>
+        <translation>x(0)</translation>
+    </message>
+    <message>
+        <source>Horizon</source>
+        <translation>Горизонт</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Число отсчётов</translation>
+    </message>
+    <message>
+        <source>Integrator</source>
+        <translation>Интегратор</translation>
+    </message>
+    <message>
+        <source>Relative tolerance</source>
+        <translation>Относительный допуск</translation>
+    </message>
+    <message>
+        <source>Controllers</source>
+        <translation>Регуляторы</translation>
+    </message>
+    <message>
+        <source>Full SDRE (Riccati equation solved at every step)</source>
+        <translation>Полный SDRE (уравнение Риккати решается на каждом шаге)</translation>
+    </message>
+    <message>
+        <source>Suboptimal: S0 + s(t), gradient law</source>
+        <translation>Субоптимальный: S0 + s(t), градиентный закон</translation>
+    </message>
+    <message>
+        <source>LQR on the linearisation at 0</source>
+        <translation>LQR по линеаризации в точке 0</translation>
+    </message>
+    <message>
+        <source>   gradient gain γ</source>
+        <translation>   градиентный коэффициент γ</translation>
+    </message>
+    <message>
+        <source>Run  (F5)</source>
+        <translation>Запуск  (F5)</translation>
+    </message>
+    <message>
+        <source>Rename study</source>
+        <translation>переименование исследования</translation>
+    </message>
+    <message>
+        <source>Edit description</source>
+        <translation>изменение описания</translation>
+    </message>
+    <message>
+        <source>Edit f(x)</source>
+        <translation>изменение f(x)</translation>
+    </message>
+    <message>
+        <source>Edit A(x)</source>
+        <translation>изменение A(x)</translation>
+    </message>
+    <message>
+        <source>Edit B(x)</source>
+        <translation>изменение B(x)</translation>
+    </message>
+    <message>
+        <source>Edit Q</source>
+        <translation>изменение Q</translation>
+    </message>
+    <message>
+        <source>Edit R</source>
+        <translation>изменение R</translation>
+    </message>
+    <message>
+        <source>Edit x(0)</source>
+        <translation>изменение x(0)</translation>
+    </message>
+    <message>
+        <source>Change horizon</source>
+        <translation>изменение горизонта</translation>
+    </message>
+    <message>
+        <source>Change samples</source>
+        <translation>изменение числа отсчётов</translation>
+    </message>
+    <message>
+        <source>Change integrator</source>
+        <translation>выбор интегратора</translation>
+    </message>
+    <message>
+        <source>Change tolerance</source>
+        <translation>изменение допуска</translation>
+    </message>
+    <message>
+        <source>Change γ</source>
+        <translation>изменение γ</translation>
+    </message>
+    <message>
+        <source>Choose controllers</source>
+        <translation>выбор регуляторов</translation>
+    </message>
+    <message>
+        <source>dxᵢ/dt drift</source>
+        <translation>дрейф dxᵢ/dt</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>значение</translation>
+    </message>
+    <message>
+        <source>Change dimensions</source>
+        <translation>изменение размерностей</translation>
+    </message>
+    <message>
+        <source>✓ The study is valid.</source>
+        <translation>✓ Исследование корректно.</translation>
+    </message>
+    <message>
+        <source>SDRE</source>
+        <translation>SDRE</translation>
+    </message>
+</context>
+<context>
+    <name>TaskProgressPanel</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Отмена</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Готово</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Завершено</translation>
+    </message>
+    <message>
+        <source>Cancelled</source>
+        <translation>Отменено</translation>
+    </message>
+</context>
+<context>
+    <name>TaskRunner</name>
+    <message>
+        <source>Done</source>
+        <translation>Готово</translation>
+    </message>
+</context>
+<context>
+    <name>VtkView</name>
+    <message>
+        <source>Reset camera</source>
+        <translation>Сбросить камеру</translation>
+    </message>
+    <message>
+        <source>Fit the whole scene into the view</source>
+        <translation>Вписать всю сцену в область просмотра</translation>
+    </message>
+    <message>
+        <source>Front</source>
+        <translation>Спереди</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Сзади</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Слева</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Справа</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Сверху</translation>
+    </message>
+    <message>
+        <source>Bottom</source>
+        <translation>Снизу</translation>
+    </message>
+    <message>
+        <source>Isometric</source>
+        <translation>Изометрия</translation>
+    </message>
+    <message>
+        <source>Parallel projection</source>
+        <translation>Параллельная проекция</translation>
+    </message>
+    <message>
+        <source>Switch between parallel and perspective projection</source>
+        <translation>Переключение между параллельной и перспективной проекцией</translation>
+    </message>
+    <message>
+        <source>Save screenshot…</source>
+        <translation>Сохранить снимок экрана…</translation>
+    </message>
+    <message>
+        <source>Save the view as an image</source>
+        <translation>Сохранить вид как изображение</translation>
+    </message>
+    <message>
+        <source>Standard view</source>
+        <translation>Стандартный вид</translation>
+    </message>
+    <message>
+        <source>Save screenshot</source>
+        <translation>Сохранить снимок экрана</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png);;JPEG images (*.jpg *.jpeg)</source>
+        <translation>Изображения PNG (*.png);;Изображения JPEG (*.jpg *.jpeg)</translation>
+    </message>
+    <message>
+        <source>Could not save the screenshot to %1.</source>
+        <translation>Не удалось сохранить снимок экрана в %1.</translation>
+    </message>
+    <message>
+        <source>The 3D view cannot use this OpenGL context (VTK needs OpenGL 3.2): %1</source>
+        <translation>3D-вид не может использовать этот контекст OpenGL (для VTK требуется OpenGL 3.2): %1</translation>
+    </message>
+    <message>
+        <source>initialisation failed</source>
+        <translation>ошибка инициализации</translation>
+    </message>
+</context>
+<context>
+    <name>Workspace</name>
+    <message>
+        <source>Run finished</source>
+        <translation>Расчёт завершён</translation>
+    </message>
+    <message>
+        <source>Running %1…</source>
+        <translation>Расчёт %1…</translation>
+    </message>
+    <message>
+        <source>Run the study first: the report shows the results of the last run.</source>
+        <translation>Сначала запустите исследование: в отчёте приводятся результаты последнего расчёта.</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>Verstak engineering workbench</source>
+        <translation>Verstak — инженерная рабочая среда</translation>
+    </message>
+    <message>
+        <source>Study files to open.</source>
+        <translation>Файлы исследований, которые нужно открыть.</translation>
+    </message>
+</context>
+<context>
+    <name>verstak</name>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>Не удалось записать %1: %2</translation>
+    </message>
+    <message>
+        <source>series %1 has %2 x values but %3 y values</source>
+        <translation>ряд %1: число значений x (%2) не совпадает с числом значений y (%3)</translation>
+    </message>
+    <message>
+        <source>series %1 point %2 is not finite</source>
+        <translation>ряд %1, точка %2: значение не является конечным числом</translation>
+    </message>
+    <message>
+        <source>series %1 point %2 has y = %3, which a logarithmic axis cannot show</source>
+        <translation>ряд %1, точка %2: значение y = %3 невозможно отобразить на логарифмической оси</translation>
+    </message>
+    <message>
+        <source>series %1 has colour &apos;%2&apos;, expected #rrggbb</source>
+        <translation>ряд %1: цвет «%2», ожидается формат #rrggbb</translation>
+    </message>
+    <message>
+        <source>figure &apos;%1&apos;: %2</source>
+        <translation>рисунок «%1»: %2</translation>
+    </message>
+    <message>
+        <source>Cannot create the directory %1</source>
+        <translation>Не удалось создать каталог %1</translation>
+    </message>
+    <message>
+        <source>Exporting figures as images needs a QApplication (e.g. on the offscreen platform)</source>
+        <translation>Для экспорта рисунков в изображения нужен QApplication (например, на платформе offscreen)</translation>
+    </message>
+    <message>
+        <source>Unknown figure format &apos;%1&apos; (expected png, svg, pdf or csv)</source>
+        <translation>Неизвестный формат рисунка «%1» (ожидается png, svg, pdf или csv)</translation>
+    </message>
+</context>
+<context>
+    <name>verstak::PlotView</name>
+    <message>
+        <source>series %1</source>
+        <translation>ряд %1</translation>
+    </message>
+    <message>
+        <source>Reset view</source>
+        <translation>Сбросить вид</translation>
+    </message>
+    <message>
+        <source>Rescale the axes to show all visible data (double-click)</source>
+        <translation>Перемасштабировать оси, чтобы показать все видимые данные (двойной щелчок)</translation>
+    </message>
+    <message>
+        <source>Export image…</source>
+        <translation>Экспорт изображения…</translation>
+    </message>
+    <message>
+        <source>Export data as CSV…</source>
+        <translation>Экспорт данных в CSV…</translation>
+    </message>
+    <message>
+        <source>Copy image to clipboard</source>
+        <translation>Копировать изображение в буфер обмена</translation>
+    </message>
+    <message>
+        <source>Cannot render a %1×%2 image</source>
+        <translation>Не удалось отрисовать изображение %1×%2</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>Не удалось записать %1: %2</translation>
+    </message>
+    <message>
+        <source>Created by Verstak %1</source>
+        <translation>Создано в Verstak %1</translation>
+    </message>
+    <message>
+        <source>rendering failed</source>
+        <translation>ошибка отрисовки</translation>
+    </message>
+    <message>
+        <source>Invalid PDF page size %1×%2 mm</source>
+        <translation>Недопустимый размер страницы PDF: %1×%2 мм</translation>
+    </message>
+    <message>
+        <source>Verstak %1</source>
+        <translation>Verstak %1</translation>
+    </message>
+    <message>
+        <source>Export image</source>
+        <translation>Экспорт изображения</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <source>PNG image</source>
+        <translation>Изображение PNG</translation>
+    </message>
+    <message>
+        <source>SVG vector image</source>
+        <translation>Векторное изображение SVG</translation>
+    </message>
+    <message>
+        <source>PDF document</source>
+        <translation>Документ PDF</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>пикс.</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>мм</translation>
+    </message>
+    <message>
+        <source> dpi</source>
+        <translation> dpi</translation>
+    </message>
+    <message>
+        <source>Pixels per inch of the PNG; 96 dpi is the size on screen</source>
+        <translation>Число пикселей на дюйм в PNG; 96 dpi соответствует размеру на экране</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>Файл:</translation>
+    </message>
+    <message>
+        <source>Format:</source>
+        <translation>Формат:</translation>
+    </message>
+    <message>
+        <source>Size:</source>
+        <translation>Размер:</translation>
+    </message>
+    <message>
+        <source>Resolution:</source>
+        <translation>Разрешение:</translation>
+    </message>
+    <message>
+        <source>%1 × %2 pixels</source>
+        <translation>%1 × %2 пикс.</translation>
+    </message>
+    <message>
+        <source>%1 × %2 mm</source>
+        <translation>%1 × %2 мм</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG vector image (*.svg);;PDF document (*.pdf)</source>
+        <translation>Изображение PNG (*.png);;Векторное изображение SVG (*.svg);;Документ PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Export data as CSV</source>
+        <translation>Экспорт данных в CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Файлы CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Show all series</source>
+        <translation>Показать все ряды</translation>
+    </message>
+    <message>
+        <source>Show legend</source>
+        <translation>Показывать легенду</translation>
+    </message>
+</context>
+<context>
+    <name>verstak::ReportWriter</name>
+    <message>
+        <source>Verstak %1</source>
+        <translation>Verstak %1</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Страница %1 из %2</translation>
+    </message>
+    <message>
+        <source>Study parameters</source>
+        <translation>Параметры исследования</translation>
+    </message>
+    <message>
+        <source>Writing a PDF report needs a QGuiApplication (e.g. on the offscreen platform)</source>
+        <translation>Для записи отчёта в PDF нужен QGuiApplication (например, на платформе offscreen)</translation>
+    </message>
+    <message>
+        <source>Verstak report</source>
+        <translation>Отчёт Verstak</translation>
+    </message>
+    <message>
+        <source>Generated %1 by Verstak %2</source>
+        <translation>Сформирован %1 в Verstak %2</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Параметр</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Значение</translation>
+    </message>
+    <message>
+        <source>Figures in a report need a QApplication (e.g. on the offscreen platform)</source>
+        <translation>Для рисунков в отчёте нужен QApplication (например, на платформе offscreen)</translation>
+    </message>
+    <message>
+        <source>figure &apos;%1&apos;: %2</source>
+        <translation>рисунок «%1»: %2</translation>
+    </message>
+    <message>
+        <source>Figure %1.</source>
+        <translation>Рисунок %1.</translation>
+    </message>
+    <message>
+        <source>The image &quot;%1&quot; for the report is empty</source>
+        <translation>Изображение «%1» для отчёта пустое</translation>
+    </message>
+    <message>
+        <source>Table %1.</source>
+        <translation>Таблица %1.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>Не удалось записать %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: the PDF writer did not start</source>
+        <translation>Не удалось записать %1: не удалось запустить запись PDF</translation>
+    </message>
+    <message>
+        <source>Run report</source>
+        <translation>Отчёт о расчёте</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Рисунки</translation>
+    </message>
+    <message>
+        <source>3D view %1</source>
+        <translation>3D-вид %1</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Результаты</translation>
+    </message>
+</context>
+</TS>
