@@ -3,3 +3,8 @@
 add_executable(bench_lamps bench_lamps.cpp)
 target_link_libraries(bench_lamps PRIVATE verstak_core verstak_warnings)
 target_compile_definitions(bench_lamps PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# SDRE closed-loop simulation speed: full SDRE vs the article's suboptimal method vs LQR.
+add_executable(bench_sdre bench_sdre.cpp)
+target_link_libraries(bench_sdre PRIVATE verstak_core verstak_warnings)
+target_compile_definitions(bench_sdre PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
