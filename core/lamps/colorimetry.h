@@ -92,7 +92,7 @@ const std::vector<LocusPoint>& spectralLocus();
 enum class WhitePoint
 {
     E,   ///< equal-energy white x = y = 1/3 (the default for lamps: no assumed adaptation)
-    D65, ///< CIE D65 (6504 K, built from the D components), x = 0.31272, y = 0.32903
+    D65, ///< CIE D65 built from the D components at 6504 K: x = 0.31271, y = 0.32901
 };
 Chromaticity whitePointChromaticity(WhitePoint white);
 std::string whitePointName(WhitePoint white);

@@ -146,17 +146,30 @@ Figure chromaticityFigure(const std::vector<const LampAnalysis*>& lamps)
         planck.y.push_back(xy.y);
     }
     figure.series.push_back(std::move(planck));
-    for (double T : {2000.0, 2500.0, 3000.0, 4000.0, 5000.0, 6500.0, 10000.0, 20000.0})
+    // All isotemperature lines in one series (one legend entry): each line is drawn
+    // centre → +0.05 → −0.05 → centre, and the path then follows the Planckian locus
+    // itself to the next temperature, so the connecting pieces lie on the locus.
+    const std::vector<double> isotemperatures = {2000.0, 2500.0, 3000.0, 4000.0, 5000.0, 6500.0, 10000.0, 20000.0};
+    Series iso{"isotemperature lines 2000, 2500, 3000, 4000, 5000, 6500, 10000, 20000 K (Duv ±0.05)", {}, {}, "#b0b0b0",
+               true, false};
+    auto addUv = [&](const UV& uv) {
+        const Chromaticity xy = uv1960ToXy(uv);
+        iso.x.push_back(xy.x);
+        iso.y.push_back(xy.y);
+    };
+    for (std::size_t k = 0; k < isotemperatures.size(); ++k)
     {
-        Series iso{"isotemperature " + formatNumber(T, 5) + " K (Duv ±0.05)", {}, {}, "#b0b0b0", true, false};
-        for (const UV& uv : isotemperatureLine(T, 0.05, 5))
-        {
-            const Chromaticity xy = uv1960ToXy(uv);
-            iso.x.push_back(xy.x);
-            iso.y.push_back(xy.y);
-        }
-        figure.series.push_back(std::move(iso));
+        const double T = isotemperatures[k];
+        const auto line = isotemperatureLine(T, 0.05, 3); // −0.05, 0, +0.05
+        addUv(line[1]);
+        addUv(line[2]);
+        addUv(line[0]);
+        addUv(line[1]);
+        if (k + 1 < isotemperatures.size())
+            for (int step = 1; step < 10; ++step)
+                addUv(planckianUv(T * std::pow(isotemperatures[k + 1] / T, step / 10.0)));
     }
+    figure.series.push_back(std::move(iso));
     if (!lamps.empty())
     {
         const Chromaticity white = whitePointChromaticity(lamps.front()->white);
@@ -215,14 +228,21 @@ Figure colourVectorFigure(const std::vector<const LampAnalysis*>& lamps, const s
         figure.series.push_back(std::move(polygon));
         figure.series.push_back(
             Series{lampLabel(*lamps[k]) + " hue bins 1–16", graphic.testX, graphic.testY, colourFor(k), false, true});
-        // Arrows of the shifts, drawn as dashed reference→test segments.
-        for (std::size_t j = 0; j < graphic.testX.size(); ++j)
-            figure.series.push_back(Series{lampLabel(*lamps[k]) + " shift bin " + std::to_string(j + 1),
-                                           {graphic.referenceX[j], graphic.testX[j]},
-                                           {graphic.referenceY[j], graphic.testY[j]},
-                                           colourFor(k),
-                                           true,
-                                           false});
+        // The shift arrows reference → test of all bins in one dashed series: out to the
+        // test point and back, then along the 16-gon of reference points (which lies on
+        // the circle within 2 %) to the next bin.
+        Series shifts{lampLabel(*lamps[k]) + " shifts reference → test", {}, {}, colourFor(k), true, false};
+        for (std::size_t j = 0; j <= graphic.testX.size(); ++j)
+        {
+            const std::size_t b = j % graphic.testX.size();
+            shifts.x.push_back(graphic.referenceX[b]);
+            shifts.y.push_back(graphic.referenceY[b]);
+            if (j == graphic.testX.size())
+                break;
+            shifts.x.insert(shifts.x.end(), {graphic.testX[b], graphic.referenceX[b]});
+            shifts.y.insert(shifts.y.end(), {graphic.testY[b], graphic.referenceY[b]});
+        }
+        figure.series.push_back(std::move(shifts));
     }
     requireFinite(figure);
     return figure;

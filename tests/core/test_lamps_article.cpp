@@ -3,6 +3,7 @@
 #include "common/error.h"
 #include "lamps/figures.h"
 #include "lamps/illuminants.h"
+#include "lamps/model.h"
 #include "lamps/run.h"
 #include "lamps/study.h"
 
@@ -226,6 +227,25 @@ TEST(LampsAnalyze, RelativeSpectrumHasNoFluxAndSaysSo)
     EXPECT_NEAR(j["dominant_wavelength_nm"].get<double>(), 577.0, 1.0); // F2 against E
     EXPECT_THROW(electricalFromOptions({{"power", "abc"}}), InputError);
     EXPECT_THROW(electricalFromOptions({{"current", "-1"}}), InputError);
+}
+
+TEST(LampsAnalyze, FarFromThePlanckianLocusEverythingMissingIsNullAndExplained)
+{
+    // A lamp of mercury lines and one deep-blue band: chromaticity far below the locus.
+    LampModel model;
+    model.name = "deep blue";
+    model.lines = mercuryLines();
+    model.bands = {{"blue", 450, 40, 6.0, BandShape::GaussianInEnergy}};
+    const LampAnalysis a = analyzeLamp(synthesize(model), {});
+    const Json j = analysisJson(a);
+    for (const char* key : {"cct_K", "duv", "Ra", "R", "Rf", "Rg", "flux_lm", "efficacy_lm_per_W", "power_factor"})
+        EXPECT_TRUE(j[key].is_null()) << key;
+    EXPECT_NEAR(j["dominant_wavelength_nm"].get<double>(), 467.7, 0.5);
+    const std::string note = j["note"];
+    EXPECT_NE(note.find("no CCT"), std::string::npos) << note;
+    EXPECT_NE(note.find("MODEL"), std::string::npos) << note;
+    const RunOutput out = makeAnalyzeOutput(a, "model");
+    expectNoNonFinite(out);
 }
 
 TEST(LampsStudy, ValidatorNamesTheField)
