@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Widget tests: one Qt Test executable per widget, and image-baseline tests of rendered
+# scenes (cmake/VerstakImageTest.cmake). All run on the xcb platform; the suite runs ctest
+# under xvfb-run.
+
+# A Qt Test executable linked against the widgets library only (no application code).
+function(verstak_widget_test name source)
+  add_executable(${name} ${source} ${ARGN})
+  target_link_libraries(${name} PRIVATE verstak_widgets Qt6::Test verstak_warnings)
+  add_test(NAME widgets.${name} COMMAND ${name})
+  set_tests_properties(widgets.${name} PROPERTIES LABELS widgets TIMEOUT 300
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;LC_ALL=C.UTF-8;LANG=C.UTF-8")
+endfunction()
+
+verstak_widget_test(test_plotview test_plotview.cpp)
+verstak_widget_test(test_report test_report.cpp)
+
+# The image checker renders scenes registered by every scenes_*.cpp here (plots, VTK views).
+if(NOT TARGET verstak_image_check)
+  file(GLOB VERSTAK_IMAGE_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes_*.cpp)
+  add_executable(verstak_image_check image_check.cpp image_scenes.h image_scenes.cpp ${VERSTAK_IMAGE_SCENE_SOURCES})
+  target_link_libraries(verstak_image_check PRIVATE verstak_widgets verstak_warnings)
+  vtk_module_autoinit(TARGETS verstak_image_check MODULES ${VTK_LIBRARIES})
+endif()
+
+# One line per baseline image: tests/baselines/<NAME>.png.
+verstak_image_test(NAME plot_two_series SCENE plot_two_series SIZE 640x400)
+verstak_image_test(NAME plot_two_series_hidpi SCENE plot_two_series SIZE 640x400 DPR 2)
+verstak_image_test(NAME plot_phase_portrait SCENE plot_phase_portrait SIZE 560x420)
+verstak_image_test(NAME plot_log_y SCENE plot_log_y SIZE 640x400)
+verstak_image_test(NAME plot_markers_hidden_series SCENE plot_markers_hidden_series SIZE 640x400)
+
+# The VTK view's own tests, kept in their file by the VTK view's author; included last so
+# that it may add verstak_image_test() lines for its scenes too.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vtk_tests.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/vtk_tests.cmake)
+endif()
