@@ -93,7 +93,7 @@ private slots:
             QVERIFY2(!plot->figure().series.empty(), id);
             for (const auto& series : plot->figure().series)
                 QVERIFY2(series.x.size() > 10 && series.x.size() == series.y.size(), series.name.c_str());
-            QVERIFY2(plot->customPlot()->graphCount() == int(plot->figure().series.size()), id);
+            QVERIFY2(plot->customPlot()->plottableCount() == int(plot->figure().series.size()), id);
         }
         QVERIFY(sdre->results()->table(QStringLiteral("comparison")));
         QCOMPARE(sdre->results()->table(QStringLiteral("comparison"))->rowCount(), 3);

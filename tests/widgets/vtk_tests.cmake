@@ -13,3 +13,9 @@ set_tests_properties(widgets.test_vtkview PROPERTIES LABELS widgets TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=xcb;LC_ALL=C.UTF-8;LANG=C.UTF-8")
 set_tests_properties(widgets.test_vtkview_hidpi PROPERTIES LABELS widgets TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=2;LC_ALL=C.UTF-8;LANG=C.UTF-8")
+
+# VTK scenes against their baselines (Mesa llvmpipe under Xvfb renders them
+# deterministically; 0.003 absorbs sub-pixel differences, a 0.3° camera turn fails).
+verstak_image_test(NAME vtk_phase3d SCENE vtk_phase3d SIZE 640x480 THRESHOLD 0.003)
+verstak_image_test(NAME vtk_phase3d_hidpi SCENE vtk_phase3d SIZE 640x480 DPR 2 THRESHOLD 0.003)
+verstak_image_test(NAME vtk_helix SCENE vtk_helix SIZE 480x480 THRESHOLD 0.003)
