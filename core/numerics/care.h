@@ -1,9 +1,10 @@
 // Continuous-time algebraic Riccati equation
 //     Aᵀ X + X A − X B R⁻¹ Bᵀ X + Q = 0
 // solved for the stabilising solution by the Schur-vector method (Laub 1979) on the
-// Hamiltonian matrix, with the ordered real Schur form from LAPACK (dgees with a
-// stable-eigenvalue selector), followed by Newton–Kleinman refinement steps whose
-// Lyapunov equations are solved by Bartels–Stewart (LAPACK dtrsyl).
+// Hamiltonian matrix [A, −G; −Q, −Aᵀ], G = B R⁻¹ Bᵀ, after a symplectic diagonal balancing,
+// with the ordered real Schur form from LAPACK (dgees with a stable-eigenvalue selector),
+// followed by Newton–Kleinman refinement steps (correction form, kept while the residual
+// falls) whose Lyapunov equations are solved by Bartels–Stewart (LAPACK dtrsyl).
 #pragma once
 
 #include <Eigen/Dense>
@@ -22,17 +23,25 @@ struct CareSolution
     int refinementSteps = 0;
 };
 
-/// Throws verstak::NumericError with a reason the user can act on: dimension mismatch,
-/// R not positive definite, Hamiltonian eigenvalues on the imaginary axis (the pair is
-/// not stabilisable/detectable), singular U11 (no stabilising solution).
+/// Throws verstak::NumericError with a reason the user can act on: dimension mismatch
+/// (naming the matrix and both sizes), non-finite entries, Q or R not symmetric, R not
+/// positive definite, a Hamiltonian eigenvalue on the imaginary axis (the pair is not
+/// stabilisable/detectable; "on" means within that eigenvalue's own rounding uncertainty
+/// ε‖H‖/s from LAPACK dtrsna, which also rejects problems too badly scaled to decide),
+/// fewer than n stable eigenvalues, singular U11 (not stabilisable, naming uncontrollable
+/// unstable modes of A found by the PBH test), or a closed loop that is not stable.
 CareSolution solveCare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                        const Eigen::MatrixXd& R);
 
-/// Solve the Lyapunov equation Aᵀ X + X A + C = 0 (A stable) via LAPACK dtrsyl.
+/// Solve the Lyapunov equation Aᵀ X + X A + C = 0 via the real Schur form of A and LAPACK
+/// dtrsyl. The solution is unique iff no two eigenvalues of A sum to zero (always so for a
+/// stable A); otherwise NumericError. C need not be symmetric.
 Eigen::MatrixXd solveLyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C);
 
 /// Rank of the controllability matrix [B, AB, …, A^{n−1}B] with a relative tolerance,
-/// computed by a staircase-free SVD of the Krylov blocks orthonormalised as they grow.
+/// computed by a staircase-free SVD of the Krylov blocks orthonormalised as they grow
+/// (block Arnoldi with deflation: a new direction counts if its singular value exceeds
+/// relativeTolerance · max(‖A‖_F, ‖B‖_F)); the badly scaled Krylov matrix is never formed.
 int controllabilityRank(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double relativeTolerance = 1e-10);
 
 } // namespace verstak

@@ -1,3 +1,7 @@
+# Benchmarks: plain executables (not tests); scripts/bench runs them.
+add_executable(bench_care bench_care.cpp)
+target_link_libraries(bench_care PRIVATE verstak_core verstak_warnings)
+
 # Lamps: full 1 nm spectrum analysis (CCT, CIE 13.3 Ra/R1-R14, TM-30) vs a NumPy peer,
 # run as: bench_lamps --python-peer tests/bench/lamps_numpy.py
 add_executable(bench_lamps bench_lamps.cpp)
