@@ -98,7 +98,8 @@ Figure criBarsFigure(const std::vector<const LampAnalysis*>& lamps)
         // One outline polyline per lamp: along R = 0 between bars, up, across, down.
         Series bars{lampLabel(*withCri[k]) + " (Ra " + fixed(withCri[k]->cri->Ra, 1) + ")", {}, {}, colourFor(k), false,
                     false};
-        Series values{lampLabel(*withCri[k]) + " Ri", {}, {}, colourFor(k), false, true};
+        // The markers repeat the bars' values: unnamed, so the legend has one entry per lamp.
+        Series values{"", {}, {}, colourFor(k), false, true};
         for (std::size_t i = 0; i < R.size(); ++i)
         {
             const double left = static_cast<double>(i + 1) - groupWidth / 2 + barWidth * static_cast<double>(k);
@@ -226,12 +227,12 @@ Figure colourVectorFigure(const std::vector<const LampAnalysis*>& lamps, const s
         polygon.x.push_back(graphic.testX.front());
         polygon.y.push_back(graphic.testY.front());
         figure.series.push_back(std::move(polygon));
-        figure.series.push_back(
-            Series{lampLabel(*lamps[k]) + " hue bins 1–16", graphic.testX, graphic.testY, colourFor(k), false, true});
+        // Bin markers and shift arrows belong to the polygon's legend entry (unnamed).
+        figure.series.push_back(Series{"", graphic.testX, graphic.testY, colourFor(k), false, true});
         // The shift arrows reference → test of all bins in one dashed series: out to the
         // test point and back, then along the 16-gon of reference points (which lies on
         // the circle within 2 %) to the next bin.
-        Series shifts{lampLabel(*lamps[k]) + " shifts reference → test", {}, {}, colourFor(k), true, false};
+        Series shifts{"", {}, {}, colourFor(k), true, false};
         for (std::size_t j = 0; j <= graphic.testX.size(); ++j)
         {
             const std::size_t b = j % graphic.testX.size();
