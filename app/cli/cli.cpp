@@ -228,10 +228,20 @@ bool writeOutputs(const verstak::RunOutput& output, const Arguments& a, const QS
     return true;
 }
 
+/// Qt's own chatter (e.g. about XDG_RUNTIME_DIR) must not break the one-line error
+/// contract on stderr; it is shown with VERSTAK_DEBUG=1.
+void qtMessages(QtMsgType type, const QMessageLogContext&, const QString& message)
+{
+    static const bool debug = qEnvironmentVariableIsSet("VERSTAK_DEBUG");
+    if (debug || type == QtCriticalMsg || type == QtFatalMsg)
+        std::cerr << "verstak-cli: qt: " << message.toStdString() << "\n";
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+    qInstallMessageHandler(qtMessages);
     // Figures are drawn by the same QWidget code as in the GUI, on the offscreen platform.
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");

@@ -84,7 +84,16 @@ MainWindow::MainWindow(QWidget* parent)
     updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The workspaces die after this body; their undo stacks signal on the way out.
+    for (Workspace* w : workspaces_)
+    {
+        w->undoStack()->disconnect(this);
+        w->disconnect(this);
+    }
+    tabs_->disconnect(this);
+}
 
 Workspace* MainWindow::currentWorkspace() const
 {
