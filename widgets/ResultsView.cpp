@@ -56,7 +56,7 @@ void ResultsView::setOutput(const verstak::RunOutput& output)
             setTabText(position, title);
         }
         // Long figure titles make tabs unreadable: elide them, full title in the tooltip.
-        setTabText(position, title.size() > 28 ? title.left(26) + QStringLiteral("…") : title);
+        setTabText(position, title.size() > 22 ? title.left(20) + QStringLiteral("…") : title);
         setTabToolTip(position, title);
         used.insert(w);
         ++position;
