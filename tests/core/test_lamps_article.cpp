@@ -56,7 +56,7 @@ std::string validationError(Json study)
 
 } // namespace
 
-TEST(LampsArticle, InterArithmeticFlagsExactlyTheInconsistentPrintedValues)
+TEST(LampsArticle, IntervalArithmeticFlagsExactlyTheInconsistentPrintedValues)
 {
     const Study study = loadStudy("article.json");
     ASSERT_TRUE(study.article);
