@@ -117,7 +117,8 @@ void MatrixEditor::setColumnLabels(const QStringList& labels)
 void MatrixEditor::fitHeight()
 {
     // Show every row without an inner scroll bar: these grids are small (n ≤ ~10).
-    int height = horizontalHeader()->isVisible() ? horizontalHeader()->sizeHint().height() : 0;
+    // isHidden(), not isVisible(): this runs before the editor is first shown.
+    int height = horizontalHeader()->isHidden() ? 0 : horizontalHeader()->sizeHint().height();
     height += rowCount() * verticalHeader()->defaultSectionSize() + 2 * frameWidth();
     setFixedHeight(height);
 }

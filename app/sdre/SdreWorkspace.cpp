@@ -156,9 +156,12 @@ QWidget* SdreWorkspace::buildEditor()
 
     auto* ctrlBox = new QGroupBox(tr("Controllers"), panel);
     auto* ctrlForm = new QFormLayout(ctrlBox);
-    useSdre_ = new QCheckBox(tr("Full SDRE (Riccati equation solved at every step)"), ctrlBox);
-    useSuboptimal_ = new QCheckBox(tr("Suboptimal: S0 + s(t), gradient law"), ctrlBox);
-    useLqr_ = new QCheckBox(tr("LQR on the linearisation at 0"), ctrlBox);
+    useSdre_ = new QCheckBox(tr("Full SDRE"), ctrlBox);
+    useSdre_->setToolTip(tr("The state-dependent Riccati equation is solved at every step"));
+    useSuboptimal_ = new QCheckBox(tr("Suboptimal S0 + s(t)"), ctrlBox);
+    useSuboptimal_->setToolTip(tr("The article's method: S0 from x(0), s(t) by the gradient law"));
+    useLqr_ = new QCheckBox(tr("LQR at x = 0"), ctrlBox);
+    useLqr_->setToolTip(tr("Constant-gain LQR on the linearisation at the origin"));
     gamma_ = new QDoubleSpinBox(ctrlBox);
     gamma_->setRange(1e-6, 1e6);
     gamma_->setDecimals(4);

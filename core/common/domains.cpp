@@ -1,12 +1,13 @@
 #include "common/domain.h"
 
+#include "lamps/run.h"
 #include "sdre/run.h"
 
 namespace verstak {
 
 const std::vector<Domain>& domains()
 {
-    static const std::vector<Domain> all = {sdre::domain()};
+    static const std::vector<Domain> all = {sdre::domain(), lamps::domain()};
     return all;
 }
 

@@ -341,18 +341,6 @@
         <translation>Регуляторы</translation>
     </message>
     <message>
-        <source>Full SDRE (Riccati equation solved at every step)</source>
-        <translation>Полный SDRE (уравнение Риккати решается на каждом шаге)</translation>
-    </message>
-    <message>
-        <source>Suboptimal: S0 + s(t), gradient law</source>
-        <translation>Субоптимальный: S0 + s(t), градиентный закон</translation>
-    </message>
-    <message>
-        <source>LQR on the linearisation at 0</source>
-        <translation>LQR по линеаризации в точке 0</translation>
-    </message>
-    <message>
         <source>   gradient gain γ</source>
         <translation>   градиентный коэффициент γ</translation>
     </message>
@@ -435,6 +423,30 @@
     <message>
         <source>SDRE</source>
         <translation>SDRE</translation>
+    </message>
+    <message>
+        <source>Full SDRE</source>
+        <translation>Полный SDRE</translation>
+    </message>
+    <message>
+        <source>The state-dependent Riccati equation is solved at every step</source>
+        <translation>Уравнение Риккати с зависящими от состояния коэффициентами решается на каждом шаге</translation>
+    </message>
+    <message>
+        <source>Suboptimal S0 + s(t)</source>
+        <translation>Субоптимальный S0 + s(t)</translation>
+    </message>
+    <message>
+        <source>The article&apos;s method: S0 from x(0), s(t) by the gradient law</source>
+        <translation>Метод статьи: S0 по x(0), s(t) по градиентному закону</translation>
+    </message>
+    <message>
+        <source>LQR at x = 0</source>
+        <translation>LQR в точке x = 0</translation>
+    </message>
+    <message>
+        <source>Constant-gain LQR on the linearisation at the origin</source>
+        <translation>LQR с постоянным коэффициентом по линеаризации в начале координат</translation>
     </message>
 </context>
 <context>

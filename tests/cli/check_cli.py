@@ -135,7 +135,55 @@ def case_usage(cli, src, work):
     run(cli, "sdre", "run", "x.json", "--bogus", "1", expect=64)
 
 
-CASES = {"article": case_article, "override": case_override, "bad_input": case_bad_input, "usage": case_usage}
+def planck(wavelength_nm, temperature_k):
+    c2 = 1.4388e-2  # m·K, the value CIE 15 uses for Planckian radiators
+    lam = wavelength_nm * 1e-9
+    return 1.0 / (lam ** 5 * (math.exp(c2 / (lam * temperature_k)) - 1.0))
+
+
+def case_lamps_analyze(cli, src, work):
+    """A Planckian radiator written as a spectroradiometer export (metadata, ';',
+    decimal comma): CCT = its temperature, Duv = 0; power factor = P / (U I)."""
+    os.makedirs(work, exist_ok=True)
+    path = os.path.join(work, "planck4000.txt")
+    peak = max(planck(w, 4000.0) for w in range(380, 781))
+    with open(path, "w") as f:
+        f.write("Instrument;test export\nUnit;relative\nWavelength [nm];Value\n")
+        for w in range(380, 781):
+            f.write(f"{w};{planck(w, 4000.0) / peak:.9f}".replace(".", ",") + "\n")
+    proc = run(cli, "lamps", "analyze", path, "--power", "18", "--voltage", "220", "--current", "0.1",
+               "--out", os.path.join(work, "planck"), "--json", "--quiet")
+    r = json.loads(proc.stdout)
+    for key in ("x", "y", "u_prime", "v_prime", "cct_K", "duv", "Ra", "R", "Rf", "Rg",
+                "dominant_wavelength_nm", "purity", "flux_lm", "efficacy_lm_per_W", "power_factor"):
+        if key not in r:
+            sys.exit(f"FAIL: lamps analyze result has no '{key}'")
+    if abs(r["cct_K"] - 4000.0) > 1.0 or abs(r["duv"]) > 1e-4:
+        sys.exit(f"FAIL: Planckian 4000 K gave CCT {r['cct_K']} K, Duv {r['duv']}")
+    if abs(r["power_factor"] - 18 / (220 * 0.1)) > 1e-9:
+        sys.exit(f"FAIL: power factor {r['power_factor']}, expected {18 / 22}")
+    if len(r["R"]) != 14 or r["Ra"] < 99.5:
+        sys.exit(f"FAIL: a Planckian radiator is its own reference: Ra = {r['Ra']}")
+    check_file(os.path.join(work, "planck", "chromaticity.png"), PNG, 2000)
+    check_file(os.path.join(work, "planck", "report.pdf"), PDF, 5000)
+
+    bad = os.path.join(work, "bad_spectrum.csv")
+    with open(bad, "w") as f:
+        f.write("wavelength,value\n380,0.1\n385,0.2\n390,NaN\n395,0.3\n")
+    proc = run(cli, "lamps", "analyze", bad, "--out", os.path.join(work, "bad"), expect=65)
+    if "bad_spectrum.csv:4" not in proc.stderr:
+        sys.exit(f"FAIL: NaN on line 4 not reported with its line: {proc.stderr!r}")
+
+
+def case_lamps_article(cli, src, work):
+    """The article's lamp tables as a study: runs and writes its report."""
+    out = os.path.join(work, "article")
+    run(cli, "lamps", "run", os.path.join(src, "resources/studies/lamps/article.json"), "--out", out, "--quiet")
+    check_file(os.path.join(out, "result.json"))
+    check_file(os.path.join(out, "report.pdf"), PDF, 5000)
+
+
+CASES = {"lamps_analyze": case_lamps_analyze, "lamps_article": case_lamps_article, "sdre_article": case_article, "sdre_override": case_override, "sdre_bad_input": case_bad_input, "usage": case_usage}
 
 if __name__ == "__main__":
     case, cli, src, work = sys.argv[1:5]
