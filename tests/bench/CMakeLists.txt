@@ -12,3 +12,9 @@ target_compile_definitions(bench_lamps PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURC
 add_executable(bench_sdre bench_sdre.cpp)
 target_link_libraries(bench_sdre PRIVATE verstak_core verstak_warnings)
 target_compile_definitions(bench_sdre PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Dock: Monte Carlo trials/s of the measurement chain (all cores) and the 200×200 placement
+# heat map vs a NumPy peer, run as: bench_dock [--python-peer tests/bench/dock_numpy.py]
+add_executable(bench_dock bench_dock.cpp)
+target_link_libraries(bench_dock PRIVATE verstak_core verstak_warnings)
+target_compile_definitions(bench_dock PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

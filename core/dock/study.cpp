@@ -1,0 +1,483 @@
+#include "dock/study.h"
+
+#include "common/error.h"
+#include "common/output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+namespace verstak::dock {
+
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kArcSecond = kDegree / 3600.0;
+constexpr double kMillimetre = 1e-3;
+/// Closer than this (horizontally) the azimuth of a sighting is undefined.
+constexpr double kMinimumHorizontalDistance = 0.01; // m
+
+void rejectUnknownFields(const JsonField& object, const std::set<std::string>& known)
+{
+    if (!object.json().is_object())
+        object.fail(std::string("expected an object, found ") + object.json().type_name());
+    for (const auto& item : object.json().items())
+        if (!known.contains(item.key()))
+        {
+            std::string list;
+            for (const auto& name : known)
+                list += (list.empty() ? "" : ", ") + name;
+            object[item.key()].fail("unknown field (this format has: " + list + ")");
+        }
+}
+
+Vec3 readVec3(const JsonField& field)
+{
+    const std::vector<double> values = field.numbers();
+    if (values.size() != 3)
+        field.fail("expected 3 numbers [x, y, z], found " + std::to_string(values.size()));
+    return {values[0], values[1], values[2]};
+}
+
+double nonNegative(const JsonField& field)
+{
+    const double value = field.number();
+    if (value < 0.0)
+        field.fail("must not be negative, found " + formatNumber(value));
+    return value;
+}
+
+Vec3 nonNegativeVec3(const JsonField& field)
+{
+    const Vec3 v = readVec3(field);
+    for (int i = 0; i < 3; ++i)
+        if (v(i) < 0.0)
+            field[static_cast<std::size_t>(i)].fail("must not be negative, found " + formatNumber(v(i)));
+    return v;
+}
+
+Distribution readDistribution(const JsonField& object)
+{
+    if (!object.has("distribution"))
+        return Distribution::Uniform;
+    const JsonField field = object["distribution"];
+    const std::string id = field.string();
+    if (id == "uniform")
+        return Distribution::Uniform;
+    if (id == "normal")
+        return Distribution::Normal;
+    field.fail("unknown distribution '" + id + "' (use \"uniform\" or \"normal\" with σ = limit/3)");
+}
+
+std::string trim(const std::string& text)
+{
+    const auto first = text.find_first_not_of(" \t\r");
+    if (first == std::string::npos)
+        return {};
+    const auto last = text.find_last_not_of(" \t\r");
+    return text.substr(first, last - first + 1);
+}
+
+std::size_t findStation(const std::vector<Station>& stations, const std::string& name, const JsonField& field)
+{
+    for (std::size_t k = 0; k < stations.size(); ++k)
+        if (stations[k].name == name)
+            return k;
+    field.fail("unknown station '" + name + "'");
+}
+
+} // namespace
+
+std::string distributionId(Distribution distribution)
+{
+    return distribution == Distribution::Normal ? "normal" : "uniform";
+}
+
+std::vector<MeasuredAngle> parseMeasuredAnglesCsv(const std::string& text, const std::string& source)
+{
+    std::vector<MeasuredAngle> rows;
+    std::istringstream in(text);
+    std::string line;
+    int lineNumber = 0;
+    static const char* const columns[] = {"point", "station", "A_deg", "phi_deg"};
+    while (std::getline(in, line))
+    {
+        ++lineNumber;
+        const std::string where = source + ":" + std::to_string(lineNumber);
+        const std::string content = trim(line);
+        if (content.empty() || content[0] == '#')
+            continue;
+        std::vector<std::string> cells;
+        std::stringstream cellStream(content);
+        std::string cell;
+        while (std::getline(cellStream, cell, ','))
+            cells.push_back(trim(cell));
+        if (!content.empty() && content.back() == ',')
+            cells.push_back({});
+        if (rows.empty() && cells.size() == 4 && cells[0] == "point" && cells[1] == "station")
+            continue; // header
+        if (cells.size() != 4)
+            throw InputError(where, "expected 4 columns point,station,A_deg,phi_deg, found " +
+                                        std::to_string(cells.size()));
+        MeasuredAngle row;
+        row.line = lineNumber;
+        row.point = cells[0];
+        row.station = cells[1];
+        if (row.point.empty() || row.station.empty())
+            throw InputError(where, std::string(row.point.empty() ? "point" : "station") + ": empty name");
+        double values[2] = {0, 0};
+        for (int c = 0; c < 2; ++c)
+        {
+            const std::string& textValue = cells[static_cast<std::size_t>(2 + c)];
+            std::size_t used = 0;
+            double value = 0.0;
+            try
+            {
+                value = std::stod(textValue, &used);
+            }
+            catch (const std::exception&)
+            {
+                used = 0;
+            }
+            if (textValue.empty() || used != textValue.size() || !std::isfinite(value))
+                throw InputError(where, std::string(columns[2 + c]) + ": expected a number, found '" + textValue + "'");
+            values[c] = value;
+        }
+        if (std::abs(values[1]) > 90.0)
+            throw InputError(where, "phi_deg: elevation must be within ±90°, found " + formatNumber(values[1]));
+        row.angles = {values[0] * kDegree, values[1] * kDegree};
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+Study parseStudy(const Json& json, const std::string& source)
+{
+    checkStudyHeader(json, source, "dock");
+    const JsonField root = JsonField::root(json, source);
+    rejectUnknownFields(root, {"verstak", "domain", "name", "description", "dock", "pose", "approach", "stations",
+                               "blocks", "common_points", "instrument", "station_error", "pose_error",
+                               "drawing_error", "measured_angles", "monte_carlo", "heat_map", "analysis_point"});
+    Study study;
+    study.name = root.stringOr("name", "dock study");
+    study.description = root.stringOr("description", "");
+
+    const JsonField dock = root["dock"];
+    rejectUnknownFields(dock, {"length_m", "width_m", "depth_m", "predock"});
+    study.dockLength = dock["length_m"].number();
+    study.dockWidth = dock["width_m"].number();
+    study.dockDepth = dock["depth_m"].number();
+    if (study.dockLength <= 0 || study.dockWidth <= 0 || study.dockDepth <= 0)
+        dock.fail("length_m, width_m and depth_m must be positive");
+    const JsonField predock = dock["predock"];
+    rejectUnknownFields(predock, {"x_min_m", "x_max_m", "y_min_m", "y_max_m", "z_m"});
+    study.predockXMin = predock["x_min_m"].number();
+    study.predockXMax = predock["x_max_m"].number();
+    study.predockYMin = predock["y_min_m"].number();
+    study.predockYMax = predock["y_max_m"].number();
+    study.predockZ = predock["z_m"].number();
+    if (!(study.predockXMax > study.predockXMin))
+        predock["x_max_m"].fail("must be greater than x_min_m");
+    if (!(study.predockYMax > study.predockYMin))
+        predock["y_max_m"].fail("must be greater than y_min_m");
+
+    const JsonField pose = root["pose"];
+    rejectUnknownFields(pose, {"a_m", "b_m", "c_m", "psi_deg", "theta_deg", "gamma_deg"});
+    study.pose.offset = {pose["a_m"].number(), pose["b_m"].number(), pose["c_m"].number()};
+    study.pose.yaw = pose.numberOr("psi_deg", 0.0) * kDegree;
+    study.pose.pitch = pose.numberOr("theta_deg", 0.0) * kDegree;
+    study.pose.roll = pose.numberOr("gamma_deg", 0.0) * kDegree;
+    if (std::abs(study.pose.pitch) >= 89.0 * kDegree)
+        pose["theta_deg"].fail("pitch must be within ±89°");
+
+    const std::string approach = root.stringOr("approach", "network");
+    if (approach == "network")
+        study.approach = Approach::Network;
+    else if (approach == "isolated")
+        study.approach = Approach::Isolated;
+    else
+        root["approach"].fail("unknown approach '" + approach + "' (use \"network\" or \"isolated\")");
+    const bool isolated = study.approach == Approach::Isolated;
+
+    const JsonField stations = root["stations"];
+    if (stations.size() < 2)
+        stations.fail("at least 2 stations are needed for a forward intersection, found " +
+                      std::to_string(stations.size()));
+    std::set<std::string> stationNames;
+    for (std::size_t k = 0; k < stations.size(); ++k)
+    {
+        const JsonField s = stations[k];
+        rejectUnknownFields(s, {"name", "position_m", "base"});
+        Station station;
+        station.name = s["name"].string();
+        if (station.name.empty() || !stationNames.insert(station.name).second)
+            s["name"].fail(station.name.empty() ? "empty name" : "duplicate station name '" + station.name + "'");
+        station.position = readVec3(s["position_m"]);
+        station.base = s.integerOr("base", 0);
+        if (station.base < 0)
+            s["base"].fail("must not be negative");
+        if (!isolated && station.base != 0)
+            s["base"].fail("bases belong to the isolated approach (set \"approach\": \"isolated\")");
+        study.bases = std::max(study.bases, station.base + 1);
+        study.stations.push_back(std::move(station));
+    }
+    for (int b = 0; b < study.bases; ++b)
+    {
+        int count = 0;
+        for (const auto& s : study.stations)
+            count += s.base == b ? 1 : 0;
+        if (count < 2)
+            stations.fail("base " + std::to_string(b) + " has " + std::to_string(count) +
+                          " stations; a base needs at least 2 for a forward intersection");
+    }
+
+    const JsonField blocks = root["blocks"];
+    if (blocks.size() == 0)
+        blocks.fail("at least one block is needed");
+    std::set<std::string> pointNames;
+    std::vector<std::string> pointFields;
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+    {
+        const JsonField blockField = blocks[b];
+        rejectUnknownFields(blockField, {"name", "corner_m", "size_m", "points"});
+        Block block;
+        block.name = blockField["name"].string();
+        block.corner = readVec3(blockField["corner_m"]);
+        block.size = nonNegativeVec3(blockField["size_m"]);
+        const JsonField points = blockField["points"];
+        if (points.size() == 0)
+            points.fail("a block needs at least one characteristic point");
+        for (std::size_t i = 0; i < points.size(); ++i)
+        {
+            const JsonField p = points[i];
+            rejectUnknownFields(p, {"name", "drawing_m", "stations", "base"});
+            CharacteristicPoint point;
+            point.name = p["name"].string();
+            if (point.name.empty() || !pointNames.insert(point.name).second)
+                p["name"].fail(point.name.empty() ? "empty name" : "duplicate point name '" + point.name + "'");
+            point.block = block.name;
+            point.drawing = readVec3(p["drawing_m"]);
+            point.base = p.integerOr("base", 0);
+            if (point.base < 0 || point.base >= study.bases)
+                p["base"].fail("no base " + std::to_string(point.base) + " (bases 0.." +
+                               std::to_string(study.bases - 1) + ")");
+            if (p.has("stations"))
+            {
+                const JsonField list = p["stations"];
+                const std::vector<std::string> names = list.strings();
+                for (std::size_t k = 0; k < names.size(); ++k)
+                {
+                    const std::size_t index = findStation(study.stations, names[k], list[k]);
+                    if (isolated && study.stations[index].base != point.base)
+                        list[k].fail("station '" + names[k] + "' is not in base " + std::to_string(point.base));
+                    point.stations.push_back(index);
+                }
+                if (point.stations.size() < 2)
+                    list.fail("at least 2 stations must sight the point, found " + std::to_string(names.size()));
+            }
+            else
+                for (std::size_t k = 0; k < study.stations.size(); ++k)
+                    if (!isolated || study.stations[k].base == point.base)
+                        point.stations.push_back(k);
+            pointFields.push_back(p.path());
+            study.points.push_back(std::move(point));
+        }
+        study.blocks.push_back(std::move(block));
+    }
+
+    // Geometry every sighting needs: the point off the station's vertical, and lines of
+    // sight that meet at an angle (a parallel pair gives no intersection).
+    auto checkSightings = [&](const Vec3& target, const std::vector<std::size_t>& seen, const std::string& where,
+                              const std::string& what) {
+        std::vector<Ray> rays;
+        for (const std::size_t k : seen)
+        {
+            const Vec3 d = target - study.stations[k].position;
+            if (std::hypot(d.x(), d.y()) < kMinimumHorizontalDistance)
+                throw InputError(where, "station '" + study.stations[k].name + "' stands on top of " + what +
+                                            " (horizontal distance " + formatNumber(std::hypot(d.x(), d.y()) * 1e3, 3) +
+                                            " mm): its azimuth is undefined");
+            rays.push_back({study.stations[k].position, sightDirection(sightAngles(study.stations[k].position, target))});
+        }
+        if (!intersect(rays))
+            throw InputError(where, "the lines of sight to " + what + " are parallel (stations " +
+                                        study.stations[seen[0]].name + " and " + study.stations[seen[1]].name +
+                                        "): no intersection");
+    };
+    for (std::size_t i = 0; i < study.points.size(); ++i)
+        checkSightings(toDock(study.pose, study.points[i].drawing), study.points[i].stations,
+                       source + ": " + pointFields[i], "point '" + study.points[i].name + "'");
+
+    if (root.has("common_points"))
+    {
+        const JsonField common = root["common_points"];
+        std::set<std::string> names;
+        for (std::size_t i = 0; i < common.size(); ++i)
+        {
+            const JsonField c = common[i];
+            rejectUnknownFields(c, {"name", "position_m"});
+            CommonPoint point{c["name"].string(), readVec3(c["position_m"])};
+            if (!names.insert(point.name).second)
+                c["name"].fail("duplicate common point name '" + point.name + "'");
+            for (int b = 0; b < study.bases; ++b)
+            {
+                std::vector<std::size_t> seen;
+                for (std::size_t k = 0; k < study.stations.size(); ++k)
+                    if (study.stations[k].base == b)
+                        seen.push_back(k);
+                checkSightings(point.position, seen, source + ": " + c.path(), "common point '" + point.name + "'");
+            }
+            study.commonPoints.push_back(std::move(point));
+        }
+    }
+    if (isolated && study.bases > 1)
+    {
+        std::vector<Vec3> positions;
+        for (const auto& c : study.commonPoints)
+            positions.push_back(c.position);
+        if (positions.size() < 3 || !fitSimilarity(positions, positions))
+            throw InputError(source + ": common_points",
+                             "the isolated approach ties bases by a Helmert transform: at least 3 non-collinear "
+                             "common points are needed, found " + std::to_string(positions.size()));
+    }
+
+    const JsonField instrument = root["instrument"];
+    rejectUnknownFields(instrument, {"delta_T_arcsec", "distribution"});
+    study.errors.angle = nonNegative(instrument["delta_T_arcsec"]) * kArcSecond;
+    study.errors.angleDistribution = readDistribution(instrument);
+    if (root.has("station_error"))
+    {
+        const JsonField f = root["station_error"];
+        rejectUnknownFields(f, {"limit_mm", "distribution"});
+        if (isolated)
+            f.fail("isolated bases have no network station errors (remove station_error or use \"network\")");
+        study.errors.station = nonNegativeVec3(f["limit_mm"]) * kMillimetre;
+        study.errors.stationDistribution = readDistribution(f);
+    }
+    if (root.has("pose_error"))
+    {
+        const JsonField f = root["pose_error"];
+        rejectUnknownFields(f, {"a_mm", "b_mm", "c_mm", "psi_arcsec", "theta_arcsec", "gamma_arcsec", "distribution"});
+        study.errors.offset = Vec3(nonNegative(f["a_mm"]), nonNegative(f["b_mm"]), nonNegative(f["c_mm"])) * kMillimetre;
+        study.errors.attitude = Vec3(nonNegative(f["psi_arcsec"]), nonNegative(f["theta_arcsec"]),
+                                     nonNegative(f["gamma_arcsec"])) * kArcSecond;
+        study.errors.poseDistribution = readDistribution(f);
+    }
+    if (root.has("drawing_error"))
+    {
+        const JsonField f = root["drawing_error"];
+        rejectUnknownFields(f, {"limit_mm", "distribution"});
+        study.errors.drawing = nonNegativeVec3(f["limit_mm"]) * kMillimetre;
+        study.errors.drawingDistribution = readDistribution(f);
+    }
+
+    if (root.has("measured_angles"))
+    {
+        const JsonField f = root["measured_angles"];
+        rejectUnknownFields(f, {"csv", "csv_file"});
+        if (f.has("csv") == f.has("csv_file"))
+            f.fail("give exactly one of csv (the text) and csv_file (a path relative to the study)");
+        if (f.has("csv"))
+            study.measured = parseMeasuredAnglesCsv(f["csv"].string(), source + ": " + f["csv"].path());
+        else
+        {
+            std::filesystem::path path = f["csv_file"].string();
+            if (path.is_relative())
+                path = std::filesystem::path(source).parent_path() / path;
+            std::ifstream file(path);
+            if (!file)
+                f["csv_file"].fail("cannot read '" + path.string() + "'");
+            std::stringstream text;
+            text << file.rdbuf();
+            study.measured = parseMeasuredAnglesCsv(text.str(), path.string());
+        }
+        std::set<std::pair<std::string, std::string>> seen;
+        for (const auto& row : study.measured)
+        {
+            const std::string where = f.path() + " line " + std::to_string(row.line);
+            const CharacteristicPoint* point = nullptr;
+            for (const auto& p : study.points)
+                if (p.name == row.point)
+                    point = &p;
+            if (!point)
+                throw InputError(source + ": " + where, "point: unknown point '" + row.point + "'");
+            bool sights = false;
+            for (const std::size_t k : point->stations)
+                sights = sights || study.stations[k].name == row.station;
+            if (!sights)
+                throw InputError(source + ": " + where,
+                                 "station: '" + row.station + "' does not sight point '" + row.point + "'");
+            if (!seen.insert({row.point, row.station}).second)
+                throw InputError(source + ": " + where, "a second measurement of " + row.point + " from " + row.station);
+        }
+    }
+
+    auto findPoint = [&](const JsonField& field) {
+        const std::string name = field.string();
+        for (std::size_t i = 0; i < study.points.size(); ++i)
+            if (study.points[i].name == name)
+                return i;
+        field.fail("unknown point '" + name + "'");
+    };
+    if (root.has("monte_carlo"))
+    {
+        const JsonField f = root["monte_carlo"];
+        rejectUnknownFields(f, {"seed", "coverage", "significant_digits", "tolerance_mm", "max_trials", "threads"});
+        const double seed = f.numberOr("seed", 1.0);
+        if (seed < 0 || seed != std::floor(seed) || seed > 9e15)
+            f["seed"].fail("expected a non-negative integer");
+        study.monteCarlo.seed = static_cast<unsigned long long>(seed);
+        study.monteCarlo.coverage = f.numberOr("coverage", 0.95);
+        if (!(study.monteCarlo.coverage > 0.5 && study.monteCarlo.coverage < 1.0))
+            f["coverage"].fail("must be in (0.5, 1)");
+        study.monteCarlo.significantDigits = f.integerOr("significant_digits", 2);
+        if (study.monteCarlo.significantDigits < 1 || study.monteCarlo.significantDigits > 4)
+            f["significant_digits"].fail("must be 1..4");
+        if (f.has("tolerance_mm"))
+        {
+            const double tolerance = f["tolerance_mm"].number();
+            if (!(tolerance > 0))
+                f["tolerance_mm"].fail("must be positive");
+            study.monteCarlo.tolerance = tolerance * kMillimetre;
+        }
+        const double maxTrials = f.numberOr("max_trials", 2e6);
+        if (!(maxTrials >= 1e4 && maxTrials <= 1e8))
+            f["max_trials"].fail("must be between 10^4 and 10^8");
+        study.monteCarlo.maxTrials = static_cast<long long>(maxTrials);
+        study.monteCarlo.threads = f.integerOr("threads", 0);
+        if (study.monteCarlo.threads < 0 || study.monteCarlo.threads > 256)
+            f["threads"].fail("must be 0 (all cores) .. 256");
+    }
+    if (root.has("analysis_point"))
+        study.analysisPoint = findPoint(root["analysis_point"]);
+    if (root.has("heat_map"))
+    {
+        const JsonField f = root["heat_map"];
+        rejectUnknownFields(f, {"point", "moving_station", "nx", "ny"});
+        HeatMapSettings heat;
+        heat.point = findPoint(f["point"]);
+        const std::size_t moving = findStation(study.stations, f["moving_station"].string(), f["moving_station"]);
+        const auto& seenBy = study.points[heat.point].stations;
+        if (std::find(seenBy.begin(), seenBy.end(), moving) == seenBy.end())
+            f["moving_station"].fail("station '" + study.stations[moving].name + "' does not sight point '" +
+                                     study.points[heat.point].name + "'");
+        heat.movingStation = moving;
+        heat.nx = f.integerOr("nx", 200);
+        heat.ny = f.integerOr("ny", 200);
+        if (heat.nx < 2 || heat.nx > 2000)
+            f["nx"].fail("must be 2..2000");
+        if (heat.ny < 2 || heat.ny > 2000)
+            f["ny"].fail("must be 2..2000");
+        study.heatMap = heat;
+        if (!root.has("analysis_point"))
+            study.analysisPoint = heat.point;
+    }
+    return study;
+}
+
+} // namespace verstak::dock
