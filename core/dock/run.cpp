@@ -47,7 +47,72 @@ double bestIntersectionAngle(const std::vector<Vec3>& stations, const Vec3& poin
     return best;
 }
 
-PointResult analysePoint(const Study& study, std::size_t index, std::vector<std::string>& warnings)
+/// Intersection of the measured lines of sight to `name` from `stations`; empty unless
+/// every one of them has a measurement.
+std::optional<Vec3> measuredIntersection(const Study& study, const std::string& name,
+                                         const std::vector<std::size_t>& stations)
+{
+    std::vector<Ray> rays;
+    for (const std::size_t k : stations)
+        for (const auto& row : study.measured)
+            if (row.point == name && row.station == study.stations[k].name)
+                rays.push_back({study.stations[k].position, sightDirection(row.angles)});
+    if (rays.size() != stations.size())
+        return std::nullopt;
+    const auto hit = intersect(rays);
+    return hit ? std::optional<Vec3>(hit->point) : std::nullopt;
+}
+
+std::vector<BaseTie> measuredTies(const Study& study, std::vector<std::string>& warnings)
+{
+    std::vector<BaseTie> ties;
+    if (study.approach != Approach::Isolated || study.measured.empty())
+        return ties;
+    auto baseStations = [&](int base) {
+        std::vector<std::size_t> list;
+        for (std::size_t k = 0; k < study.stations.size(); ++k)
+            if (study.stations[k].base == base)
+                list.push_back(k);
+        return list;
+    };
+    const std::vector<std::size_t> reference = baseStations(0);
+    for (int base = 1; base < study.bases; ++base)
+    {
+        const std::vector<std::size_t> own = baseStations(base);
+        BaseTie tie;
+        tie.base = base;
+        std::vector<Vec3> local, dock;
+        for (const auto& c : study.commonPoints)
+        {
+            const auto inReference = measuredIntersection(study, c.name, reference);
+            const auto inBase = measuredIntersection(study, c.name, own);
+            if (inReference && inBase)
+            {
+                dock.push_back(*inReference);
+                local.push_back(*inBase);
+                tie.commonPoints.push_back(c.name);
+            }
+        }
+        const auto fit = fitSimilarity(local, dock);
+        if (!fit)
+        {
+            warnings.push_back("base " + std::to_string(base) + ": " + std::to_string(local.size()) +
+                               " common points measured from both bases (3 non-collinear needed); its measurements "
+                               "are taken as given in the dock frame");
+            continue;
+        }
+        tie.transform = *fit;
+        double squares = 0.0;
+        for (std::size_t i = 0; i < local.size(); ++i)
+            squares += (fit->apply(local[i]) - dock[i]).squaredNorm();
+        tie.rmsResidual = std::sqrt(squares / static_cast<double>(local.size()));
+        ties.push_back(std::move(tie));
+    }
+    return ties;
+}
+
+PointResult analysePoint(const Study& study, std::size_t index, const std::vector<BaseTie>& ties,
+                         std::vector<std::string>& warnings)
 {
     const CharacteristicPoint& point = study.points[index];
     PointResult out;
@@ -86,8 +151,12 @@ PointResult analysePoint(const Study& study, std::size_t index, std::vector<std:
     if (!hit)
         throw InputError("measured_angles", "point " + point.name + ": the measured lines of sight are parallel");
     out.intersection = *hit;
-    // Measured in the base's own frame: with the simulated bases' frames equal to the dock
-    // frame the measured point needs no further transform here.
+    // A point measured by an isolated base is in that base's frame: carry it into the dock
+    // frame by the base's measured Helmert tie.
+    if (out.measured && study.approach == Approach::Isolated && point.base != 0)
+        for (const auto& tie : ties)
+            if (tie.base == point.base)
+                out.intersection.point = tie.transform.apply(out.intersection.point);
     out.deviation = toShip(study.pose, out.intersection.point) - point.drawing;
     out.intersectionAngle = bestIntersectionAngle(positions, out.nominal);
 
@@ -243,11 +312,12 @@ HeatMap heatMap(const Study& study, const HeatMapSettings& settings, int threads
 Result runStudy(const Study& study, Progress& progress)
 {
     Result result;
+    result.ties = measuredTies(study, result.warnings);
     const double steps = static_cast<double>(study.points.size()) + 2.0;
     for (std::size_t i = 0; i < study.points.size(); ++i)
     {
         progress.report(static_cast<double>(i) / steps, "point " + study.points[i].name);
-        PointResult point = analysePoint(study, i, result.warnings);
+        PointResult point = analysePoint(study, i, result.ties, result.warnings);
         const MeasurementChain chain(study, i);
         point.monteCarlo = monteCarlo(chain, study.monteCarlo, i, &progress);
         if (!point.monteCarlo.converged)
@@ -348,6 +418,19 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
     for (const auto& w : result.warnings)
         warnings.push_back(w);
     out.result["warnings"] = warnings;
+    Json ties = Json::array();
+    for (const auto& tie : result.ties)
+    {
+        const Eigen::AngleAxisd turn(tie.transform.rotation);
+        ties.push_back({{"base", tie.base},
+                        {"common_points", tie.commonPoints},
+                        {"scale_ppm", (tie.transform.scale - 1.0) * 1e6},
+                        {"rotation_arcsec", turn.angle() / kArcSecond},
+                        {"rotation_matrix", mat(tie.transform.rotation)},
+                        {"translation_mm", vec(tie.transform.translation, 1e3)},
+                        {"rms_residual_mm", tie.rmsResidual * 1e3}});
+    }
+    out.result["ties"] = ties;
     out.result["intersection_angle_curves"] = {{"angle_deg", result.angles.angleDeg},
                                                {"distance_m", result.angles.distance},
                                                {"base_m", result.angles.base}};

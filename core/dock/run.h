@@ -65,9 +65,20 @@ struct CommonPointCurve
     std::vector<double> worst;                    ///< max |worst case| over the axes, m
 };
 
+/// The measured tie of an isolated base j ≥ 1 to base 0: the Helmert transform fitted to
+/// the common points whose measured angles are given for every station of both bases.
+struct BaseTie
+{
+    int base = 0;
+    std::vector<std::string> commonPoints;        ///< names of the points used
+    Similarity transform;                          ///< base j frame → base 0 (dock) frame
+    double rmsResidual = 0.0;                      ///< m, over the common points
+};
+
 struct Result
 {
     std::vector<PointResult> points;
+    std::vector<BaseTie> ties;
     std::optional<HeatMap> heatMap;
     AngleCurves angles;
     std::optional<CommonPointCurve> commonPoints;

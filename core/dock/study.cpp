@@ -404,11 +404,17 @@ Study parseStudy(const Json& json, const std::string& source)
             for (const auto& p : study.points)
                 if (p.name == row.point)
                     point = &p;
-            if (!point)
+            const bool common = std::any_of(study.commonPoints.begin(), study.commonPoints.end(),
+                                            [&](const CommonPoint& c) { return c.name == row.point; });
+            if (!point && !common)
                 throw InputError(source + ": " + where, "point: unknown point '" + row.point + "'");
             bool sights = false;
-            for (const std::size_t k : point->stations)
-                sights = sights || study.stations[k].name == row.station;
+            if (point)
+                for (const std::size_t k : point->stations)
+                    sights = sights || study.stations[k].name == row.station;
+            else // every base sights every common point
+                for (const auto& station : study.stations)
+                    sights = sights || station.name == row.station;
             if (!sights)
                 throw InputError(source + ": " + where,
                                  "station: '" + row.station + "' does not sight point '" + row.point + "'");

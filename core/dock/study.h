@@ -55,7 +55,7 @@ struct CommonPoint
     Vec3 position = Vec3::Zero(); ///< dock frame, m (a mark seen by the bases it ties)
 };
 
-/// One measured-angle record: point, station, A, φ (radians).
+/// One measured-angle record: point (characteristic or common), station, A, φ (radians).
 struct MeasuredAngle
 {
     std::string point;

@@ -396,6 +396,18 @@ TEST(DockRun, StudiesProduceTheResultFields)
             EXPECT_EQ(p["covariance"]["matrix_mm2"].size(), 3u);
             EXPECT_GE(p["monte_carlo"]["trials"].get<long long>(), 20000);
         }
+        if (std::string(name) == "isolated.json")
+        {
+            // Base 1 in fact stands (20, −15, 5) mm off its given coordinates; the measured
+            // Helmert tie over the 8 common points takes that out of its points.
+            ASSERT_EQ(out.result["ties"].size(), 1u);
+            const Json& tie = out.result["ties"][0];
+            EXPECT_EQ(tie["common_points"].size(), 8u);
+            EXPECT_NEAR(tie["translation_mm"][0].get<double>(), 20.0, 3.0);
+            EXPECT_NEAR(tie["translation_mm"][1].get<double>(), -15.0, 3.0);
+            EXPECT_NEAR(tie["translation_mm"][2].get<double>(), 5.0, 3.0);
+            EXPECT_LT(tie["rms_residual_mm"].get<double>(), 2.0);
+        }
         EXPECT_TRUE(out.result.contains("heat_map"));
         EXPECT_EQ(out.result["heat_map"]["error_mm"].size(), 200u);
         EXPECT_EQ(out.result.dump().find("NaN"), std::string::npos);
