@@ -638,6 +638,27 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
             scene.polylines.push_back({"sight " + study.stations[k].name + " → " + p.name,
                                        {{T(0), T(1), T(2)}, {p.nominal(0), p.nominal(1), p.nominal(2)}}, "#ffb300", 1.0});
         }
+    // The 95 % error ellipsoid of each point (first order), magnified, as its three
+    // principal ellipses.
+    for (const auto& p : result.points)
+    {
+        const double scale = 2.7954834829151074 * study.ellipsoidMagnification;
+        for (int plane = 0; plane < 3; ++plane)
+        {
+            const int u = plane, v = (plane + 1) % 3;
+            Polyline3D ellipse{plane == 0 ? "95 % ellipsoid " + p.name + " ×" + formatNumber(study.ellipsoidMagnification, 4) : "",
+                               {}, "#e53935", 1.0};
+            for (int k = 0; k <= 48; ++k)
+            {
+                const double t = 2.0 * std::numbers::pi * k / 48.0;
+                const Vec3 q = p.intersection.point +
+                               scale * (std::cos(t) * p.linear.semiAxes(u) * p.linear.axes.col(u) +
+                                        std::sin(t) * p.linear.semiAxes(v) * p.linear.axes.col(v));
+                ellipse.points.push_back({q(0), q(1), q(2)});
+            }
+            scene.polylines.push_back(std::move(ellipse));
+        }
+    }
     for (const auto& s : study.stations)
         scene.markers.push_back({"station " + s.name, {s.position(0), s.position(1), s.position(2)}});
     for (const auto& p : result.points)

@@ -162,7 +162,8 @@ Study parseStudy(const Json& json, const std::string& source)
     const JsonField root = JsonField::root(json, source);
     rejectUnknownFields(root, {"verstak", "domain", "name", "description", "dock", "pose", "approach", "stations",
                                "blocks", "common_points", "instrument", "station_error", "pose_error",
-                               "drawing_error", "measured_angles", "monte_carlo", "heat_map", "analysis_point"});
+                               "drawing_error", "measured_angles", "monte_carlo", "heat_map", "analysis_point",
+                               "ellipsoid_magnification"});
     Study study;
     study.name = root.stringOr("name", "dock study");
     study.description = root.stringOr("description", "");
@@ -458,6 +459,12 @@ Study parseStudy(const Json& json, const std::string& source)
         study.monteCarlo.threads = f.integerOr("threads", 0);
         if (study.monteCarlo.threads < 0 || study.monteCarlo.threads > 256)
             f["threads"].fail("must be 0 (all cores) .. 256");
+    }
+    if (root.has("ellipsoid_magnification"))
+    {
+        study.ellipsoidMagnification = root["ellipsoid_magnification"].number();
+        if (!(study.ellipsoidMagnification > 0.0))
+            root["ellipsoid_magnification"].fail("must be positive");
     }
     if (root.has("analysis_point"))
         study.analysisPoint = findPoint(root["analysis_point"]);

@@ -113,6 +113,7 @@ struct Study
     std::optional<HeatMapSettings> heatMap;
     std::size_t analysisPoint = 0;        ///< the point of the figures (error vs angle, vs common points)
     int bases = 1;                        ///< number of bases (isolated approach)
+    double ellipsoidMagnification = 1000; ///< 3D view: the 95 % error ellipsoids drawn this many times larger
 };
 
 /// Validate and read a study; InputError names the field ("stations[1].position_m: …").

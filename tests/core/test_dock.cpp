@@ -10,10 +10,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <string>
+
+#include <unistd.h>
 
 using namespace verstak;
 using namespace verstak::dock;
@@ -368,6 +373,16 @@ TEST(DockInput, BadInputNamesTheField)
     }
     {
         Json json = studyJson("isolated.json");
+        json["station_error"] = {{"limit_mm", {1, 1, 1}}};
+        EXPECT_TRUE(contains(parseError(json), "station_error")) << parseError(json);
+    }
+    {
+        Json json = base;
+        json["measured_angles"] = {{"csv_file", "no_such_file.csv"}};
+        EXPECT_TRUE(contains(parseError(json), "measured_angles.csv_file")) << parseError(json);
+    }
+    {
+        Json json = studyJson("isolated.json");
         json["common_points"] = Json::array({json["common_points"][0], json["common_points"][1]});
         EXPECT_TRUE(contains(parseError(json), "common_points")) << parseError(json);
     }
@@ -418,4 +433,33 @@ TEST(DockRun, StudiesProduceTheResultFields)
                 for (std::size_t i = 0; i < series.y.size(); ++i)
                     EXPECT_TRUE(std::isfinite(series.x[i]) && std::isfinite(series.y[i])) << figure.id;
     }
+}
+
+TEST(DockInput, MeasuredAnglesFromACsvFileNextToTheStudy)
+{
+    const auto dir = std::filesystem::temp_directory_path() / ("dock_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    Json json = studyJson("network.json");
+    const std::string csv = json["measured_angles"]["csv"].get<std::string>();
+    std::ofstream(dir / "angles.csv") << csv;
+    json["measured_angles"] = {{"csv_file", "angles.csv"}};
+    const Study fromFile = parseStudy(json, (dir / "study.json").string());
+    const Study inline_ = loadStudy("network.json");
+    ASSERT_EQ(fromFile.measured.size(), inline_.measured.size());
+    for (std::size_t i = 0; i < inline_.measured.size(); ++i)
+        EXPECT_EQ(fromFile.measured[i].angles.azimuth, inline_.measured[i].angles.azimuth);
+    // A bad row names the file and its line.
+    std::ofstream(dir / "angles.csv") << csv << "P1,T1,1.0,95\n";
+    try
+    {
+        parseStudy(json, (dir / "study.json").string());
+        ADD_FAILURE() << "expected an InputError";
+    }
+    catch (const InputError& error)
+    {
+        const std::string text = error.what();
+        EXPECT_TRUE(contains(text, "angles.csv:" + std::to_string(std::count(csv.begin(), csv.end(), '\n') + 1))) << text;
+        EXPECT_TRUE(contains(text, "phi_deg")) << text;
+    }
+    std::filesystem::remove_all(dir);
 }
