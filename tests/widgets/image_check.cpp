@@ -14,6 +14,7 @@
 // --output; on failure a "<output>.diff.png" shows the differing pixels in red.
 // Exit status: 0 pass, 1 mismatch or missing baseline, 2 bad usage or rendering failure.
 #include "image_scenes.h"
+#include "VtkView.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -115,20 +116,8 @@ bool parseSize(const QString& text, QSize& size)
 int main(int argc, char** argv)
 {
     // VTK scenes render through QOpenGLWidget, whose format must be set before the
-    // application exists: OpenGL 3.2 core, no multisampling (deterministic pixels).
-    QSurfaceFormat format;
-    format.setRenderableType(QSurfaceFormat::OpenGL);
-    format.setVersion(3, 2);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
-    format.setRedBufferSize(8);
-    format.setGreenBufferSize(8);
-    format.setBlueBufferSize(8);
-    format.setAlphaBufferSize(8);
-    format.setDepthBufferSize(24);
-    format.setStencilBufferSize(8);
-    format.setSamples(0);
-    QSurfaceFormat::setDefaultFormat(format);
+    // application exists (VtkView's: OpenGL 3.2 core, no multisampling).
+    QSurfaceFormat::setDefaultFormat(VtkView::defaultFormat());
     QApplication app(argc, argv);
 
     QCommandLineParser parser;
