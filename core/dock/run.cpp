@@ -489,7 +489,7 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
         };
         f.series.push_back({"S1 = S2 = " + formatNumber(c.distance, 4) + " m (propagation)", c.angleDeg,
                             scaled(c.fixedDistance), "#1f77b4", false, false});
-        f.series.push_back({"m_β√(S1²+S2²)/(ρ″ sin γ)", c.angleDeg, scaled(c.textbook), "#ff7f0e", true, false});
+        f.series.push_back({"textbook mβ·√(S1² + S2²)/(ρ″·sin γ)", c.angleDeg, scaled(c.textbook), "#ff7f0e", true, false});
         f.series.push_back({"fixed base b = " + formatNumber(c.base, 4) + " m", c.angleDeg, scaled(c.fixedBase),
                             "#2ca02c", false, false});
         f.logY = true;
