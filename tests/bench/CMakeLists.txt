@@ -18,3 +18,8 @@ target_compile_definitions(bench_sdre PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE
 add_executable(bench_dock bench_dock.cpp)
 target_link_libraries(bench_dock PRIVATE verstak_core verstak_warnings)
 target_compile_definitions(bench_dock PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Cluster: simulated lots per second and the 6435-order exhaustive search of the article's lot.
+add_executable(bench_cluster bench_cluster.cpp)
+target_link_libraries(bench_cluster PRIVATE verstak_core verstak_warnings)
+target_compile_definitions(bench_cluster PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,92 @@
+// The tool of one layout compiled for simulation: stations (input and output load
+// locks, process modules, link buffers), each wafer type's full path through them with
+// the robot and the ports of every transfer, and the rotation time tables.
+//
+// Path: input → route modules → output; where two consecutive stations are not on a
+// common ring, the shortest chain of link buffers between their clusters is inserted.
+// Robot geometry: the ports of a ring are equally spaced; a robot turns the shorter way
+// round, so the angle between ports i and j of an n-port ring is 2π·min(|i−j|, n−|i−j|)/n.
+#pragma once
+
+#include "cluster/study.h"
+
+#include <string>
+#include <vector>
+
+namespace verstak::cluster {
+
+struct Station
+{
+    enum class Kind { Input, Output, Module, Link };
+    Kind kind = Kind::Module;
+    std::string name;                 ///< "input", "output", "module 3", "link L12"
+    std::vector<PortRef> ports;       ///< one port, or two for a link
+    double dwellTime = 0.0;           ///< link buffers only
+    int portOn(int cluster) const;    ///< −1 when the station is not on that ring
+};
+
+/// One robot transfer of a wafer from path[k] to path[k+1].
+struct Transfer
+{
+    int from = 0;                     ///< station index
+    int to = 0;
+    int robot = 0;                    ///< = cluster index of the common ring
+    int fromPort = 0;
+    int toPort = 0;
+    double processAtTo = 0.0;         ///< s spent at `to` after the placement (operation, dwell; 0 at output)
+};
+
+struct WaferPath
+{
+    std::vector<int> stations;        ///< input, …, output
+    std::vector<Transfer> transfers;  ///< stations.size() − 1 transfers
+};
+
+/// Keeps a pointer to the study: the study must outlive the tool.
+class Tool
+{
+public:
+    Tool(const Study& study, const Layout& layout);
+
+    static constexpr int kInput = 0;
+    static constexpr int kOutput = 1;
+
+    const Study& study() const { return *study_; }
+    const Layout& layout() const { return layout_; }
+    const std::vector<Station>& stations() const { return stations_; }
+    const std::vector<WaferPath>& paths() const { return paths_; }  ///< per recipe
+    int moduleStation(int module) const { return 2 + module; }
+    /// Rotation time (s) of a cluster's robot between two of its ports.
+    double rotationTime(int cluster, int fromPort, int toPort) const
+    {
+        return rotation_[static_cast<std::size_t>(cluster)][static_cast<std::size_t>(fromPort * ports_[static_cast<std::size_t>(cluster)] + toPort)];
+    }
+    /// Rotation angle (rad) between two ports of a ring (the shorter way round).
+    static double rotationAngle(int ports, int fromPort, int toPort);
+    /// Stations with a port on the ring of `cluster` (the ones its robot serves).
+    const std::vector<int>& stationsOn(int cluster) const { return stationsOn_[static_cast<std::size_t>(cluster)]; }
+
+private:
+    const Study* study_;
+    Layout layout_;
+    std::vector<Station> stations_;
+    std::vector<WaferPath> paths_;
+    std::vector<int> ports_;
+    std::vector<std::vector<double>> rotation_;
+    std::vector<std::vector<int>> stationsOn_;
+};
+
+/// Lower bound on the lot time of any launch order on this tool:
+///   max( every wafer type's path alone (robot's first turn from its home port, every pick,
+///        turn to the next port and place, every operation),
+///        every module and link: earliest first arrival + Σ (operation + pick-out) over
+///        all its visits + shortest remaining path after a pick-out,
+///        every robot: Σ (pick + place) of the transfers it must do ).
+struct LowerBound
+{
+    double value = 0.0;
+    std::string bottleneck;           ///< the resource (or "path of type X") that gives it
+};
+LowerBound lowerBound(const Tool& tool);
+
+} // namespace verstak::cluster
