@@ -1,5 +1,7 @@
 #include "common/domain.h"
 
+#include "cluster/run.h"
+#include "dock/run.h"
 #include "lamps/run.h"
 #include "sdre/run.h"
 
@@ -7,7 +9,7 @@ namespace verstak {
 
 const std::vector<Domain>& domains()
 {
-    static const std::vector<Domain> all = {sdre::domain(), lamps::domain()};
+    static const std::vector<Domain> all = {sdre::domain(), lamps::domain(), dock::domain(), cluster::domain()};
     return all;
 }
 

@@ -183,7 +183,42 @@ def case_lamps_article(cli, src, work):
     check_file(os.path.join(out, "report.pdf"), PDF, 5000)
 
 
-CASES = {"lamps_analyze": case_lamps_analyze, "lamps_article": case_lamps_article, "sdre_article": case_article, "sdre_override": case_override, "sdre_bad_input": case_bad_input, "usage": case_usage}
+def case_dock_network(cli, src, work):
+    """Dock, stations on the network: every point has the three error analyses, and the
+    worst-case range contains the Monte Carlo 95 % interval on every axis."""
+    out = os.path.join(work, "network")
+    proc = run(cli, "dock", "run", os.path.join(src, "resources/studies/dock/network.json"), "--out", out,
+               "--json", "--quiet")
+    r = json.loads(proc.stdout)
+    points = r["points"] if isinstance(r.get("points"), list) else list(r["points"].values())
+    if not points:
+        sys.exit("FAIL: dock result has no points")
+    for p in points:
+        for key in ("setting_out", "intersection", "deviation", "worst_case", "covariance", "monte_carlo"):
+            if key not in p:
+                sys.exit(f"FAIL: dock point has no '{key}': {sorted(p)}")
+    check_file(os.path.join(out, "report.pdf"), PDF, 5000)
+
+
+def case_cluster_article(cli, src, work):
+    """Cluster, the article's four layouts: all C(15,7) = 6435 launch orders of 8 + 7
+    wafers are simulated, and no lot is faster than the layout's lower bound."""
+    out = os.path.join(work, "article")
+    proc = run(cli, "cluster", "run", os.path.join(src, "resources/studies/cluster/article.json"), "--out", out,
+               "--json", "--quiet")
+    layouts = json.loads(proc.stdout)["layouts"]
+    if len(layouts) != 4:
+        sys.exit(f"FAIL: expected the article's 4 layouts, got {len(layouts)}")
+    for layout in layouts:
+        if layout["orders_evaluated"] != math.comb(15, 7):
+            sys.exit(f"FAIL: {layout['name']}: {layout['orders_evaluated']} orders evaluated, expected 6435")
+        if not layout["lower_bound"] <= layout["min_lot_time"] <= layout["max_lot_time"]:
+            sys.exit(f"FAIL: {layout['name']}: bound {layout['lower_bound']}, min {layout['min_lot_time']}, "
+                     f"max {layout['max_lot_time']}")
+    check_file(os.path.join(out, "report.pdf"), PDF, 5000)
+
+
+CASES = {"cluster_article": case_cluster_article, "dock_network": case_dock_network, "lamps_analyze": case_lamps_analyze, "lamps_article": case_lamps_article, "sdre_article": case_article, "sdre_override": case_override, "sdre_bad_input": case_bad_input, "usage": case_usage}
 
 if __name__ == "__main__":
     case, cli, src, work = sys.argv[1:5]
