@@ -1,7 +1,8 @@
 # The Qt shell (main window + one workspace per domain) and the command-line tool.
 file(GLOB_RECURSE VERSTAK_APP_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.h
-     ${CMAKE_CURRENT_SOURCE_DIR}/sdre/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sdre/*.h)
+     ${CMAKE_CURRENT_SOURCE_DIR}/sdre/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sdre/*.h
+     ${CMAKE_CURRENT_SOURCE_DIR}/lamps/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lamps/*.h)
 add_library(verstak_app_lib STATIC ${VERSTAK_APP_SOURCES})
 target_include_directories(verstak_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(verstak_app_lib PUBLIC verstak_widgets PRIVATE verstak_warnings)

@@ -1,8 +1,9 @@
 #include "shell/Workspaces.h"
 
+#include "lamps/LampsWorkspace.h"
 #include "sdre/SdreWorkspace.h"
 
 QList<Workspace*> createWorkspaces(QWidget* parent)
 {
-    return {new SdreWorkspace(parent)};
+    return {new SdreWorkspace(parent), new LampsWorkspace(parent)};
 }

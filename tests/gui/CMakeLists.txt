@@ -1,1 +1,2 @@
 verstak_qt_test(test_sdre_workspace test_sdre_workspace.cpp)
+verstak_qt_test(test_lamps_workspace test_lamps_workspace.cpp)

@@ -1,0 +1,536 @@
+#include "lamps/LampsWorkspace.h"
+
+#include "ResultsView.h"
+#include "TaskRunner.h"
+#include "lamps/ColourPerceptionPanel.h"
+#include "shell/StudyFile.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenu>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSplitter>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace {
+
+/// The CIE illuminants the core knows, with what each stands for (for the Add menu).
+struct CieChoice
+{
+    const char* id;
+    const char* what;
+};
+const CieChoice kCieChoices[] = {
+    {"F1", QT_TRANSLATE_NOOP("LampsWorkspace", "daylight halophosphate, 6430 K")},
+    {"F2", QT_TRANSLATE_NOOP("LampsWorkspace", "cool white halophosphate, 4230 K")},
+    {"F3", QT_TRANSLATE_NOOP("LampsWorkspace", "white halophosphate, 3450 K")},
+    {"F4", QT_TRANSLATE_NOOP("LampsWorkspace", "warm white halophosphate, 2940 K")},
+    {"F5", QT_TRANSLATE_NOOP("LampsWorkspace", "daylight halophosphate, 6350 K")},
+    {"F6", QT_TRANSLATE_NOOP("LampsWorkspace", "lite white halophosphate, 4150 K")},
+    {"F7", QT_TRANSLATE_NOOP("LampsWorkspace", "broadband D65 simulator, 6500 K")},
+    {"F8", QT_TRANSLATE_NOOP("LampsWorkspace", "broadband D50 simulator, 5000 K")},
+    {"F9", QT_TRANSLATE_NOOP("LampsWorkspace", "broadband cool white deluxe, 4150 K")},
+    {"F10", QT_TRANSLATE_NOOP("LampsWorkspace", "narrow tri-band, 5000 K")},
+    {"F11", QT_TRANSLATE_NOOP("LampsWorkspace", "narrow tri-band, 4000 K")},
+    {"F12", QT_TRANSLATE_NOOP("LampsWorkspace", "narrow tri-band, 3000 K")},
+    {"A", QT_TRANSLATE_NOOP("LampsWorkspace", "incandescent (Planckian 2856 K)")},
+    {"D65", QT_TRANSLATE_NOOP("LampsWorkspace", "average daylight, 6504 K")},
+};
+
+bool isSpectrumFile(const QString& path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return QFileInfo(path).isFile() &&
+           QStringList{QStringLiteral("csv"), QStringLiteral("tsv"), QStringLiteral("txt"), QStringLiteral("dat")}.contains(suffix);
+}
+
+} // namespace
+
+LampsWorkspace::LampsWorkspace(QWidget* parent)
+    : Workspace("lamps", parent), results_(new ResultsView(this)), colourPanel_(new ColourPerceptionPanel(this))
+{
+    setObjectName(QStringLiteral("LampsWorkspace"));
+    auto* splitter = new QSplitter(Qt::Horizontal, this);
+    auto* left = new QWidget(splitter);
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(left);
+    scroll->setWidgetResizable(true);
+    scroll->setWidget(buildEditor());
+    scroll->setMinimumWidth(360);
+    leftLayout->addWidget(scroll, 1);
+    leftLayout->addWidget(validation_);
+    leftLayout->addWidget(runButton_);
+    leftLayout->addWidget(new TaskProgressPanel(taskRunner(), left));
+    splitter->addWidget(left);
+
+    // Right: the core's figures and tables above, the colour perception panel below.
+    auto* right = new QSplitter(Qt::Vertical, splitter);
+    right->addWidget(results_);
+    auto* colourBox = new QGroupBox(tr("Colour perception — the eight test colours (reflectance models)"), right);
+    auto* colourLayout = new QVBoxLayout(colourBox);
+    colourLayout->setContentsMargins(2, 2, 2, 2);
+    auto* colourScroll = new QScrollArea(colourBox);
+    colourScroll->setWidgetResizable(true);
+    colourScroll->setFrameShape(QFrame::NoFrame);
+    colourScroll->setWidget(colourPanel_);
+    colourLayout->addWidget(colourScroll);
+    right->addWidget(colourBox);
+    right->setStretchFactor(0, 3);
+    right->setStretchFactor(1, 2);
+    right->setSizes({500, 420});
+    splitter->addWidget(right);
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+    splitter->setSizes({390, 1010});
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(splitter);
+
+    connect(taskRunner(), &TaskRunner::started, this, [this] { runButton_->setEnabled(false); });
+    connect(taskRunner(), &TaskRunner::finished, this, [this] { runButton_->setEnabled(true); });
+    connect(taskRunner(), &TaskRunner::failed, this, [this](const QString& error) {
+        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
+        validation_->setText(tr("The run failed: %1").arg(error));
+    });
+    // Runs take well under a second: every valid edit, undo and redo shows its results
+    // right away. The index moves after a push has been applied (studyChanged comes too
+    // early: during the first push the stack is still empty). A freshly loaded study
+    // (cleared, empty history) is run by runsOnLoad() instead.
+    connect(undoStack(), &QUndoStack::indexChanged, this, [this] {
+        if (undoStack()->count() > 0 && validation_->property("valid").toBool())
+            runStudy();
+    });
+}
+
+QWidget* LampsWorkspace::buildEditor()
+{
+    auto* panel = new QWidget;
+    auto* column = new QVBoxLayout(panel);
+
+    examples_ = new QComboBox(panel);
+    examples_->addItem(tr("Examples…"));
+    for (const QString& path : exampleStudies())
+        examples_->addItem(QFileInfo(path).completeBaseName(), path);
+    connect(examples_, &QComboBox::activated, this, [this](int index) {
+        const QString path = examples_->itemData(index).toString();
+        examples_->setCurrentIndex(0);
+        if (path.isEmpty())
+            return;
+        try
+        {
+            loadStudy(studyfile::read(path), path);
+        }
+        catch (const std::exception& e)
+        {
+            validation_->setText(QString::fromStdString(e.what()));
+        }
+    });
+    column->addWidget(examples_);
+
+    auto* studyBox = new QGroupBox(tr("Study"), panel);
+    auto* studyForm = new QFormLayout(studyBox);
+    name_ = new QLineEdit(studyBox);
+    description_ = new QPlainTextEdit(studyBox);
+    description_->setMaximumHeight(90);
+    studyForm->addRow(tr("Name"), name_);
+    studyForm->addRow(tr("Description"), description_);
+    column->addWidget(studyBox);
+
+    auto* lampBox = new QGroupBox(tr("Lamps"), panel);
+    auto* lampLayout = new QVBoxLayout(lampBox);
+    lamps_ = new QListWidget(lampBox);
+    lamps_->setObjectName(QStringLiteral("lampList"));
+    lamps_->setToolTip(tr("Double-click a lamp to rename it; drop spectrum files (CSV, TSV, text) here to import them"));
+    lamps_->setAcceptDrops(true);
+    lamps_->viewport()->setAcceptDrops(true);
+    lamps_->viewport()->installEventFilter(this);
+    lamps_->setMinimumHeight(150);
+    lampLayout->addWidget(lamps_);
+
+    addCie_ = new QToolButton(lampBox);
+    addCie_->setText(tr("Add CIE lamp"));
+    addCie_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    addCie_->setPopupMode(QToolButton::InstantPopup);
+    auto* cieMenu = new QMenu(addCie_);
+    for (const CieChoice& choice : kCieChoices)
+    {
+        const QString id = QString::fromLatin1(choice.id);
+        cieMenu->addAction(tr("CIE %1 — %2").arg(id, tr(choice.what)), this, [this, id] { addCieLamp(id); });
+        if (id == QLatin1String("F6") || id == QLatin1String("F9") || id == QLatin1String("F12"))
+            cieMenu->addSeparator();
+    }
+    addCie_->setMenu(cieMenu);
+    import_ = new QPushButton(tr("Import spectrum file…"), lampBox);
+    connect(import_, &QPushButton::clicked, this, &LampsWorkspace::importDialog);
+    auto* addRow = new QHBoxLayout;
+    addRow->addWidget(addCie_);
+    addRow->addWidget(import_);
+    addRow->addStretch(1);
+    lampLayout->addLayout(addRow);
+
+    remove_ = new QPushButton(tr("Remove"), lampBox);
+    up_ = new QPushButton(tr("Move up"), lampBox);
+    down_ = new QPushButton(tr("Move down"), lampBox);
+    connect(remove_, &QPushButton::clicked, this, [this] { removeLamp(lamps_->currentRow()); });
+    connect(up_, &QPushButton::clicked, this, [this] { moveLamp(lamps_->currentRow(), lamps_->currentRow() - 1); });
+    connect(down_, &QPushButton::clicked, this, [this] { moveLamp(lamps_->currentRow(), lamps_->currentRow() + 1); });
+    auto* editRow = new QHBoxLayout;
+    editRow->addWidget(remove_);
+    editRow->addWidget(up_);
+    editRow->addWidget(down_);
+    editRow->addStretch(1);
+    lampLayout->addLayout(editRow);
+
+    sourceDetails_ = new QLabel(lampBox);
+    sourceDetails_->setWordWrap(true);
+    sourceDetails_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    sourceDetails_->setForegroundRole(QPalette::PlaceholderText);
+    lampLayout->addWidget(sourceDetails_);
+    column->addWidget(lampBox);
+
+    auto* optionsBox = new QGroupBox(tr("Options"), panel);
+    auto* optionsForm = new QFormLayout(optionsBox);
+    whitePoint_ = new QComboBox(optionsBox);
+    whitePoint_->setObjectName(QStringLiteral("whitePoint"));
+    whitePoint_->addItem(tr("E — equal-energy white"), QStringLiteral("E"));
+    whitePoint_->addItem(tr("D65 — average daylight"), QStringLiteral("D65"));
+    whitePoint_->setToolTip(tr("The white the dominant wavelength and excitation purity are measured from"));
+    renderColours_ = new QCheckBox(tr("Render the eight test colours (sRGB, ΔE00)"), optionsBox);
+    optionsForm->addRow(tr("White point"), whitePoint_);
+    optionsForm->addRow(renderColours_);
+    column->addWidget(optionsBox);
+    column->addStretch(1);
+
+    validation_ = new QLabel(this);
+    validation_->setWordWrap(true);
+    validation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    runButton_ = new QPushButton(tr("Run  (F5)"), this);
+    runButton_->setObjectName(QStringLiteral("runButton"));
+    connect(runButton_, &QPushButton::clicked, this, &Workspace::runStudy);
+
+    connect(name_, &QLineEdit::editingFinished, this, [this] {
+        if (updating_)
+            return;
+        verstak::Json edited = study();
+        edited["name"] = name_->text().toStdString();
+        commitIfValid(edited, tr("Rename study"));
+    });
+    connect(description_, &QPlainTextEdit::textChanged, this, [this] {
+        if (updating_)
+            return;
+        verstak::Json edited = study();
+        edited["description"] = description_->toPlainText().toStdString();
+        commitIfValid(edited, tr("Edit description"));
+    });
+    connect(lamps_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+        if (updating_)
+            return;
+        // Queued: the edit rebuilds the list, which must not delete the item inside its own signal.
+        QMetaObject::invokeMethod(
+            this, [this, row = lamps_->row(item), text = item->text()] { renameLamp(row, text); }, Qt::QueuedConnection);
+    });
+    connect(lamps_, &QListWidget::currentRowChanged, this, [this] {
+        updateButtons();
+        showSelectedSource();
+    });
+    connect(whitePoint_, &QComboBox::activated, this,
+            [this] { setWhitePoint(whitePoint_->currentData().toString()); });
+    connect(renderColours_, &QCheckBox::toggled, this, [this](bool on) {
+        if (updating_)
+            return;
+        verstak::Json edited = study();
+        edited["render_colours"] = on;
+        commitIfValid(edited, on ? tr("Render test colours") : tr("Do not render test colours"));
+    });
+    return panel;
+}
+
+verstak::Json LampsWorkspace::newStudy() const
+{
+    return verstak::Json::parse(R"({
+      "verstak": 1, "domain": "lamps", "name": "New lamp comparison",
+      "description": "Two CIE fluorescent reference lamps to start from: add, import or drop spectra.",
+      "white_point": "E", "render_colours": true,
+      "lamps": [{"name": "CIE F2", "spectrum": {"cie": "F2"}}, {"name": "CIE F11", "spectrum": {"cie": "F11"}}]})");
+}
+
+verstak::PlotView* LampsWorkspace::currentPlot() const
+{
+    return results_->currentPlot();
+}
+
+QString LampsWorkspace::uniqueLampName(const QString& wanted) const
+{
+    QStringList taken;
+    for (const auto& lamp : study().value("lamps", verstak::Json::array()))
+        taken << QString::fromStdString(lamp.value("name", std::string()));
+    QString name = wanted;
+    for (int n = 2; taken.contains(name); ++n)
+        name = QStringLiteral("%1 (%2)").arg(wanted).arg(n);
+    return name;
+}
+
+QString LampsWorkspace::storedSpectrumPath(const QString& path) const
+{
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    const QFileInfo studyFile(source());
+    if (source().startsWith(QLatin1Char(':')) || !studyFile.isFile())
+        return absolute; // a resource or an unsaved study has no folder of its own
+    return studyFile.absoluteDir().relativeFilePath(absolute);
+}
+
+bool LampsWorkspace::commitIfValid(const verstak::Json& edited, const QString& description)
+{
+    try
+    {
+        validateStudy(edited, source());
+    }
+    catch (const std::exception& e)
+    {
+        showStudy(); // bring the editors back to the study as it is
+        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
+        validation_->setText(tr("Not applied: %1").arg(QString::fromStdString(e.what())));
+        return false;
+    }
+    commitStudy(edited, description);
+    return true;
+}
+
+bool LampsWorkspace::addCieLamp(const QString& illuminant)
+{
+    verstak::Json edited = study();
+    if (!edited.contains("lamps"))
+        edited["lamps"] = verstak::Json::array();
+    verstak::Json lamp = {{"name", uniqueLampName(tr("CIE %1").arg(illuminant)).toStdString()},
+                          {"spectrum", {{"cie", illuminant.toStdString()}}}};
+    edited["lamps"].push_back(std::move(lamp));
+    if (!commitIfValid(edited, tr("Add CIE %1").arg(illuminant)))
+        return false;
+    lamps_->setCurrentRow(lamps_->count() - 1);
+    return true;
+}
+
+bool LampsWorkspace::importSpectrumFile(const QString& path)
+{
+    verstak::Json edited = study();
+    if (!edited.contains("lamps"))
+        edited["lamps"] = verstak::Json::array();
+    const QString name = uniqueLampName(QFileInfo(path).completeBaseName());
+    verstak::Json lamp = {{"name", name.toStdString()}, {"spectrum", {{"file", storedSpectrumPath(path).toStdString()}}}};
+    edited["lamps"].push_back(std::move(lamp));
+    if (!commitIfValid(edited, tr("Import %1").arg(QFileInfo(path).fileName())))
+        return false;
+    lamps_->setCurrentRow(lamps_->count() - 1);
+    return true;
+}
+
+void LampsWorkspace::importDialog()
+{
+    QSettings settings;
+    const QString studyDir = source().startsWith(QLatin1Char(':')) ? QDir::homePath() : QFileInfo(source()).absolutePath();
+    const QString dir = settings.value(QStringLiteral("files/spectrumDir"), studyDir).toString();
+    const QStringList paths = QFileDialog::getOpenFileNames(
+        this, tr("Import spectrum files"), dir,
+        tr("Spectra (*.csv *.tsv *.txt *.dat);;All files (*)"));
+    if (paths.isEmpty())
+        return;
+    settings.setValue(QStringLiteral("files/spectrumDir"), QFileInfo(paths.first()).absolutePath());
+    for (const QString& path : paths)
+        importSpectrumFile(path);
+}
+
+bool LampsWorkspace::removeLamp(int index)
+{
+    verstak::Json edited = study();
+    const int count = static_cast<int>(edited.value("lamps", verstak::Json::array()).size());
+    if (index < 0 || index >= count)
+        return false;
+    const QString name = QString::fromStdString(edited["lamps"][static_cast<std::size_t>(index)].value("name", std::string()));
+    edited["lamps"].erase(static_cast<std::size_t>(index));
+    if (!commitIfValid(edited, tr("Remove %1").arg(name)))
+        return false;
+    lamps_->setCurrentRow(std::min(index, lamps_->count() - 1));
+    return true;
+}
+
+bool LampsWorkspace::moveLamp(int from, int to)
+{
+    verstak::Json edited = study();
+    const int count = static_cast<int>(edited.value("lamps", verstak::Json::array()).size());
+    if (from < 0 || from >= count || to < 0 || to >= count || from == to)
+        return false;
+    verstak::Json& entries = edited["lamps"];
+    verstak::Json moved = entries[static_cast<std::size_t>(from)];
+    entries.erase(static_cast<std::size_t>(from));
+    entries.insert(entries.begin() + to, moved);
+    if (!commitIfValid(edited, tr("Move %1").arg(QString::fromStdString(moved.value("name", std::string())))))
+        return false;
+    lamps_->setCurrentRow(to);
+    return true;
+}
+
+bool LampsWorkspace::renameLamp(int index, const QString& name)
+{
+    verstak::Json edited = study();
+    const int count = static_cast<int>(edited.value("lamps", verstak::Json::array()).size());
+    if (index < 0 || index >= count)
+        return false;
+    edited["lamps"][static_cast<std::size_t>(index)]["name"] = name.trimmed().toStdString();
+    if (!commitIfValid(edited, tr("Rename lamp to %1").arg(name.trimmed())))
+        return false;
+    lamps_->setCurrentRow(index);
+    return true;
+}
+
+bool LampsWorkspace::setWhitePoint(const QString& white)
+{
+    verstak::Json edited = study();
+    edited["white_point"] = white.toStdString();
+    return commitIfValid(edited, tr("White point %1").arg(white));
+}
+
+bool LampsWorkspace::eventFilter(QObject* watched, QEvent* event)
+{
+    // Spectrum files dropped on the lamp list are imported (study files still go to the
+    // main window, which opens them).
+    if (watched == lamps_->viewport() && (event->type() == QEvent::DragEnter || event->type() == QEvent::DragMove))
+    {
+        auto* drag = static_cast<QDragMoveEvent*>(event);
+        bool any = false;
+        for (const QUrl& url : drag->mimeData()->urls())
+            any = any || (url.isLocalFile() && isSpectrumFile(url.toLocalFile()));
+        if (any)
+            drag->acceptProposedAction();
+        else
+            drag->ignore();
+        return true;
+    }
+    if (watched == lamps_->viewport() && event->type() == QEvent::Drop)
+    {
+        auto* drop = static_cast<QDropEvent*>(event);
+        for (const QUrl& url : drop->mimeData()->urls())
+            if (url.isLocalFile() && isSpectrumFile(url.toLocalFile()))
+                importSpectrumFile(url.toLocalFile());
+        drop->acceptProposedAction();
+        return true;
+    }
+    return Workspace::eventFilter(watched, event);
+}
+
+void LampsWorkspace::showStudy()
+{
+    const verstak::Json& s = study();
+    updating_ = true;
+    name_->setText(QString::fromStdString(s.value("name", std::string())));
+    name_->setCursorPosition(0); // show the start of a long name
+    if (description_->toPlainText() != QString::fromStdString(s.value("description", std::string())))
+        description_->setPlainText(QString::fromStdString(s.value("description", std::string())));
+    const int selected = lamps_->currentRow();
+    lamps_->clear();
+    for (const auto& lamp : s.value("lamps", verstak::Json::array()))
+    {
+        auto* item = new QListWidgetItem(QString::fromStdString(lamp.value("name", std::string())), lamps_);
+        item->setFlags(item->flags() | Qt::ItemIsEditable);
+        const verstak::Json spectrum = lamp.value("spectrum", verstak::Json::object());
+        if (spectrum.contains("model"))
+            item->setToolTip(tr("Spectral MODEL (mercury lines + phosphor bands), not a measurement"));
+    }
+    lamps_->setCurrentRow(std::min(std::max(selected, 0), lamps_->count() - 1));
+    const int white = whitePoint_->findData(QString::fromStdString(s.value("white_point", std::string("E"))));
+    whitePoint_->setCurrentIndex(std::max(white, 0));
+    renderColours_->setChecked(s.value("render_colours", true));
+    updating_ = false;
+    updateButtons();
+    showSelectedSource();
+    updateValidation();
+}
+
+void LampsWorkspace::updateButtons()
+{
+    const int row = lamps_->currentRow();
+    remove_->setEnabled(row >= 0);
+    up_->setEnabled(row > 0);
+    down_->setEnabled(row >= 0 && row + 1 < lamps_->count());
+}
+
+void LampsWorkspace::showSelectedSource()
+{
+    const verstak::Json lamps = study().value("lamps", verstak::Json::array());
+    const int row = lamps_->currentRow();
+    if (row < 0 || row >= static_cast<int>(lamps.size()))
+    {
+        sourceDetails_->setText(tr("No lamp selected."));
+        return;
+    }
+    const verstak::Json spectrum = lamps[static_cast<std::size_t>(row)].value("spectrum", verstak::Json::object());
+    QString text;
+    if (spectrum.contains("cie"))
+        text = tr("Spectrum: CIE standard illuminant %1 (tabulated CIE data)")
+                   .arg(QString::fromStdString(spectrum["cie"].get<std::string>()));
+    else if (spectrum.contains("file"))
+        text = tr("Spectrum: file %1").arg(QString::fromStdString(spectrum["file"].get<std::string>()));
+    else if (spectrum.contains("model"))
+    {
+        const verstak::Json model = spectrum["model"];
+        QStringList bands;
+        for (const auto& band : model.value("bands", verstak::Json::array()))
+            bands << tr("%1 at %2 nm").arg(QString::fromStdString(band.value("name", std::string())))
+                         .arg(band.value("peak_nm", 0.0));
+        text = tr("Spectrum: MODEL (mercury lines + phosphor bands), not a measurement. Bands: %1")
+                   .arg(bands.isEmpty() ? tr("none") : bands.join(QStringLiteral("; ")));
+    }
+    else if (spectrum.contains("planckian_K"))
+        text = tr("Spectrum: Planckian radiator at %1 K").arg(spectrum["planckian_K"].get<double>());
+    else if (spectrum.contains("daylight_K"))
+        text = tr("Spectrum: CIE daylight at %1 K").arg(spectrum["daylight_K"].get<double>());
+    sourceDetails_->setText(text);
+}
+
+void LampsWorkspace::updateValidation()
+{
+    try
+    {
+        validateStudy(study(), source());
+        validation_->setProperty("valid", true);
+        validation_->setStyleSheet(QStringLiteral("color: #1b5e20;"));
+        validation_->setText(tr("✓ The study is valid."));
+    }
+    catch (const std::exception& e)
+    {
+        validation_->setProperty("valid", false);
+        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
+        validation_->setText(QString::fromStdString(e.what()));
+    }
+}
+
+void LampsWorkspace::showOutput(const verstak::RunOutput& output)
+{
+    results_->setOutput(output);
+    const auto colours = std::find_if(output.tables.begin(), output.tables.end(),
+                                      [](const verstak::Table& t) { return t.id == "test_colours"; });
+    if (colours != output.tables.end())
+        colourPanel_->setTable(*colours);
+    else if (!study().value("render_colours", true))
+        colourPanel_->clear(tr("Test colours are not rendered: switch on “Render the eight test colours” in Options."));
+    else
+        colourPanel_->clear(tr("This run has no lamps, so there are no test colours to show."));
+}
