@@ -31,21 +31,6 @@ std::string routeText(const Study& study, const Recipe& recipe)
 
 namespace {
 
-/// Unknown fields are errors, so a typo is never a silently ignored setting.
-void rejectUnknownFields(const JsonField& object, const std::set<std::string>& known)
-{
-    if (!object.json().is_object())
-        object.fail(std::string("expected an object, found ") + object.json().type_name());
-    for (const auto& item : object.json().items())
-        if (!known.contains(item.key()))
-        {
-            std::string list;
-            for (const auto& name : known)
-                list += (list.empty() ? "" : ", ") + name;
-            object[item.key()].fail("unknown field (this format has: " + list + ")");
-        }
-}
-
 double nonNegative(const JsonField& field)
 {
     const double value = field.number();

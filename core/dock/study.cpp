@@ -22,20 +22,6 @@ constexpr double kMillimetre = 1e-3;
 /// Closer than this (horizontally) the azimuth of a sighting is undefined.
 constexpr double kMinimumHorizontalDistance = 0.01; // m
 
-void rejectUnknownFields(const JsonField& object, const std::set<std::string>& known)
-{
-    if (!object.json().is_object())
-        object.fail(std::string("expected an object, found ") + object.json().type_name());
-    for (const auto& item : object.json().items())
-        if (!known.contains(item.key()))
-        {
-            std::string list;
-            for (const auto& name : known)
-                list += (list.empty() ? "" : ", ") + name;
-            object[item.key()].fail("unknown field (this format has: " + list + ")");
-        }
-}
-
 Vec3 readVec3(const JsonField& field)
 {
     const std::vector<double> values = field.numbers();

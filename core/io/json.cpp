@@ -191,6 +191,20 @@ Eigen::MatrixXd JsonField::matrix() const
     return m;
 }
 
+void rejectUnknownFields(const JsonField& object, const std::set<std::string>& known)
+{
+    if (!object.json().is_object())
+        object.fail(std::string("expected an object, found ") + object.json().type_name());
+    for (const auto& item : object.json().items())
+        if (!known.contains(item.key()))
+        {
+            std::string list;
+            for (const auto& name : known)
+                list += (list.empty() ? "" : ", ") + name;
+            object[item.key()].fail("unknown field (this object has: " + list + ")");
+        }
+}
+
 Json parseJson(const std::string& text, const std::string& source)
 {
     try

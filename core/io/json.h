@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,10 @@ private:
     std::string path_;
     std::string source_;
 };
+
+/// Reject members of `object` that are not in `known`, so that a typo ("horizon" for
+/// "horizon_s") is an error naming the field instead of a silently used default.
+void rejectUnknownFields(const JsonField& object, const std::set<std::string>& known);
 
 /// Parse a JSON file; InputError names the file and the line/column of a syntax error.
 Json loadJsonFile(const std::string& path);

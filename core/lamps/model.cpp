@@ -85,20 +85,6 @@ Spectrum synthesize(const LampModel& model, const WavelengthGrid& grid)
 
 namespace {
 
-void rejectUnknown(const JsonField& object, const std::set<std::string>& known)
-{
-    if (!object.json().is_object())
-        object.fail(std::string("expected an object, found ") + object.json().type_name());
-    for (const auto& item : object.json().items())
-        if (!known.contains(item.key()))
-        {
-            std::string list;
-            for (const auto& name : known)
-                list += (list.empty() ? "" : ", ") + name;
-            object[item.key()].fail("unknown field (this object has: " + list + ")");
-        }
-}
-
 double positive(const JsonField& field, bool allowZero = false)
 {
     const double v = field.number();
@@ -111,7 +97,7 @@ double positive(const JsonField& field, bool allowZero = false)
 
 LampModel parseLampModel(const JsonField& field)
 {
-    rejectUnknown(field, {"name", "mercury_lines", "mercury_scale", "line_fwhm_nm", "absolute", "bands"});
+    rejectUnknownFields(field, {"name", "mercury_lines", "mercury_scale", "line_fwhm_nm", "absolute", "bands"});
     LampModel model;
     model.name = field.stringOr("name", "phosphor model");
     model.absolute = field.booleanOr("absolute", false);
@@ -131,7 +117,7 @@ LampModel parseLampModel(const JsonField& field)
         for (std::size_t i = 0; i < lines->size(); ++i)
         {
             const JsonField line = (*lines)[i];
-            rejectUnknown(line, {"wavelength_nm", "power"});
+            rejectUnknownFields(line, {"wavelength_nm", "power"});
             const double wavelength = line["wavelength_nm"].number();
             if (wavelength < 360.0 || wavelength > 830.0)
                 line["wavelength_nm"].fail("outside 360–830 nm");
@@ -144,7 +130,7 @@ LampModel parseLampModel(const JsonField& field)
         for (std::size_t i = 0; i < bands->size(); ++i)
         {
             const JsonField band = (*bands)[i];
-            rejectUnknown(band, {"name", "peak_nm", "fwhm_nm", "power", "shape"});
+            rejectUnknownFields(band, {"name", "peak_nm", "fwhm_nm", "power", "shape"});
             PhosphorBand b;
             b.name = band.stringOr("name", "band " + std::to_string(i + 1));
             b.peakNm = band["peak_nm"].number();

@@ -18,20 +18,6 @@ double PrintedNumber::halfUnit() const
 
 namespace {
 
-void rejectUnknownFields(const JsonField& object, const std::set<std::string>& known)
-{
-    if (!object.json().is_object())
-        object.fail(std::string("expected an object, found ") + object.json().type_name());
-    for (const auto& item : object.json().items())
-        if (!known.contains(item.key()))
-        {
-            std::string list;
-            for (const auto& name : known)
-                list += (list.empty() ? "" : ", ") + name;
-            object[item.key()].fail("unknown field (this object has: " + list + ")");
-        }
-}
-
 /// "15.27" → 15.27 with 2 decimals. A JSON number is accepted too, read from its
 /// shortest text (so 39.80 written as a number counts as 39.8).
 PrintedNumber parsePrinted(const JsonField& field)

@@ -80,22 +80,6 @@ std::string dimensions(Eigen::Index rows, Eigen::Index columns)
     return std::to_string(rows) + "×" + std::to_string(columns);
 }
 
-/// Reject fields this format does not have, so that a typo ("horizon" for "horizon_s")
-/// is an error instead of a silently used default.
-void rejectUnknownFields(const JsonField& object, const std::set<std::string>& known)
-{
-    if (!object.json().is_object())
-        object.fail(std::string("expected an object, found ") + object.json().type_name());
-    for (const auto& item : object.json().items())
-        if (!known.contains(item.key()))
-        {
-            std::string list;
-            for (const auto& name : known)
-                list += (list.empty() ? "" : ", ") + name;
-            object[item.key()].fail("unknown field (this format has: " + list + ")");
-        }
-}
-
 Coefficient parseCoefficient(const JsonField& field)
 {
     if (field.json().is_number())
