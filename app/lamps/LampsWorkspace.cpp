@@ -126,34 +126,8 @@ QWidget* LampsWorkspace::buildEditor()
     auto* panel = new QWidget;
     auto* column = new QVBoxLayout(panel);
 
-    examples_ = new QComboBox(panel);
-    examples_->addItem(tr("Examples…"));
-    for (const QString& path : exampleStudies())
-        examples_->addItem(QFileInfo(path).completeBaseName(), path);
-    connect(examples_, &QComboBox::activated, this, [this](int index) {
-        const QString path = examples_->itemData(index).toString();
-        examples_->setCurrentIndex(0);
-        if (path.isEmpty())
-            return;
-        try
-        {
-            loadStudy(studyfile::read(path), path);
-        }
-        catch (const std::exception& e)
-        {
-            validation_->setText(QString::fromStdString(e.what()));
-        }
-    });
-    column->addWidget(examples_);
-
-    auto* studyBox = new QGroupBox(tr("Study"), panel);
-    auto* studyForm = new QFormLayout(studyBox);
-    name_ = new QLineEdit(studyBox);
-    description_ = new QPlainTextEdit(studyBox);
-    description_->setMaximumHeight(90);
-    studyForm->addRow(tr("Name"), name_);
-    studyForm->addRow(tr("Description"), description_);
-    column->addWidget(studyBox);
+    column->addWidget(createExamplesBox(panel));
+    column->addWidget(createStudyBox(panel, &name_, &description_));
 
     auto* lampBox = new QGroupBox(tr("Lamps"), panel);
     auto* lampLayout = new QVBoxLayout(lampBox);

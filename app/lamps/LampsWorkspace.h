@@ -60,7 +60,6 @@ private:
     /// study is a file on disk (the core resolves it there), absolute otherwise.
     QString storedSpectrumPath(const QString& path) const;
 
-    QComboBox* examples_;
     QLineEdit* name_;
     QPlainTextEdit* description_;
     QListWidget* lamps_;

@@ -41,7 +41,6 @@ private:
     void updateValidation();
     verstak::Json studyFromEditors() const;
 
-    QComboBox* examples_;
     QLineEdit* name_;
     QPlainTextEdit* description_;
     QSpinBox* states_;

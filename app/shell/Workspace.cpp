@@ -1,9 +1,16 @@
 #include "shell/Workspace.h"
 
 #include "ReportWriter.h"
+#include "shell/StudyFile.h"
 #include "TaskRunner.h"
 
+#include <QComboBox>
 #include <QDir>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLineEdit>
+#include <QPlainTextEdit>
 #include <QMetaObject>
 
 #include <utility>
@@ -81,6 +88,41 @@ QStringList Workspace::exampleStudies() const
     for (const QString& name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
         files << dir.filePath(name);
     return files;
+}
+
+QComboBox* Workspace::createExamplesBox(QWidget* parent)
+{
+    auto* examples = new QComboBox(parent);
+    examples->addItem(tr("Examples…"));
+    for (const QString& path : exampleStudies())
+        examples->addItem(QFileInfo(path).completeBaseName(), path);
+    connect(examples, &QComboBox::activated, this, [this, examples](int index) {
+        const QString path = examples->itemData(index).toString();
+        examples->setCurrentIndex(0);
+        if (path.isEmpty())
+            return;
+        try
+        {
+            loadStudy(studyfile::read(path), path);
+        }
+        catch (const std::exception& e)
+        {
+            emit statusMessage(QString::fromStdString(e.what()));
+        }
+    });
+    return examples;
+}
+
+QGroupBox* Workspace::createStudyBox(QWidget* parent, QLineEdit** name, QPlainTextEdit** description)
+{
+    auto* box = new QGroupBox(tr("Study"), parent);
+    auto* form = new QFormLayout(box);
+    *name = new QLineEdit(box);
+    *description = new QPlainTextEdit(box);
+    (*description)->setMaximumHeight(80);
+    form->addRow(tr("Name"), *name);
+    form->addRow(tr("Description"), *description);
+    return box;
 }
 
 void Workspace::commitStudy(const verstak::Json& edited, const QString& description)

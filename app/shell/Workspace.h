@@ -14,6 +14,10 @@
 namespace verstak {
 class PlotView;
 }
+class QComboBox;
+class QGroupBox;
+class QLineEdit;
+class QPlainTextEdit;
 class TaskRunner;
 
 class Workspace : public QWidget
@@ -67,6 +71,10 @@ protected:
     virtual void showOutput(const verstak::RunOutput& output) = 0;
     /// Images of 3D scenes for the report, in output().scenes order.
     virtual QList<QImage> sceneImages() const { return {}; }
+    /// "Examples…" list of this domain's shipped studies; picking one loads it.
+    QComboBox* createExamplesBox(QWidget* parent);
+    /// The "Study" group with the name and description editors every domain has.
+    QGroupBox* createStudyBox(QWidget* parent, QLineEdit** name, QPlainTextEdit** description);
     /// Record an edit (undoable). Editors call this with the edited study.
     void commitStudy(const verstak::Json& edited, const QString& description);
     QString source() const { return source_; }

@@ -103,22 +103,6 @@
         <translation>Расчёт завершился ошибкой: %1</translation>
     </message>
     <message>
-        <source>Examples…</source>
-        <translation>Примеры…</translation>
-    </message>
-    <message>
-        <source>Study</source>
-        <translation>Исследование</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation>Название</translation>
-    </message>
-    <message>
-        <source>Description</source>
-        <translation>Описание</translation>
-    </message>
-    <message>
         <source>Lamps</source>
         <translation>Лампы</translation>
     </message>
@@ -519,22 +503,6 @@
 <context>
     <name>SdreWorkspace</name>
     <message>
-        <source>Examples…</source>
-        <translation>Примеры…</translation>
-    </message>
-    <message>
-        <source>Study</source>
-        <translation>Исследование</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation>Название</translation>
-    </message>
-    <message>
-        <source>Description</source>
-        <translation>Описание</translation>
-    </message>
-    <message>
         <source>Plant  dx/dt = f(x) + B(x)·u,  f(x) = A(x)·x</source>
         <translation>Объект управления  dx/dt = f(x) + B(x)·u,  f(x) = A(x)·x</translation>
     </message>
@@ -849,6 +817,22 @@
     <message>
         <source>Run the study first: the report shows the results of the last run.</source>
         <translation>Сначала запустите исследование: в отчёте приводятся результаты последнего расчёта.</translation>
+    </message>
+    <message>
+        <source>Examples…</source>
+        <translation type="unfinished">Примеры…</translation>
+    </message>
+    <message>
+        <source>Study</source>
+        <translation type="unfinished">Исследование</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished">Название</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation type="unfinished">Описание</translation>
     </message>
 </context>
 <context>
