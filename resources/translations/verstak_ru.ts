@@ -820,19 +820,19 @@
     </message>
     <message>
         <source>Examples…</source>
-        <translation type="unfinished">Примеры…</translation>
+        <translation>Примеры…</translation>
     </message>
     <message>
         <source>Study</source>
-        <translation type="unfinished">Исследование</translation>
+        <translation>Исследование</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished">Название</translation>
+        <translation>Название</translation>
     </message>
     <message>
         <source>Description</source>
-        <translation type="unfinished">Описание</translation>
+        <translation>Описание</translation>
     </message>
 </context>
 <context>
