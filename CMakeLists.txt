@@ -4,6 +4,14 @@ cmake_minimum_required(VERSION 3.25)
 project(Verstak VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Engineering workbench: SDRE, Column, Cluster, Lamps, Dock, ...")
 
+# Rebuilds of the same sources (several build trees, CI re-runs) come from ccache when
+# it is installed; nothing changes without it.
+find_program(VERSTAK_CCACHE ccache)
+if(VERSTAK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${VERSTAK_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${VERSTAK_CCACHE})
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -38,8 +46,15 @@ add_library(verstak_sundials INTERFACE)
 target_link_libraries(verstak_sundials INTERFACE ${SUNDIALS_CVODE} ${SUNDIALS_NVECSERIAL}
                       ${SUNDIALS_SUNMATRIXDENSE} ${SUNDIALS_SUNLINSOLDENSE})
 
+# fuzzylite (GPL-3) ships no CMake package on Debian: library + headers under fl/.
+find_library(FUZZYLITE_LIBRARY fuzzylite REQUIRED)
+find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h REQUIRED)
+add_library(verstak_fuzzylite INTERFACE)
+target_link_libraries(verstak_fuzzylite INTERFACE ${FUZZYLITE_LIBRARY})
+target_include_directories(verstak_fuzzylite SYSTEM INTERFACE ${FUZZYLITE_INCLUDE_DIR})
+
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport Concurrent Svg
-             LinguistTools Test)
+             Sql LinguistTools Test)
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)
 # Only rendering modules: Debian's VTK::GUISupportQt is built for Qt5 and must not be linked.

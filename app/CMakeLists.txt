@@ -1,8 +1,12 @@
 # The Qt shell (main window + one workspace per domain) and the command-line tool.
-file(GLOB_RECURSE VERSTAK_APP_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/shell/*.h
-     ${CMAKE_CURRENT_SOURCE_DIR}/sdre/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sdre/*.h
-     ${CMAKE_CURRENT_SOURCE_DIR}/lamps/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lamps/*.h)
+# One folder per workspace; cli/ is the separate command-line executable below.
+set(VERSTAK_APP_FOLDERS shell sdre lamps dock cluster column plasma prs ins)
+set(VERSTAK_APP_SOURCES)
+foreach(folder ${VERSTAK_APP_FOLDERS})
+  file(GLOB_RECURSE folder_sources CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.h)
+  list(APPEND VERSTAK_APP_SOURCES ${folder_sources})
+endforeach()
 add_library(verstak_app_lib STATIC ${VERSTAK_APP_SOURCES})
 target_include_directories(verstak_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(verstak_app_lib PUBLIC verstak_widgets PRIVATE verstak_warnings)
