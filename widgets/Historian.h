@@ -50,6 +50,7 @@ struct HistorianConfig
     int batchRows = 5000;                // commit when this many sample rows are queued...
     int batchIntervalMs = 100;           // ...or this long after the first queued item
     qint64 maxQueuedSamples = 2'000'000; // beyond this appendSamples() drops and emits writeFailed
+    int rowsPerStatement = 64;           // sample rows per multi-row INSERT (tuning; bench_historian)
 
     /// The archive settings under group "historian" (driver, database, host, port, user;
     /// the password is never stored). Missing keys keep `defaults`.

@@ -14,6 +14,13 @@ endfunction()
 
 verstak_widget_test(test_plotview test_plotview.cpp)
 verstak_widget_test(test_report test_report.cpp)
+# Historian (no display needed): the kill test SIGKILLs historian_writer mid-run.
+add_executable(historian_writer historian_writer.cpp)
+target_link_libraries(historian_writer PRIVATE verstak_widgets verstak_warnings)
+verstak_widget_test(test_historian test_historian.cpp)
+target_link_libraries(test_historian PRIVATE Qt6::Sql)
+target_compile_definitions(test_historian PRIVATE HISTORIAN_WRITER="$<TARGET_FILE:historian_writer>")
+add_dependencies(test_historian historian_writer)
 
 # The image checker renders scenes registered by every scenes_*.cpp here (plots, VTK views).
 if(NOT TARGET verstak_image_check)
