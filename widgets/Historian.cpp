@@ -253,6 +253,44 @@ struct SampleStep
 
 using QueuedItem = std::variant<SampleStep, HistorianViolation, HistorianDecision>;
 
+// The writer's statements, prepared once on its connection and reused for every batch
+// (preparing a multi-row INSERT costs about as much as executing it).
+struct WriterStatements
+{
+    explicit WriterStatements(const QSqlDatabase& db) : multiRow(db), singleRow(db), violation(db), decision(db) {}
+    QSqlQuery multiRow, singleRow, violation, decision;
+    int rowsPerStatement = 0;  // 0 = not prepared yet
+
+    bool prepare(int perStatement, QString* error)
+    {
+        auto sampleInsert = [](int rowCount) {
+            QString sql = QStringLiteral("INSERT INTO samples (tag_id, t, value) VALUES ");
+            for (int i = 0; i < rowCount; ++i)
+                sql += i == 0 ? QStringLiteral("(?, ?, ?)") : QStringLiteral(", (?, ?, ?)");
+            return sql + QStringLiteral(" ON CONFLICT (tag_id, t) DO UPDATE SET value = excluded.value");
+        };
+        const std::pair<QSqlQuery*, QString> statements[] = {
+            {&multiRow, sampleInsert(perStatement)},
+            {&singleRow, sampleInsert(1)},
+            {&violation, QStringLiteral("INSERT INTO violations (tag, side, start_s, end_s, peak, limit_value) "
+                                        "VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (tag, start_s) DO UPDATE SET "
+                                        "side = excluded.side, end_s = excluded.end_s, peak = excluded.peak, "
+                                        "limit_value = excluded.limit_value")},
+            {&decision, QStringLiteral("INSERT INTO decisions (time_s, user_name, action, tag, old_value, new_value, "
+                                       "comment) VALUES (?, ?, ?, ?, ?, ?, ?)")},
+        };
+        for (const auto& [query, sql] : statements) {
+            if (!query->prepare(sql)) {
+                *error = QStringLiteral("historian: preparing %1 failed: %2").arg(sql.left(40), describe(query->lastError()));
+                return false;
+            }
+        }
+        rowsPerStatement = perStatement;
+        return true;
+    }
+};
+
+
 struct Historian::Impl
 {
     Historian* owner = nullptr;
@@ -295,7 +333,8 @@ struct Historian::Impl
     }
     bool prepareArchive(QString* error, double* last);
     void runWriter(std::promise<QString>* opened);
-    QString writeBatch(QSqlDatabase& db, std::vector<QueuedItem>& batch, qint64* rowsWritten, double* maxTime);
+    QString writeBatch(QSqlDatabase& db, WriterStatements& statements, std::vector<QueuedItem>& batch,
+                       qint64* rowsWritten, double* maxTime);
     QSqlDatabase readDb() const { return QSqlDatabase::database(readConnection, false); }
 };
 
@@ -314,6 +353,7 @@ void Historian::Impl::runWriter(std::promise<QString>* opened)
         }
         opened->set_value(QString());
         QSqlDatabase db = QSqlDatabase::database(writeConnection, false);
+        WriterStatements statements(db);
 
         std::unique_lock lock(mutex);
         for (;;) {
@@ -345,7 +385,7 @@ void Historian::Impl::runWriter(std::promise<QString>* opened)
 
             qint64 rowsWritten = 0;
             double maxTime = kNaN;
-            const QString failure = writeBatch(db, batch, &rowsWritten, &maxTime);
+            const QString failure = writeBatch(db, statements, batch, &rowsWritten, &maxTime);
 
             lock.lock();
             doneItems += qint64(batch.size());
@@ -369,8 +409,8 @@ void Historian::Impl::runWriter(std::promise<QString>* opened)
     closeConnection(writeConnection);
 }
 
-QString Historian::Impl::writeBatch(QSqlDatabase& db, std::vector<QueuedItem>& batch, qint64* rowsWritten,
-                                    double* maxTime)
+QString Historian::Impl::writeBatch(QSqlDatabase& db, WriterStatements& statements, std::vector<QueuedItem>& batch,
+                                    qint64* rowsWritten, double* maxTime)
 {
     // Sample rows of the batch sorted by (tag, time): inserts walk the clustered key in
     // order, and a repeated (tag, t) keeps its last value (one statement may not upsert the
@@ -403,6 +443,9 @@ QString Historian::Impl::writeBatch(QSqlDatabase& db, std::vector<QueuedItem>& b
         rows.swap(unique);
     }
 
+    QString error;
+    if (statements.rowsPerStatement == 0 && !statements.prepare(std::max(1, config.rowsPerStatement), &error))
+        return error;
     if (!db.transaction())
         return QStringLiteral("historian: cannot begin a transaction: %1").arg(describe(db.lastError()));
     auto fail = [&db](const QSqlQuery& query, const char* what) {
@@ -411,77 +454,48 @@ QString Historian::Impl::writeBatch(QSqlDatabase& db, std::vector<QueuedItem>& b
         return message;
     };
 
-    auto sampleStatement = [](int rowCount) {
-        QString sql = QStringLiteral("INSERT INTO samples (tag_id, t, value) VALUES ");
-        for (int i = 0; i < rowCount; ++i)
-            sql += i == 0 ? QStringLiteral("(?, ?, ?)") : QStringLiteral(", (?, ?, ?)");
-        return sql + QStringLiteral(" ON CONFLICT (tag_id, t) DO UPDATE SET value = excluded.value");
-    };
-    const int perStatement = std::max(1, config.rowsPerStatement);
-    QSqlQuery full(db);
-    if (rows.size() >= size_t(perStatement) && !full.prepare(sampleStatement(perStatement)))
-        return fail(full, "preparing the sample insert");
+    // Full multi-row statements, then the remainder one row per statement.
+    const size_t perStatement = size_t(statements.rowsPerStatement);
     size_t next = 0;
-    for (; next + size_t(perStatement) <= rows.size(); next += size_t(perStatement)) {
-        for (int i = 0; i < perStatement; ++i) {
-            const Row& row = rows[next + size_t(i)];
-            full.bindValue(3 * i, row.tag);
-            full.bindValue(3 * i + 1, row.t);
-            full.bindValue(3 * i + 2, row.value);
+    auto bindRows = [&rows, &next](QSqlQuery& query, size_t count) {
+        for (size_t i = 0; i < count; ++i) {
+            const Row& row = rows[next + i];
+            query.bindValue(int(3 * i), row.tag);
+            query.bindValue(int(3 * i + 1), row.t);
+            query.bindValue(int(3 * i + 2), row.value);
         }
-        if (!full.exec())
-            return fail(full, "inserting samples");
-    }
-    if (next < rows.size()) {
-        const int rest = int(rows.size() - next);
-        QSqlQuery tail(db);
-        if (!tail.prepare(sampleStatement(rest)))
-            return fail(tail, "preparing the sample insert");
-        for (int i = 0; i < rest; ++i) {
-            const Row& row = rows[next + size_t(i)];
-            tail.bindValue(3 * i, row.tag);
-            tail.bindValue(3 * i + 1, row.t);
-            tail.bindValue(3 * i + 2, row.value);
-        }
-        if (!tail.exec())
-            return fail(tail, "inserting samples");
-    }
+        next += count;
+        return query.exec();
+    };
+    while (rows.size() - next >= perStatement)
+        if (!bindRows(statements.multiRow, perStatement))
+            return fail(statements.multiRow, "inserting samples");
+    while (next < rows.size())
+        if (!bindRows(statements.singleRow, 1))
+            return fail(statements.singleRow, "inserting samples");
 
-    QSqlQuery violation(db);
-    QSqlQuery decision(db);
-    bool violationPrepared = false;
-    bool decisionPrepared = false;
     for (const QueuedItem& item : batch) {
         if (const auto* v = std::get_if<HistorianViolation>(&item)) {
-            if (!violationPrepared
-                && !(violationPrepared = violation.prepare(QStringLiteral(
-                         "INSERT INTO violations (tag, side, start_s, end_s, peak, limit_value) VALUES (?, ?, ?, ?, ?, ?) "
-                         "ON CONFLICT (tag, start_s) DO UPDATE SET side = excluded.side, end_s = excluded.end_s, "
-                         "peak = excluded.peak, limit_value = excluded.limit_value"))))
-                return fail(violation, "preparing the violation insert");
-            violation.bindValue(0, v->tag);
-            violation.bindValue(1, v->side);
-            violation.bindValue(2, v->start_s);
-            violation.bindValue(3, nullableDouble(v->end_s));
-            violation.bindValue(4, nullableDouble(v->peak));
-            violation.bindValue(5, nullableDouble(v->limit));
-            if (!violation.exec())
-                return fail(violation, "recording a violation");
+            QSqlQuery& query = statements.violation;
+            query.bindValue(0, v->tag);
+            query.bindValue(1, v->side);
+            query.bindValue(2, v->start_s);
+            query.bindValue(3, nullableDouble(v->end_s));
+            query.bindValue(4, nullableDouble(v->peak));
+            query.bindValue(5, nullableDouble(v->limit));
+            if (!query.exec())
+                return fail(query, "recording a violation");
         } else if (const auto* dec = std::get_if<HistorianDecision>(&item)) {
-            if (!decisionPrepared
-                && !(decisionPrepared = decision.prepare(QStringLiteral(
-                         "INSERT INTO decisions (time_s, user_name, action, tag, old_value, new_value, comment) "
-                         "VALUES (?, ?, ?, ?, ?, ?, ?)"))))
-                return fail(decision, "preparing the decision insert");
-            decision.bindValue(0, dec->time_s);
-            decision.bindValue(1, dec->user);
-            decision.bindValue(2, dec->action);
-            decision.bindValue(3, dec->tag);
-            decision.bindValue(4, dec->oldValue);
-            decision.bindValue(5, dec->newValue);
-            decision.bindValue(6, dec->comment);
-            if (!decision.exec())
-                return fail(decision, "recording a decision");
+            QSqlQuery& query = statements.decision;
+            query.bindValue(0, dec->time_s);
+            query.bindValue(1, dec->user);
+            query.bindValue(2, dec->action);
+            query.bindValue(3, dec->tag);
+            query.bindValue(4, dec->oldValue);
+            query.bindValue(5, dec->newValue);
+            query.bindValue(6, dec->comment);
+            if (!query.exec())
+                return fail(query, "recording a decision");
         }
     }
     if (!db.commit()) {

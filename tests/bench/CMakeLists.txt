@@ -23,3 +23,7 @@ target_compile_definitions(bench_dock PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE
 add_executable(bench_cluster bench_cluster.cpp)
 target_link_libraries(bench_cluster PRIVATE verstak_core verstak_warnings)
 target_compile_definitions(bench_cluster PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Historian: archive inserts per second (batched transactions vs autocommit, batch sizes).
+add_executable(bench_historian bench_historian.cpp)
+target_link_libraries(bench_historian PRIVATE verstak_widgets Qt6::Sql verstak_warnings)
