@@ -88,6 +88,10 @@ bool openConnection(const HistorianConfig& config, const QString& name, QString*
         *error = QStringLiteral("cannot open the archive %1: %2").arg(config.database, describe(db.lastError()));
         return false;
     }
+    if (!isSqlite(config)) {
+        // "relation already exists, skipping" on every reopen is not worth printing.
+        QSqlQuery(db).exec(QStringLiteral("SET client_min_messages = warning"));
+    }
     if (isSqlite(config)) {
         QSqlQuery pragma(db);
         // WAL: readers never block the writer and a killed writer's open transaction is

@@ -27,14 +27,25 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Runs `sql` on its own connection to the SQLite file and returns the first column of every row.
-QVariantList sqlColumn(const QString& path, const QString& sql)
+HistorianConfig sqliteFile(const QString& path)
+{
+    HistorianConfig config;
+    config.database = path;
+    return config;
+}
+
+// Runs `sql` on its own connection to the archive and returns the first column of every row.
+QVariantList sqlColumn(const HistorianConfig& config, const QString& sql)
 {
     QVariantList column;
     const QString name = QStringLiteral("test-raw");
     {
-        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-        db.setDatabaseName(path);
+        QSqlDatabase db = QSqlDatabase::addDatabase(config.driver, name);
+        db.setDatabaseName(config.database);
+        db.setHostName(config.host);
+        if (config.port > 0)
+            db.setPort(config.port);
+        db.setUserName(config.user);
         if (db.open()) {
             QSqlQuery query(db);
             if (query.exec(sql))
@@ -42,6 +53,8 @@ QVariantList sqlColumn(const QString& path, const QString& sql)
                     column.append(query.value(0));
             else
                 qWarning() << sql << query.lastError().text();
+        } else {
+            qWarning() << db.lastError().text();
         }
         db.close();
     }
@@ -49,9 +62,15 @@ QVariantList sqlColumn(const QString& path, const QString& sql)
     return column;
 }
 
-qint64 sqlCount(const QString& path, const QString& sql)
+QVariantList sqlColumn(const QString& sqlitePath, const QString& sql)
 {
-    const QVariantList column = sqlColumn(path, sql);
+    return sqlColumn(sqliteFile(sqlitePath), sql);
+}
+
+template <typename Archive>
+qint64 sqlCount(const Archive& archive, const QString& sql)
+{
+    const QVariantList column = sqlColumn(archive, sql);
     return column.isEmpty() ? -1 : column.first().toLongLong();
 }
 
@@ -66,11 +85,44 @@ struct Lcg
     }
 };
 
-HistorianConfig sqliteConfig(const QTemporaryDir& dir, const QString& name = QStringLiteral("archive.sqlite"))
+// The PostgreSQL server for the "pgsql" rows, from VERSTAK_TEST_PGSQL="host=H port=P user=U
+// dbname=D" (libpq style); without it only SQLite is tested. Its tables are dropped per test.
+HistorianConfig postgresConfig()
 {
     HistorianConfig config;
-    config.database = dir.filePath(name);
+    config.driver = QStringLiteral("QPSQL");
+    const QStringList pairs = qEnvironmentVariable("VERSTAK_TEST_PGSQL").split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    for (const QString& pair : pairs) {
+        const QString key = pair.section(QLatin1Char('='), 0, 0);
+        const QString value = pair.section(QLatin1Char('='), 1);
+        if (key == QLatin1String("host"))
+            config.host = value;
+        else if (key == QLatin1String("port"))
+            config.port = value.toInt();
+        else if (key == QLatin1String("user"))
+            config.user = value;
+        else if (key == QLatin1String("dbname"))
+            config.database = value;
+    }
     return config;
+}
+
+// A new, empty archive on the backend of the current global data row.
+HistorianConfig archiveConfig(const QTemporaryDir& dir, const QString& name = QStringLiteral("archive.sqlite"))
+{
+    QFETCH_GLOBAL(QString, backend);
+    if (backend == QLatin1String("sqlite"))
+        return sqliteFile(dir.filePath(name));
+    const HistorianConfig config = postgresConfig();
+    for (const char* table : {"samples", "tags", "violations", "decisions", "runs", "meta"})
+        sqlColumn(config, QStringLiteral("DROP TABLE IF EXISTS %1").arg(QLatin1String(table)));
+    return config;
+}
+
+bool onSqlite()
+{
+    QFETCH_GLOBAL(QString, backend);
+    return backend == QLatin1String("sqlite");
 }
 
 }  // namespace
@@ -79,6 +131,7 @@ class TestHistorian : public QObject
 {
     Q_OBJECT
 private slots:
+    void initTestCase_data();
     void rowsWrittenEqualSamplesProduced();
     void rangeQueryReturnsExactlyTheAppendedValues();
     void decimationKeepsEachBucketsMinimumAndMaximum();
@@ -93,10 +146,19 @@ private slots:
     void killedWriterLeavesAConsistentArchive();
 };
 
+// Every test runs on SQLite, and also on a PostgreSQL server when VERSTAK_TEST_PGSQL names one.
+void TestHistorian::initTestCase_data()
+{
+    QTest::addColumn<QString>("backend");
+    QTest::newRow("sqlite") << QStringLiteral("sqlite");
+    if (!qEnvironmentVariableIsEmpty("VERSTAK_TEST_PGSQL"))
+        QTest::newRow("pgsql") << QStringLiteral("pgsql");
+}
+
 void TestHistorian::rowsWrittenEqualSamplesProduced()
 {
     QTemporaryDir dir;
-    HistorianConfig config = sqliteConfig(dir);
+    HistorianConfig config = archiveConfig(dir);
     config.batchRows = 700;  // many batches, and statements that do not fill the 64-row insert
     Historian historian;
     QSignalSpy failures(&historian, &Historian::writeFailed);
@@ -115,15 +177,16 @@ void TestHistorian::rowsWrittenEqualSamplesProduced()
     QCOMPARE(historian.samplesWritten(), qint64(3 * steps));
     QCOMPARE(historian.lastTime(), 0.5 * (steps - 1));
     // Counted by SQL on an independent connection, while the historian is still open.
-    QCOMPARE(sqlCount(config.database, "SELECT COUNT(*) FROM samples"), qint64(3 * steps));
+    QCOMPARE(sqlCount(config, "SELECT COUNT(*) FROM samples"), qint64(3 * steps));
     for (int id : ids)
-        QCOMPARE(sqlCount(config.database, QStringLiteral("SELECT COUNT(*) FROM samples WHERE tag_id = %1").arg(id)),
+        QCOMPARE(sqlCount(config, QStringLiteral("SELECT COUNT(*) FROM samples WHERE tag_id = %1").arg(id)),
                  qint64(steps));
     // The sum of FT-101 over all steps: sum of 0..steps-1.
-    QCOMPARE(sqlCount(config.database, QStringLiteral("SELECT CAST(SUM(value) AS INTEGER) FROM samples WHERE tag_id = %1")
+    QCOMPARE(sqlCount(config, QStringLiteral("SELECT CAST(SUM(value) AS INTEGER) FROM samples WHERE tag_id = %1")
                                            .arg(ids[0])),
              qint64(steps) * (steps - 1) / 2);
-    QCOMPARE(sqlColumn(config.database, "PRAGMA journal_mode").value(0).toString(), QStringLiteral("wal"));
+    if (onSqlite())
+        QCOMPARE(sqlColumn(config, "PRAGMA journal_mode").value(0).toString(), QStringLiteral("wal"));
 }
 
 void TestHistorian::rangeQueryReturnsExactlyTheAppendedValues()
@@ -131,7 +194,7 @@ void TestHistorian::rangeQueryReturnsExactlyTheAppendedValues()
     QTemporaryDir dir;
     Historian historian;
     QString error;
-    QVERIFY2(historian.open(sqliteConfig(dir), &error), qPrintable(error));
+    QVERIFY2(historian.open(archiveConfig(dir), &error), qPrintable(error));
     const int a = historian.registerTag("A", "", "");
     const int b = historian.registerTag("B", "", "");
     QVector<double> expected;
@@ -161,7 +224,7 @@ void TestHistorian::decimationKeepsEachBucketsMinimumAndMaximum()
     QTemporaryDir dir;
     Historian historian;
     QString error;
-    QVERIFY2(historian.open(sqliteConfig(dir), &error), qPrintable(error));
+    QVERIFY2(historian.open(archiveConfig(dir), &error), qPrintable(error));
     const int id = historian.registerTag("AT-102", "mol/mol", "");
     Lcg lcg;
     QVector<QPointF> all;
@@ -213,7 +276,7 @@ void TestHistorian::decimationKeepsEachBucketsMinimumAndMaximum()
 void TestHistorian::repeatedTimeReplacesTheValue()
 {
     QTemporaryDir dir;
-    HistorianConfig config = sqliteConfig(dir);
+    HistorianConfig config = archiveConfig(dir);
     Historian historian;
     QString error;
     QVERIFY2(historian.open(config, &error), qPrintable(error));
@@ -223,14 +286,14 @@ void TestHistorian::repeatedTimeReplacesTheValue()
     historian.flush();
     historian.appendSamples(5, {id}, {3.0});  // a later batch replaces it too
     historian.flush();
-    QCOMPARE(sqlCount(config.database, "SELECT COUNT(*) FROM samples"), qint64(1));
+    QCOMPARE(sqlCount(config, "SELECT COUNT(*) FROM samples"), qint64(1));
     QCOMPARE(historian.samples("LT-101", 0, 10), QVector<QPointF>{QPointF(5, 3.0)});
 }
 
 void TestHistorian::violationIsInsertedThenUpdatedWhenItEnds()
 {
     QTemporaryDir dir;
-    HistorianConfig config = sqliteConfig(dir);
+    HistorianConfig config = archiveConfig(dir);
     Historian historian;
     QString error;
     QVERIFY2(historian.open(config, &error), qPrintable(error));
@@ -245,7 +308,7 @@ void TestHistorian::violationIsInsertedThenUpdatedWhenItEnds()
 
     historian.recordViolation({"AT-102", "low", 120.0, 180.0, 0.987, 0.995});  // it ends
     historian.flush();
-    QCOMPARE(sqlCount(config.database, "SELECT COUNT(*) FROM violations"), qint64(2));
+    QCOMPARE(sqlCount(config, "SELECT COUNT(*) FROM violations"), qint64(2));
     found = historian.violations(150, 160);  // overlaps only the first
     QCOMPARE(found.size(), 1);
     QCOMPARE(found[0].side, QStringLiteral("low"));
@@ -262,7 +325,7 @@ void TestHistorian::decisionsRoundTrip()
     QTemporaryDir dir;
     Historian historian;
     QString error;
-    QVERIFY2(historian.open(sqliteConfig(dir), &error), qPrintable(error));
+    QVERIFY2(historian.open(archiveConfig(dir), &error), qPrintable(error));
     const QList<HistorianDecision> written = {
         {10.0, "operator", "mode", "PC-101", "Auto", "Manual", "valve check"},
         {20.5, "Иванов", "setpoint", "PC-101", "2.5", "2.7", "вакуум, «по заданию»"},
@@ -291,7 +354,7 @@ void TestHistorian::csvExportHasOneLinePerTimeAndOneColumnPerTag()
     QTemporaryDir dir;
     Historian historian;
     QString error;
-    QVERIFY2(historian.open(sqliteConfig(dir), &error), qPrintable(error));
+    QVERIFY2(historian.open(archiveConfig(dir), &error), qPrintable(error));
     const int feed = historian.registerTag("FT-101", "kmol/h", "");
     const int purity = historian.registerTag("AT-102", "mol/mol", "");
     historian.appendSamples(0.0, {feed, purity}, {12.5, 0.998});
@@ -316,7 +379,7 @@ void TestHistorian::csvExportHasOneLinePerTimeAndOneColumnPerTag()
 void TestHistorian::reopeningContinuesTheArchive()
 {
     QTemporaryDir dir;
-    const HistorianConfig config = sqliteConfig(dir, "sub/folder/archive.sqlite");  // folders are created
+    const HistorianConfig config = archiveConfig(dir, "sub/folder/archive.sqlite");  // folders are created
     QString error;
     int feedId = -1;
     {
@@ -349,15 +412,15 @@ void TestHistorian::reopeningContinuesTheArchive()
     QCOMPARE(second.decisions(0, 100).value(0).comment, QStringLiteral("first run"));
     second.close();
     QVERIFY(!second.isOpen());
-    QCOMPARE(sqlCount(config.database, "SELECT COUNT(*) FROM runs"), qint64(2));
-    QCOMPARE(sqlColumn(config.database, "SELECT unit FROM tags WHERE tag = 'FT-101'").value(0).toString(),
+    QCOMPARE(sqlCount(config, "SELECT COUNT(*) FROM runs"), qint64(2));
+    QCOMPARE(sqlColumn(config, "SELECT unit FROM tags WHERE tag = 'FT-101'").value(0).toString(),
              QStringLiteral("t/h"));
 }
 
 void TestHistorian::fullQueueIsReportedAndDropsNewSamples()
 {
     QTemporaryDir dir;
-    HistorianConfig config = sqliteConfig(dir);
+    HistorianConfig config = archiveConfig(dir);
     config.maxQueuedSamples = 10;
     config.batchRows = 1000;
     config.batchIntervalMs = 600000;  // the writer waits: the queue can only fill up
@@ -380,17 +443,19 @@ void TestHistorian::fullQueueIsReportedAndDropsNewSamples()
 
 void TestHistorian::openFailuresNameTheCause()
 {
+    if (!onSqlite())
+        QSKIP("SQLite only");
     QTemporaryDir dir;
     Historian historian;
     QString error;
-    HistorianConfig config = sqliteConfig(dir);
+    HistorianConfig config = archiveConfig(dir);
     config.driver = "QNOSUCHDRIVER";
     QVERIFY(!historian.open(config, &error));
     QVERIFY2(error.contains("QNOSUCHDRIVER"), qPrintable(error));
     QFile blocker(dir.filePath("plain-file"));
     QVERIFY(blocker.open(QIODevice::WriteOnly));
     blocker.close();
-    config = sqliteConfig(dir, "plain-file/archive.sqlite");
+    config = archiveConfig(dir, "plain-file/archive.sqlite");
     QVERIFY(!historian.open(config, &error));
     QVERIFY2(error.contains("plain-file"), qPrintable(error));
     QVERIFY(!historian.isOpen());
@@ -398,16 +463,18 @@ void TestHistorian::openFailuresNameTheCause()
     historian.appendSamples(0, {1}, {1.0});  // closed: ignored, no crash
     historian.flush();
     // A newer schema is refused rather than misread.
-    config = sqliteConfig(dir);
+    config = archiveConfig(dir);
     QVERIFY(historian.open(config, &error));
     historian.close();
-    sqlColumn(config.database, "UPDATE meta SET value = '99' WHERE key = 'schema_version'");
+    sqlColumn(config, "UPDATE meta SET value = '99' WHERE key = 'schema_version'");
     QVERIFY(!historian.open(config, &error));
     QVERIFY2(error.contains("schema version 99"), qPrintable(error));
 }
 
 void TestHistorian::settingsRoundTrip()
 {
+    if (!onSqlite())
+        QSKIP("SQLite only");
     QTemporaryDir dir;
     QSettings settings(dir.filePath("verstak.ini"), QSettings::IniFormat);
     HistorianConfig defaults;
@@ -433,6 +500,8 @@ void TestHistorian::settingsRoundTrip()
 
 void TestHistorian::killedWriterLeavesAConsistentArchive()
 {
+    if (!onSqlite())
+        QSKIP("SQLite only");
     QTemporaryDir dir;
     const QString path = dir.filePath("killed.sqlite");
     const int tags = 4;
