@@ -63,50 +63,6 @@ double doubleOrNaN(const QVariant& value)
     return value.isNull() ? kNaN : value.toDouble();
 }
 
-// Opens a connection named `name` in the calling thread (QSqlDatabase connections belong to
-// the thread that made them).
-bool openConnection(const HistorianConfig& config, const QString& name, QString* error)
-{
-    QSqlDatabase db = QSqlDatabase::addDatabase(config.driver, name);
-    if (!db.isValid()) {
-        *error = QStringLiteral("the Qt SQL driver %1 is not available (installed: %2)")
-                     .arg(config.driver, QSqlDatabase::drivers().join(QStringLiteral(", ")));
-        return false;
-    }
-    db.setDatabaseName(config.database);
-    if (isSqlite(config)) {
-        // Wait for the other connection's write transaction instead of failing at once.
-        db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=10000"));
-    } else {
-        db.setHostName(config.host);
-        if (config.port > 0)
-            db.setPort(config.port);
-        db.setUserName(config.user);
-        db.setPassword(config.password);
-    }
-    if (!db.open()) {
-        *error = QStringLiteral("cannot open the archive %1: %2").arg(config.database, describe(db.lastError()));
-        return false;
-    }
-    if (!isSqlite(config)) {
-        // "relation already exists, skipping" on every reopen is not worth printing.
-        QSqlQuery(db).exec(QStringLiteral("SET client_min_messages = warning"));
-    }
-    if (isSqlite(config)) {
-        QSqlQuery pragma(db);
-        // WAL: readers never block the writer and a killed writer's open transaction is
-        // simply not in the log. synchronous=NORMAL keeps every commit across a process
-        // crash (only a power loss may lose the last commits, never consistency).
-        for (const char* sql : {"PRAGMA journal_mode=WAL", "PRAGMA synchronous=NORMAL"}) {
-            if (!pragma.exec(QLatin1String(sql))) {
-                *error = QStringLiteral("%1 on %2: %3").arg(QLatin1String(sql), config.database, describe(pragma.lastError()));
-                return false;
-            }
-        }
-    }
-    return true;
-}
-
 void closeConnection(const QString& name)
 {
     {
@@ -213,6 +169,49 @@ QString shortest(double value)
 }
 
 }  // namespace
+
+// QSqlDatabase connections belong to the thread that made them: each thread opens its own.
+bool openHistorianConnection(const HistorianConfig& config, const QString& name, QString* error)
+{
+    QSqlDatabase db = QSqlDatabase::addDatabase(config.driver, name);
+    if (!db.isValid()) {
+        *error = QStringLiteral("the Qt SQL driver %1 is not available (installed: %2)")
+                     .arg(config.driver, QSqlDatabase::drivers().join(QStringLiteral(", ")));
+        return false;
+    }
+    db.setDatabaseName(config.database);
+    if (isSqlite(config)) {
+        // Wait for the other connection's write transaction instead of failing at once.
+        db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=10000"));
+    } else {
+        db.setHostName(config.host);
+        if (config.port > 0)
+            db.setPort(config.port);
+        db.setUserName(config.user);
+        db.setPassword(config.password);
+    }
+    if (!db.open()) {
+        *error = QStringLiteral("cannot open the archive %1: %2").arg(config.database, describe(db.lastError()));
+        return false;
+    }
+    if (!isSqlite(config)) {
+        // "relation already exists, skipping" on every reopen is not worth printing.
+        QSqlQuery(db).exec(QStringLiteral("SET client_min_messages = warning"));
+    }
+    if (isSqlite(config)) {
+        QSqlQuery pragma(db);
+        // WAL: readers never block the writer and a killed writer's open transaction is
+        // simply not in the log. synchronous=NORMAL keeps every commit across a process
+        // crash (only a power loss may lose the last commits, never consistency).
+        for (const char* sql : {"PRAGMA journal_mode=WAL", "PRAGMA synchronous=NORMAL"}) {
+            if (!pragma.exec(QLatin1String(sql))) {
+                *error = QStringLiteral("%1 on %2: %3").arg(QLatin1String(sql), config.database, describe(pragma.lastError()));
+                return false;
+            }
+        }
+    }
+    return true;
+}
 
 // ---- settings -----------------------------------------------------------------------------
 
@@ -346,7 +345,7 @@ void Historian::Impl::runWriter(std::promise<QString>* opened)
 {
     {
         QString error;
-        if (!openConnection(config, writeConnection, &error)) {
+        if (!openHistorianConnection(config, writeConnection, &error)) {
             {
                 std::lock_guard lock(mutex);
                 writerRunning = false;
@@ -587,7 +586,7 @@ bool Historian::open(const HistorianConfig& config, QString* error)
     d_->readConnection = uniqueConnectionName("read");
     d_->writeConnection = uniqueConnectionName("write");
     double last = kNaN;
-    if (!openConnection(config, d_->readConnection, error) || !d_->prepareArchive(error, &last)) {
+    if (!openHistorianConnection(config, d_->readConnection, error) || !d_->prepareArchive(error, &last)) {
         closeConnection(d_->readConnection);
         d_->readConnection.clear();
         return false;

@@ -62,6 +62,12 @@ struct HistorianConfig
 /// (QStandardPaths::AppDataLocation/historian/<name>.sqlite).
 QString defaultHistorianPath(const QString& name);
 
+/// Opens a QtSql connection named `connectionName` in the calling thread to the archive of
+/// `config`, set up like the Historian's own (SQLite: WAL, synchronous=NORMAL, a busy
+/// timeout), for tools and tests that read or write the archive directly. The connection is
+/// added even on failure: remove it with QSqlDatabase::removeDatabase() when done.
+bool openHistorianConnection(const HistorianConfig& config, const QString& connectionName, QString* error);
+
 struct HistorianViolation
 {
     QString tag, side;  // side: "low" / "high"

@@ -58,15 +58,10 @@ HistorianConfig freshArchive(Setup& setup, QVector<int>* ids)
     } else {
         const QString name = QStringLiteral("bench-drop");
         {
-            QSqlDatabase db = QSqlDatabase::addDatabase(config.driver, name);
-            db.setDatabaseName(config.database);
-            db.setHostName(config.host);
-            if (config.port > 0)
-                db.setPort(config.port);
-            db.setUserName(config.user);
-            if (!db.open())
-                throw std::runtime_error("cannot open the PostgreSQL database: " + db.lastError().text().toStdString());
-            QSqlQuery query(db);
+            QString error;
+            if (!openHistorianConnection(config, name, &error))
+                throw std::runtime_error(error.toStdString());
+            QSqlQuery query(QSqlDatabase::database(name));
             for (const char* table : {"samples", "tags", "violations", "decisions", "runs", "meta"})
                 query.exec(QStringLiteral("DROP TABLE IF EXISTS %1").arg(QLatin1String(table)));
         }
@@ -90,16 +85,10 @@ double rawCase(Setup& setup, const std::function<void(QSqlDatabase&, const QVect
     const QString name = QStringLiteral("bench-raw");
     double seconds = 0;
     {
-        QSqlDatabase db = QSqlDatabase::addDatabase(config.driver, name);
-        db.setDatabaseName(config.database);
-        db.setHostName(config.host);
-        if (config.port > 0)
-            db.setPort(config.port);
-        db.setUserName(config.user);
-        if (!db.open())
-            throw std::runtime_error(db.lastError().text().toStdString());
-        if (config.driver == QLatin1String("QSQLITE"))
-            QSqlQuery(db).exec(QStringLiteral("PRAGMA synchronous=NORMAL"));  // as the Historian does
+        QString error;
+        if (!openHistorianConnection(config, name, &error))  // WAL, synchronous=NORMAL as the Historian's
+            throw std::runtime_error(error.toStdString());
+        QSqlDatabase db = QSqlDatabase::database(name);
         const auto start = Clock::now();
         body(db, ids);
         seconds = secondsSince(start);
@@ -116,9 +105,12 @@ void check(bool ok, const QSqlQuery& query)
 
 const QString kInsert = QStringLiteral("INSERT INTO samples (tag_id, t, value) VALUES (?, ?, ?)");
 
-double autocommit(Setup& setup, int rows)
+// Prepared single-row INSERTs: each its own transaction (autocommit), or all in one.
+double singleRowInserts(Setup& setup, int rows, bool oneTransaction)
 {
-    return rawCase(setup, [rows](QSqlDatabase& db, const QVector<int>& ids) {
+    return rawCase(setup, [rows, oneTransaction](QSqlDatabase& db, const QVector<int>& ids) {
+        if (oneTransaction)
+            db.transaction();
         QSqlQuery query(db);
         check(query.prepare(kInsert), query);
         for (int i = 0; i < rows; ++i) {
@@ -127,22 +119,8 @@ double autocommit(Setup& setup, int rows)
             query.bindValue(2, 0.5 * i);
             check(query.exec(), query);
         }
-    });
-}
-
-double oneTransactionLoop(Setup& setup, int rows)
-{
-    return rawCase(setup, [rows](QSqlDatabase& db, const QVector<int>& ids) {
-        db.transaction();
-        QSqlQuery query(db);
-        check(query.prepare(kInsert), query);
-        for (int i = 0; i < rows; ++i) {
-            query.bindValue(0, ids[i % ids.size()]);
-            query.bindValue(1, double(i / ids.size()));
-            query.bindValue(2, 0.5 * i);
-            check(query.exec(), query);
-        }
-        db.commit();
+        if (oneTransaction)
+            db.commit();
     });
 }
 
@@ -254,9 +232,9 @@ int main(int argc, char** argv)
                     sqlite ? "SQLite WAL synchronous=NORMAL" : "PostgreSQL", setup.tags, rows, rows / 10, repeats);
         std::printf("# case, rows/s, x peer, producer us/step\n");
         const int peerRows = rows / 10;  // autocommit is slow; a tenth of the rows is plenty
-        const double peerRate = peerRows / bestOf(repeats, [&] { return autocommit(setup, peerRows); });
+        const double peerRate = peerRows / bestOf(repeats, [&] { return singleRowInserts(setup, peerRows, false); });
         std::printf("peer: one row per transaction (autocommit), %.0f, 1.00, -\n", peerRate);
-        const double loopRate = rows / bestOf(repeats, [&] { return oneTransactionLoop(setup, rows); });
+        const double loopRate = rows / bestOf(repeats, [&] { return singleRowInserts(setup, rows, true); });
         std::printf("raw: one transaction, prepared exec loop, %.0f, %.2f, -\n", loopRate, loopRate / peerRate);
         const double batchRate = rows / bestOf(repeats, [&] { return oneTransactionExecBatch(setup, rows); });
         std::printf("raw: one transaction, execBatch bound arrays, %.0f, %.2f, -\n", batchRate, batchRate / peerRate);

@@ -39,24 +39,16 @@ QVariantList sqlColumn(const HistorianConfig& config, const QString& sql)
 {
     QVariantList column;
     const QString name = QStringLiteral("test-raw");
-    {
-        QSqlDatabase db = QSqlDatabase::addDatabase(config.driver, name);
-        db.setDatabaseName(config.database);
-        db.setHostName(config.host);
-        if (config.port > 0)
-            db.setPort(config.port);
-        db.setUserName(config.user);
-        if (db.open()) {
-            QSqlQuery query(db);
-            if (query.exec(sql))
-                while (query.next())
-                    column.append(query.value(0));
-            else
-                qWarning() << sql << query.lastError().text();
-        } else {
-            qWarning() << db.lastError().text();
-        }
-        db.close();
+    QString error;
+    if (openHistorianConnection(config, name, &error)) {
+        QSqlQuery query(QSqlDatabase::database(name));
+        if (query.exec(sql))
+            while (query.next())
+                column.append(query.value(0));
+        else
+            qWarning() << sql << query.lastError().text();
+    } else {
+        qWarning() << error;
     }
     QSqlDatabase::removeDatabase(name);
     return column;
