@@ -58,6 +58,7 @@ QVariant nullableDouble(double value)
     return std::isnan(value) ? QVariant(QMetaType::fromType<double>()) : QVariant(value);
 }
 
+// SQLite stores a bound NaN (a bad value) as NULL; both read back as NaN.
 double doubleOrNaN(const QVariant& value)
 {
     return value.isNull() ? kNaN : value.toDouble();
@@ -357,6 +358,8 @@ void Historian::Impl::runWriter(std::promise<QString>* opened)
         opened->set_value(QString());
         QSqlDatabase db = QSqlDatabase::database(writeConnection, false);
         WriterStatements statements(db);
+        bool failing = false;  // the last batch failed
+        int attempts = 0;       // failed tries of the current batch on a live server connection
 
         std::unique_lock lock(mutex);
         for (;;) {
@@ -390,7 +393,39 @@ void Historian::Impl::runWriter(std::promise<QString>* opened)
             double maxTime = kNaN;
             const QString failure = writeBatch(db, statements, batch, &rowsWritten, &maxTime);
 
+            bool keepBatch = false;
+            if (failure.isEmpty()) {
+                attempts = 0;
+            } else {
+                statements = WriterStatements(db);  // prepared again next time
+                if (!isSqlite(config)) {
+                    // A server that went away: reconnect. While it cannot be reached the batch is
+                    // kept and tried again every second (new samples queue up to
+                    // maxQueuedSamples); a batch that fails on a live connection is tried twice more.
+                    db.close();
+                    keepBatch = !db.open() || ++attempts <= 2;
+                }
+            }
+
             lock.lock();
+            // Said once per run of failing batches, not every time while a server is down.
+            const bool report = !failure.isEmpty() && !failing;
+            failing = !failure.isEmpty();
+            if (report) {
+                lock.unlock();
+                emit owner->writeFailed(failure);
+                lock.lock();
+            }
+            // A flush or close waiting for this batch gets "failed" now instead of a retry.
+            if (keepBatch && !stopping && flushTarget <= doneItems) {
+                for (auto it = batch.rbegin(); it != batch.rend(); ++it)
+                    queue.push_front(std::move(*it));
+                queuedSamples += rows;
+                takenItems -= qint64(batch.size());
+                wakeWriter.wait_for(lock, std::chrono::seconds(1), [this] { return stopping || flushTarget > doneItems; });
+                continue;
+            }
+            attempts = 0;
             doneItems += qint64(batch.size());
             if (failure.isEmpty()) {
                 written += rowsWritten;
@@ -400,11 +435,6 @@ void Historian::Impl::runWriter(std::promise<QString>* opened)
                 dropped += rows;
             }
             committed.notify_all();
-            if (!failure.isEmpty()) {
-                lock.unlock();
-                emit owner->writeFailed(failure);
-                lock.lock();
-            }
         }
         writerRunning = false;
         committed.notify_all();
@@ -446,6 +476,8 @@ QString Historian::Impl::writeBatch(QSqlDatabase& db, WriterStatements& statemen
         rows.swap(unique);
     }
 
+    if (!db.isOpen())
+        return QStringLiteral("historian: not connected to the archive database %1").arg(config.database);
     QString error;
     if (statements.rowsPerStatement == 0 && !statements.prepare(std::max(1, config.rowsPerStatement), &error))
         return error;
@@ -708,8 +740,14 @@ void Historian::appendSamples(double time_s, const QVector<int>& tagIds, const Q
                              .arg(d_->config.maxQueuedSamples));
 }
 
+// Journal entries the schema would refuse are refused here, so that they cannot fail (and
+// lose) the batch of samples they would be committed with.
 void Historian::recordViolation(const HistorianViolation& v)
 {
+    if (v.tag.isEmpty() || v.side.isEmpty() || !std::isfinite(v.start_s)) {
+        emit writeFailed(QStringLiteral("historian: a violation needs a tag, a side and a finite start time; not recorded"));
+        return;
+    }
     std::lock_guard lock(d_->mutex);
     if (d_->writerRunning)
         d_->enqueue(v, 0);
@@ -717,6 +755,10 @@ void Historian::recordViolation(const HistorianViolation& v)
 
 void Historian::recordDecision(const HistorianDecision& decision)
 {
+    if (!std::isfinite(decision.time_s)) {
+        emit writeFailed(QStringLiteral("historian: a decision needs a finite time; not recorded"));
+        return;
+    }
     std::lock_guard lock(d_->mutex);
     if (d_->writerRunning)
         d_->enqueue(decision, 0);
@@ -784,7 +826,7 @@ QVector<QPointF> Historian::samples(const QString& tag, double t0_s, double t1_s
     if (maxPoints <= 0 || count <= maxPoints) {
         points.reserve(int(count));
         while (query.next())
-            points.append(QPointF(query.value(0).toDouble(), query.value(1).toDouble()));
+            points.append(QPointF(query.value(0).toDouble(), doubleOrNaN(query.value(1))));
         return points;
     }
 
@@ -808,13 +850,15 @@ QVector<QPointF> Historian::samples(const QString& tag, double t0_s, double t1_s
         }
     };
     while (query.next()) {
-        const QPointF p(query.value(0).toDouble(), query.value(1).toDouble());
+        const QPointF p(query.value(0).toDouble(), doubleOrNaN(query.value(1)));
         const int b = width > 0 ? std::min(buckets - 1, int((p.x() - first) / width)) : 0;
         if (b != bucket) {
             emitBucket();
             bucket = b;
             low = high = p;
-        } else {
+        } else if (std::isnan(low.y())) {  // a NaN (bad value) is kept only if the bucket has nothing else
+            low = high = p;
+        } else if (!std::isnan(p.y())) {
             if (p.y() < low.y())
                 low = p;
             if (p.y() > high.y())
@@ -946,7 +990,7 @@ bool Historian::exportCsv(const QString& path, const QStringList& tags, double t
             writeRow();
             rowTime = t;
         }
-        cells[columnOf.value(query.value(1).toInt())] = shortest(query.value(2).toDouble());
+        cells[columnOf.value(query.value(1).toInt())] = shortest(doubleOrNaN(query.value(2)));
     }
     writeRow();
     if (!file.commit()) {

@@ -108,7 +108,8 @@ public:
     /// Insert, or update end/peak of the violation with the same tag and start_s.
     void recordViolation(const HistorianViolation& v);
     void recordDecision(const HistorianDecision& d);
-    /// Blocks until everything queued before the call is committed (or failed).
+    /// Blocks until everything queued before the call is committed (or failed: a flush does
+    /// not wait for an unreachable server, whose batches are otherwise kept and retried).
     void flush();
 
     qint64 samplesWritten() const;  // sample rows committed since open()
@@ -131,8 +132,9 @@ public:
                    QString* error) const;
 
 signals:
-    /// A batch failed to commit, the queue overflowed, or the connection broke. Emitted from
-    /// the writer thread (queued to receivers in other threads).
+    /// A batch failed to commit (said once per run of failures), the queue overflowed, or an
+    /// entry was refused. Emitted from the writer thread for batch failures (queued to
+    /// receivers in other threads), else from the caller's.
     void writeFailed(const QString& message);
 
 private:

@@ -209,6 +209,12 @@ void TestHistorian::rangeQueryReturnsExactlyTheAppendedValues()
     QVERIFY(historian.samples("A", 200, 100).isEmpty());
     // maxPoints above the row count returns the raw rows.
     QCOMPARE(historian.samples("A", 0, 499, 1000).size(), 500);
+    // A bad (NaN) value is archived as such, not as 0.
+    historian.appendSamples(1000, {a}, {kNaN});
+    historian.flush();
+    const QVector<QPointF> bad = historian.samples("A", 1000, 1000);
+    QCOMPARE(bad.size(), 1);
+    QVERIFY(std::isnan(bad[0].y()));
 }
 
 void TestHistorian::decimationKeepsEachBucketsMinimumAndMaximum()
@@ -309,6 +315,16 @@ void TestHistorian::violationIsInsertedThenUpdatedWhenItEnds()
     QCOMPARE(found[0].peak, 0.987);
     QCOMPARE(found[0].limit, 0.995);
     QCOMPARE(historian.violations(181, 499).size(), 0);
+    // An entry the schema would refuse is refused at once and does not cost the batch.
+    QSignalSpy failures(&historian, &Historian::writeFailed);
+    historian.recordViolation({"", "low", 1.0, kNaN, 0, 0});
+    historian.recordViolation({"AT-102", "low", kNaN, kNaN, 0, 0});
+    QCOMPARE(failures.count(), 2);
+    const int id = historian.registerTag("AT-102", "mol/mol", "");
+    historian.appendSamples(1.0, {id}, {0.99});
+    historian.flush();
+    QCOMPARE(historian.samplesWritten(), qint64(1));
+    QCOMPARE(failures.count(), 2);
     QCOMPARE(historian.violations(520, 2000).value(0).tag, QStringLiteral("PT-101"));
 }
 
