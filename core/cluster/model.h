@@ -76,12 +76,16 @@ private:
     std::vector<std::vector<int>> stationsOn_;
 };
 
-/// Lower bound on the lot time of any launch order on this tool:
-///   max( every wafer type's path alone (robot's first turn from its home port, every pick,
-///        turn to the next port and place, every operation),
-///        every module and link: earliest first arrival + Σ (operation + pick-out) over
-///        all its visits + shortest remaining path after a pick-out,
-///        every robot: Σ (pick + place) of the transfers it must do ).
+/// Lower bound on the lot time of any launch order, any dispatching and any blocking on
+/// this tool (the argument is in lowerBound() in model.cpp): the maximum of
+///   * every wafer type's path alone;
+///   * every module and link buffer: the single-machine bound over its visits (earliest
+///     start of a placement into it + Σ (place + operation + pick) + shortest remaining
+///     path), maximised over subsets of the visiting types;
+///   * every robot: earliest first pick + Σ (pick + place) + the fewest turns between
+///     ports its arms allow + shortest remaining path after its last placement;
+///   * every pair of stations a → b that all wafers through them visit in that order: a
+///     two-machine relaxation, minimised over every sequence of the wafers on a.
 struct LowerBound
 {
     double value = 0.0;
