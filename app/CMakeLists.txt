@@ -33,6 +33,9 @@ add_executable(verstak main.cpp)
 target_link_libraries(verstak PRIVATE verstak_app_lib verstak_warnings)
 vtk_module_autoinit(TARGETS verstak MODULES ${VTK_LIBRARIES})
 
-add_executable(verstak-cli cli/main.cpp cli/cli.cpp cli/cli.h)
-target_link_libraries(verstak-cli PRIVATE verstak_app_lib verstak_warnings)
+add_executable(verstak-cli cli/main.cpp cli/cli.cpp cli/cli.h cli/mpi.cpp cli/mpi.h)
+# MPI only here: under mpirun the CLI splits a command's work over the processes.
+target_link_libraries(verstak-cli PRIVATE verstak_app_lib verstak_warnings MPI::MPI_C)
+# The C API from C++: keep OpenMPI's deprecated C++ bindings (libmpi_cxx) out.
+target_compile_definitions(verstak-cli PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 vtk_module_autoinit(TARGETS verstak-cli MODULES ${VTK_LIBRARIES})

@@ -1,5 +1,7 @@
 #include "cli/cli.h"
 
+#include "cli/mpi.h"
+
 #include "FigureExport.h"
 #include "ReportWriter.h"
 #include "SceneRenderer.h"
@@ -11,11 +13,13 @@
 #include <QFileInfo>
 #include <QImage>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <string>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -267,6 +271,18 @@ int main(int argc, char** argv)
         if (std::find(command->options.begin(), command->options.end(), name) == command->options.end())
             usageError("unknown option --" + name + " for '" + a.domain + " " + a.command + "'");
 
+    // Under mpirun every process runs this; rank 0 alone prints and writes files.
+    mpi::Session session;
+    const bool root = session.rank() == 0;
+    const bool split = session.size() > 1 && command->runPart && command->mergeParts;
+    if (session.size() > 1 && !split && !root)
+        return Ok; // a command that does not split runs on rank 0 only
+    if (!root)
+    {
+        a.quiet = true;
+        a.printJson = false;
+    }
+
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("verstak-cli"));
     QApplication::setApplicationVersion(QStringLiteral(VERSTAK_VERSION));
@@ -274,10 +290,47 @@ int main(int argc, char** argv)
     verstak::CommandInput input;
     input.path = a.input;
     input.options = a.options;
-    verstak::Progress progress(stderrProgress(a.quiet));
+    // Processes on one machine share its cores unless --threads says otherwise.
+    const auto& accepted = command->options;
+    if (split && session.localSize() > 1 && !input.options.count("threads") &&
+        std::find(accepted.begin(), accepted.end(), "threads") != accepted.end())
+        input.options["threads"] = std::to_string(
+            std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / session.localSize()));
+    const auto printer = stderrProgress(a.quiet);
+    verstak::Progress progress([&session, printer](double fraction, const std::string& message) {
+        if (session.size() > 1 && g_progress && session.peerCancelled())
+            g_progress->cancel(); // another process was interrupted or failed
+        if (printer)
+            printer(fraction, message);
+    });
     verstak::RunOutput output;
-    try
-    {
+    int code = Ok;
+    std::string message;
+    // Runs one step; a failure becomes (code, message) instead of an exception.
+    auto attempt = [&](const auto& step) {
+        try
+        {
+            step();
+            return true;
+        }
+        catch (const verstak::InputError& e)
+        {
+            code = BadInput;
+            message = std::string("error: ") + e.what();
+        }
+        catch (const verstak::Cancelled&)
+        {
+            code = Cancelled;
+            message = "cancelled";
+        }
+        catch (const std::exception& e)
+        {
+            code = RunFailed;
+            message = std::string("error: ") + e.what();
+        }
+        return false;
+    };
+    bool ok = attempt([&] {
         if (command->inputIsStudy)
         {
             input.study = studyfile::read(QString::fromStdString(a.input));
@@ -291,27 +344,62 @@ int main(int argc, char** argv)
             usageError("--set applies to studies; '" + a.command + "' reads " + command->usage);
         else if (!QFileInfo::exists(QString::fromStdString(a.input)))
             throw verstak::InputError(a.input, "no such file");
-
-        g_progress = &progress;
-        std::signal(SIGINT, onInterrupt);
-        std::signal(SIGTERM, onInterrupt);
-        output = command->run(input, progress);
-        g_progress = nullptr;
-    }
-    catch (const verstak::InputError& e)
+    });
+    g_progress = &progress;
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+    if (split)
     {
-        std::cerr << "verstak-cli: error: " << e.what() << "\n";
-        return BadInput;
+        // Each process searches its share; rank 0 merges the shares in rank order, which
+        // gives exactly the single-process result. Every process reaches the gather,
+        // also after a failure, so none waits forever.
+        verstak::Json part;
+        ok = ok && attempt([&] { part = command->runPart(input, session.rank(), session.size(), progress); });
+        if (!ok)
+            session.sendCancel();
+        const verstak::Json mine = {{"code", code}, {"message", message}, {"part", part}};
+        const std::vector<std::string> gathered = session.gather(mine.dump());
+        if (root)
+        {
+            std::vector<verstak::Json> parts;
+            bool cancelled = false;
+            code = Ok;
+            for (const auto& text : gathered)
+            {
+                const verstak::Json envelope = verstak::Json::parse(text);
+                const int partCode = envelope["code"].get<int>();
+                cancelled |= partCode == Cancelled;
+                if (partCode != Ok && partCode != Cancelled && code == Ok)
+                {
+                    code = partCode; // the first real failure, in rank order
+                    message = envelope["message"].get<std::string>();
+                }
+                parts.push_back(envelope["part"]);
+            }
+            if (code == Ok && cancelled)
+            {
+                code = Cancelled;
+                message = "cancelled";
+            }
+            if (code == Ok)
+                attempt([&] { output = command->mergeParts(input, parts); });
+        }
+        code = session.broadcast(code);
+        if (!root)
+            return code;
     }
-    catch (const verstak::Cancelled&)
+    else if (ok)
+        attempt([&] { output = command->run(input, progress); });
+    g_progress = nullptr;
+    if (code == Cancelled)
     {
         std::cerr << "\nverstak-cli: cancelled\n";
         return Cancelled;
     }
-    catch (const std::exception& e)
+    if (code != Ok)
     {
-        std::cerr << "verstak-cli: error: " << e.what() << "\n";
-        return RunFailed;
+        std::cerr << "verstak-cli: " << message << "\n";
+        return code;
     }
 
     const QString dir = a.outDir.empty()

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -358,7 +359,10 @@ RunOutput makeLayoutSearchOutput(const Study& study, const LayoutSearchResult& s
                    {"deadlocked", search.deadlocked},
                    {"min_lower_bound", search.minLowerBound},
                    {"found", search.found},
+                   {"pruning", "a layout is pruned when its lower bound exceeds the base layout's best lot time"},
                    {"layouts", records}};
+    if (std::isfinite(search.pruneAbove))
+        result["prune_above"] = search.pruneAbove;
     if (search.found)
     {
         result["best_layout"] = {{"index", search.bestIndex},
@@ -375,6 +379,8 @@ RunOutput makeLayoutSearchOutput(const Study& study, const LayoutSearchResult& s
                      {"its lower bound, s", formatNumber(search.bestLowerBound, 8)},
                      {"gap to its bound, %", formatNumber(gapPercent(search.bestTime, search.bestLowerBound), 4)},
                      {"min bound over the range, s", formatNumber(search.minLowerBound, 8)},
+                     {"pruned above (base layout's lot time), s",
+                      std::isfinite(search.pruneAbove) ? formatNumber(search.pruneAbove, 8) : "no pruning (base deadlocks)"},
                      {"layouts evaluated / pruned / deadlocked", std::to_string(search.evaluated) + " / " +
                                                                     std::to_string(search.pruned) + " / " +
                                                                     std::to_string(search.deadlocked)}};
@@ -412,6 +418,60 @@ int optionThreads(const CommandInput& in)
     return static_cast<int>(optionIndex(in, "threads", 0));
 }
 
+/// The layout index range [first, end) that --first/--count select.
+std::pair<std::uint64_t, std::uint64_t> searchRange(const Study& study, const CommandInput& in)
+{
+    const std::uint64_t total = layoutCount(study);
+    const std::uint64_t first = optionIndex(in, "first", 0);
+    const std::uint64_t count = optionIndex(in, "count", total);
+    if (first >= total)
+        throw InputError("--first", std::to_string(first) + " is beyond the last layout index " +
+                                        std::to_string(total - 1));
+    return {first, count > total - first ? total : first + count};
+}
+
+/// A part of a layout search as JSON, for handing between processes; doubles survive the
+/// round trip exactly (nlohmann writes the shortest text that reads back the same).
+Json layoutSearchJson(const LayoutSearchResult& r)
+{
+    Json records = Json::array();
+    for (const auto& record : r.records)
+        records.push_back({record.index, record.lowerBound, record.evaluated, record.deadlocked, record.bestTime});
+    Json part = {{"first", r.first},         {"end", r.end},
+                 {"found", r.found},         {"best_index", r.bestIndex},
+                 {"best_time", r.bestTime},  {"best_lower_bound", r.bestLowerBound},
+                 {"best_order", r.bestOrder}, {"min_lower_bound", r.minLowerBound},
+                 {"evaluated", r.evaluated}, {"pruned", r.pruned},
+                 {"deadlocked", r.deadlocked}, {"records", records}};
+    if (std::isfinite(r.pruneAbove))
+        part["prune_above"] = r.pruneAbove;
+    return part;
+}
+
+LayoutSearchResult layoutSearchFromJson(const Study& study, const Json& part)
+{
+    LayoutSearchResult r;
+    r.first = part.at("first").get<std::uint64_t>();
+    r.end = part.at("end").get<std::uint64_t>();
+    r.found = part.at("found").get<bool>();
+    r.bestIndex = part.at("best_index").get<std::uint64_t>();
+    r.bestTime = part.at("best_time").get<double>();
+    r.bestLowerBound = part.at("best_lower_bound").get<double>();
+    r.bestOrder = part.at("best_order").get<LaunchOrder>();
+    r.minLowerBound = part.at("min_lower_bound").get<double>();
+    r.pruneAbove = part.contains("prune_above") ? part.at("prune_above").get<double>()
+                                                : std::numeric_limits<double>::infinity();
+    r.evaluated = part.at("evaluated").get<std::int64_t>();
+    r.pruned = part.at("pruned").get<std::int64_t>();
+    r.deadlocked = part.at("deadlocked").get<std::int64_t>();
+    for (const auto& item : part.at("records"))
+        r.records.push_back({item.at(0).get<std::uint64_t>(), item.at(1).get<double>(), item.at(2).get<bool>(),
+                             item.at(3).get<bool>(), item.at(4).get<double>()});
+    if (r.found)
+        r.bestLayout = layoutAt(study, r.bestIndex);
+    return r;
+}
+
 } // namespace
 
 Domain domain()
@@ -431,19 +491,32 @@ Domain domain()
     search.name = "search-layout";
     search.usage = "STUDY.json [--first I] [--count N] [--threads N]";
     search.summary = "branch and bound over permutations of layout_search.movable_modules: best layout, its lot "
-                     "time and launch order, gap to the lower bound; --first/--count select an index range so a "
-                     "search can be split over processes";
+                     "time and launch order, gap to the lower bound; --first/--count select an index range, and "
+                     "under mpirun the range is split over the processes with the same result as one process";
     search.options = {"first", "count", "threads"};
-    search.run = [](const CommandInput& in, Progress& progress) {
+    search.runPart = [](const CommandInput& in, int part, int parts, Progress& progress) {
         const Study study = parseStudy(in.study, in.path);
-        const std::uint64_t total = layoutCount(study);
-        const std::uint64_t first = optionIndex(in, "first", 0);
-        const std::uint64_t count = optionIndex(in, "count", total);
-        if (first >= total)
-            throw InputError("--first", std::to_string(first) + " is beyond the last layout index " +
-                                            std::to_string(total - 1));
-        const std::uint64_t end = count > total - first ? total : first + count;
-        return makeLayoutSearchOutput(study, searchLayouts(study, first, end, progress, optionThreads(in)));
+        const auto [first, end] = searchRange(study, in);
+        // Contiguous shares of the range; part p gets [first + n·p/parts, first + n·(p+1)/parts).
+        const std::uint64_t n = end - first;
+        const auto share = [&](int p) { return first + n * static_cast<std::uint64_t>(p) / static_cast<std::uint64_t>(parts); };
+        return layoutSearchJson(searchLayouts(study, share(part), share(part + 1), progress, optionThreads(in)));
+    };
+    search.mergeParts = [](const CommandInput& in, const std::vector<Json>& parts) {
+        const Study study = parseStudy(in.study, in.path);
+        std::vector<LayoutSearchResult> results;
+        for (const auto& part : parts)
+            results.push_back(layoutSearchFromJson(study, part));
+        LayoutSearchResult merged = mergeLayoutSearches(results);
+        // The whole requested range, also where the last parts are empty.
+        const auto [first, end] = searchRange(study, in);
+        merged.first = first;
+        merged.end = end;
+        return makeLayoutSearchOutput(study, merged);
+    };
+    search.run = [runPart = search.runPart, mergeParts = search.mergeParts](const CommandInput& in,
+                                                                             Progress& progress) {
+        return mergeParts(in, {runPart(in, 0, 1, progress)});
     };
 
     Domain cluster;

@@ -388,30 +388,49 @@ LayoutSearchResult searchLayouts(const Study& study, std::uint64_t first, std::u
     result.first = first;
     result.end = end;
     result.minLowerBound = std::numeric_limits<double>::infinity();
-    const double span = static_cast<double>(std::max<std::uint64_t>(1, end - first));
+    result.pruneAbove = std::numeric_limits<double>::infinity();
+    // +1: the base layout's search when the range does not contain it.
+    const bool baseOutside = first > 0 && first < end;
+    const double span = static_cast<double>(end - first + (baseOutside ? 1 : 0));
+    double done = 0.0;
+    auto searchLayout = [&](const Tool& tool) {
+        const double from = done / std::max(1.0, span);
+        done += 1.0;
+        return searchOrdersIn(tool, progress, threads, from, done / std::max(1.0, span));
+    };
+    if (baseOutside)
+    {
+        progress.report(0.0, "cluster: base layout (pruning threshold)");
+        try
+        {
+            result.pruneAbove = searchLayout(Tool(study, layoutAt(study, 0))).bestTime;
+        }
+        catch (const DeadlockError&)
+        {
+        }
+    }
     for (std::uint64_t index = first; index < end; ++index)
     {
-        const double from = static_cast<double>(index - first) / span;
-        progress.report(from, "cluster: layout " + std::to_string(index));
+        progress.report(done / span, "cluster: layout " + std::to_string(index));
         const Layout layout = layoutAt(study, index);
         const Tool tool(study, layout);
         LayoutRecord record;
         record.index = index;
         record.lowerBound = lowerBound(tool).value;
         result.minLowerBound = std::min(result.minLowerBound, record.lowerBound);
-        // Strict '>': a layout whose bound equals the incumbent might tie it with a lower
-        // index elsewhere; keeping it makes every split of the range give the same best.
-        if (result.found && record.lowerBound > result.bestTime)
+        // Strict '>': a layout whose bound equals the threshold might tie the base.
+        if (record.lowerBound > result.pruneAbove)
         {
             ++result.pruned;
             result.records.push_back(record);
+            done += 1.0;
             continue;
         }
         record.evaluated = true;
         ++result.evaluated;
         try
         {
-            const OrderSearchResult orders = searchOrdersIn(tool, progress, threads, from, from + 1.0 / span);
+            const OrderSearchResult orders = searchLayout(tool);
             record.bestTime = orders.bestTime;
             if (!result.found || orders.bestTime < result.bestTime)
             {
@@ -422,6 +441,8 @@ LayoutSearchResult searchLayouts(const Study& study, std::uint64_t first, std::u
                 result.bestLowerBound = record.lowerBound;
                 result.bestOrder = orders.best;
             }
+            if (index == 0)
+                result.pruneAbove = orders.bestTime;
         }
         catch (const DeadlockError&)
         {
@@ -443,6 +464,7 @@ LayoutSearchResult mergeLayoutSearches(const std::vector<LayoutSearchResult>& pa
         return merged;
     merged.first = std::numeric_limits<std::uint64_t>::max();
     merged.minLowerBound = std::numeric_limits<double>::infinity();
+    merged.pruneAbove = std::numeric_limits<double>::infinity();
     for (const auto& part : parts)
     {
         merged.first = std::min(merged.first, part.first);
@@ -450,6 +472,8 @@ LayoutSearchResult mergeLayoutSearches(const std::vector<LayoutSearchResult>& pa
         merged.evaluated += part.evaluated;
         merged.pruned += part.pruned;
         merged.deadlocked += part.deadlocked;
+        if (part.first < part.end)
+            merged.pruneAbove = part.pruneAbove; // the same in every part: the base layout's time
         if (part.first < part.end)
             merged.minLowerBound = std::min(merged.minLowerBound, part.minLowerBound);
         merged.records.insert(merged.records.end(), part.records.begin(), part.records.end());

@@ -55,7 +55,7 @@ struct LayoutRecord
 {
     std::uint64_t index = 0;
     double lowerBound = 0.0;
-    bool evaluated = false;             ///< false: pruned (bound > incumbent)
+    bool evaluated = false;             ///< false: pruned (bound > the base layout's lot time)
     bool deadlocked = false;            ///< every order deadlocked
     double bestTime = 0.0;              ///< evaluated, not deadlocked
 };
@@ -70,12 +70,17 @@ struct LayoutSearchResult
     double bestLowerBound = 0.0;        ///< the bound of the best layout
     LaunchOrder bestOrder;
     double minLowerBound = 0.0;         ///< min bound over the range: no layout in it beats this
+    double pruneAbove = 0.0;            ///< the base layout's best lot time (∞ if it deadlocks)
     std::int64_t evaluated = 0, pruned = 0, deadlocked = 0;
     std::vector<LayoutRecord> records;  ///< every layout of the range, in index order
 };
 
 /// Branch and bound over layout indices [first, end): compute the lower bound, skip a
-/// layout whose bound exceeds the best lot time found so far, else search its orders.
+/// layout whose bound exceeds the base layout's (index 0) best lot time, else search its
+/// orders. The threshold is that fixed incumbent rather than the running best so that
+/// which layouts are pruned — and hence every count and record — is the same for every
+/// split of the index range (over threads, processes or machines); a range without index
+/// 0 searches the base layout first, outside its records and counts.
 LayoutSearchResult searchLayouts(const Study& study, std::uint64_t first, std::uint64_t end, Progress& progress,
                                  int threads = -1);
 /// Combine the results of disjoint ranges (e.g. from several processes): best by

@@ -29,6 +29,11 @@ struct Command
     bool inputIsStudy = true;                    ///< parse the input as a JSON study (and apply --set)
     std::vector<std::string> options;            ///< extra "--name value" options it accepts
     std::function<RunOutput(const CommandInput&, Progress&)> run;
+    /// Optional, for work that splits into independent parts (e.g. one per MPI process):
+    /// runPart does part `part` of `parts` and returns it as JSON; mergeParts turns the
+    /// JSON of all parts, in part order, into exactly the output run() gives.
+    std::function<Json(const CommandInput&, int part, int parts, Progress&)> runPart;
+    std::function<RunOutput(const CommandInput&, const std::vector<Json>& parts)> mergeParts;
 };
 
 struct Domain
