@@ -12,6 +12,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <random>
 
 using namespace verstak;
 using namespace verstak::cluster;
@@ -384,10 +385,40 @@ TEST(Cluster, BadStudiesNameTheField)
     EXPECT_NE(withChange([](Json& j) { j["domain"] = "sdre"; }).find("domain"), std::string::npos);
 }
 
+namespace {
+void checkLayoutSearchSplits(const Study& study, bool expectPruning);
+} // namespace
+
 TEST(Cluster, LayoutSearchSplitIntoRangesEqualsOneRun)
 {
-    Json json = articleWithLot(2, 2);
-    const Study study = parseStudy(json, "article.json");
+    // 2 + 2 wafers: nothing is pruned; 2 + 0: the bound is within a few % and prunes most.
+    for (const auto& [type1, type2] : std::vector<std::pair<int, int>>{{2, 2}, {2, 0}})
+        checkLayoutSearchSplits(parseStudy(articleWithLot(type1, type2), "article.json"), type2 == 0);
+}
+
+TEST(Cluster, LayoutSearchCountsPrunedLayouts)
+{
+    // One type-1 wafer alone: every layout's bound is its path alone, which the
+    // simulation meets exactly, so every layout slower than the base is pruned.
+    const Study study = parseStudy(articleWithLot(1, 0), "article.json");
+    Progress progress;
+    const LayoutSearchResult search = searchLayouts(study, 0, layoutCount(study), progress, 1);
+    std::int64_t slower = 0;
+    for (std::uint64_t i = 0; i < layoutCount(study); ++i)
+    {
+        const Tool tool(study, layoutAt(study, i));
+        const double time = simulate(tool, {0}).lotTime;
+        EXPECT_NEAR(lowerBound(tool).value, time, 1e-9) << i;
+        slower += time > search.pruneAbove + 1e-9;
+    }
+    EXPECT_EQ(search.pruned, slower);
+    EXPECT_GT(search.pruned, 0);
+}
+
+namespace {
+
+void checkLayoutSearchSplits(const Study& study, bool expectPruning)
+{
     ASSERT_EQ(layoutCount(study), 24u);
     EXPECT_EQ(layoutAt(study, 0).modulePorts, study.layouts[0].modulePorts);
     Progress progress;
@@ -395,6 +426,14 @@ TEST(Cluster, LayoutSearchSplitIntoRangesEqualsOneRun)
     ASSERT_TRUE(whole.found);
     EXPECT_GE(whole.bestTime, whole.bestLowerBound);
     EXPECT_GE(whole.bestLowerBound, whole.minLowerBound);
+    EXPECT_EQ(whole.evaluated + whole.pruned, 24);
+    if (expectPruning)
+    {
+        EXPECT_GT(whole.pruned, 0);
+    }
+    // The pruning threshold is the base layout's best lot time, searched independently.
+    const Tool base(study, study.layouts[0]);
+    EXPECT_EQ(whole.pruneAbove, searchOrders(base, progress, 1).bestTime);
     for (const std::vector<std::uint64_t>& cuts :
          {std::vector<std::uint64_t>{0, 8, 16, 24}, std::vector<std::uint64_t>{0, 1, 5, 6, 13, 23, 24}})
     {
@@ -407,16 +446,117 @@ TEST(Cluster, LayoutSearchSplitIntoRangesEqualsOneRun)
         EXPECT_EQ(merged.bestOrder, whole.bestOrder);
         EXPECT_EQ(merged.bestLayout.modulePorts, whole.bestLayout.modulePorts);
         EXPECT_EQ(merged.minLowerBound, whole.minLowerBound);
-        EXPECT_EQ(merged.records.size(), 24u);
+        EXPECT_EQ(merged.pruneAbove, whole.pruneAbove);
+        EXPECT_EQ(merged.evaluated, whole.evaluated);
+        EXPECT_EQ(merged.pruned, whole.pruned);
+        ASSERT_EQ(merged.records.size(), 24u);
+        for (std::size_t i = 0; i < 24; ++i)
+        {
+            EXPECT_EQ(merged.records[i].evaluated, whole.records[i].evaluated) << i;
+            EXPECT_EQ(merged.records[i].bestTime, whole.records[i].bestTime) << i;
+            EXPECT_EQ(merged.records[i].lowerBound, whole.records[i].lowerBound) << i;
+        }
     }
-    // The best layout is at least as good as every layout evaluated without pruning.
+    // Pruning is safe: a pruned layout, searched anyway, is no better than the best found.
     for (const auto& record : whole.records)
     {
-        if (record.evaluated && !record.deadlocked)
+        const Tool tool(study, layoutAt(study, record.index));
+        if (!record.evaluated)
+        {
+            EXPECT_GT(record.lowerBound, whole.pruneAbove);
+            EXPECT_GT(searchOrders(tool, progress, 2).bestTime, whole.bestTime) << record.index;
+        }
+        else if (!record.deadlocked)
         {
             EXPECT_GE(record.bestTime, whole.bestTime);
         }
     }
+}
+
+} // namespace
+
+TEST(Cluster, LayoutSearchPartsThroughTheCommandEqualTheWholeRun)
+{
+    // The same route as verstak-cli under mpirun: runPart per process, JSON in between,
+    // mergeParts at rank 0 — the result JSON must equal the one-process run exactly.
+    const Domain cluster = domain();
+    const Command* search = findCommand(cluster, "search-layout");
+    ASSERT_NE(search, nullptr);
+    ASSERT_TRUE(search->runPart && search->mergeParts);
+    CommandInput in;
+    in.path = "article.json";
+    in.study = articleWithLot(2, 2);
+    in.options = {{"first", "2"}, {"count", "9"}, {"threads", "2"}};
+    Progress progress;
+    const RunOutput whole = search->run(in, progress);
+    for (const int processes : {2, 3, 12})
+    {
+        std::vector<Json> parts;
+        for (int p = 0; p < processes; ++p)
+            parts.push_back(Json::parse(search->runPart(in, p, processes, progress).dump()));
+        const RunOutput merged = search->mergeParts(in, parts);
+        EXPECT_EQ(merged.result.dump(), whole.result.dump()) << processes << " processes";
+        EXPECT_EQ(merged.tables.size(), whole.tables.size());
+    }
+    EXPECT_EQ(whole.result["range"], Json::parse("[2, 11]"));
+    EXPECT_EQ(whole.result["layouts"].size(), 9u);
+}
+
+TEST(Cluster, LowerBoundNeverExceedsASimulatedLot)
+{
+    // Many layouts × random launch orders × every dispatching rule, on the article's tool,
+    // with a slow robot (robot and turn parts of the bound dominate) and with the small
+    // one-ring tool: the bound must hold for every lot that finishes.
+    std::mt19937_64 rng(20261213);
+    struct Variant
+    {
+        Json json;
+        int orders;
+    };
+    std::vector<Variant> variants;
+    variants.push_back({studyJson("article.json"), 6});
+    variants.push_back({articleWithLot(3, 2), 6});
+    Json slow = articleWithLot(4, 3);
+    for (auto& c : slow["tool"]["clusters"])
+    {
+        c["robot"]["omega_rad_s"] = 0.02 * std::numbers::pi;
+        c["robot"]["pick_s"] = 6.0;
+    }
+    variants.push_back({slow, 6});
+    Json small = studyJson("small.json");
+    small["recipes"][0]["count"] = 3;
+    small["recipes"][1]["count"] = 4;
+    variants.push_back({small, 30});
+    int checked = 0;
+    double tightest = 1e300;
+    for (const auto& variant : variants)
+    {
+        const Study study = parseStudy(variant.json, "variant.json");
+        LaunchOrder order;
+        for (std::size_t r = 0; r < study.recipes.size(); ++r)
+            order.insert(order.end(), static_cast<std::size_t>(study.recipes[r].count), static_cast<int>(r));
+        for (std::uint64_t index = 0; index < layoutCount(study); ++index)
+        {
+            const Tool tool(study, layoutAt(study, index));
+            const double bound = lowerBound(tool).value;
+            for (int k = 0; k < variant.orders; ++k)
+            {
+                std::shuffle(order.begin(), order.end(), rng);
+                for (const DispatchRule rule :
+                     {DispatchRule::RouteOrder, DispatchRule::EarliestReady, DispatchRule::LaunchOrder})
+                {
+                    const SimulationResult sim = simulate(tool, order, rule, false);
+                    if (sim.deadlocked)
+                        continue;
+                    ++checked;
+                    EXPECT_GE(sim.lotTime, bound - 1e-9) << study.name << " layout " << index;
+                    tightest = std::min(tightest, (sim.lotTime - bound) / bound);
+                }
+            }
+        }
+    }
+    EXPECT_GT(checked, 1000);
+    std::printf("lower bound checked against %d simulated lots, least relative gap %.4f\n", checked, tightest);
 }
 
 TEST(Cluster, RunOutputHasTheResultFieldsAndNoNaN)
