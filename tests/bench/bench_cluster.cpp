@@ -6,7 +6,8 @@
 //
 // Rows: single-core simulated lots per second (every order once, one thread); wall time
 // of searchOrders over all 6435 orders of layout 1 with 1 and 2 threads (best of N,
-// default 3); then per layout min/max lot time, lower bound and the article's values.
+// default 3); then per layout min/max lot time, lower bound and the article's values;
+// then the layout search: layouts/s, layouts pruned by the bound, the bound's gap.
 #include "cluster/search.h"
 #include "cluster/simulation.h"
 #include "cluster/study.h"
@@ -20,6 +21,8 @@
 #include <cstring>
 #include <exception>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace verstak;
 using namespace verstak::cluster;
@@ -87,6 +90,37 @@ int main(int argc, char** argv)
             std::printf("%s, %.2f, %.2f, %.2f, %.2f, %.2f\n", study.layouts[i].name.c_str(), result.bestTime,
                         result.worstTime, lowerBound(layoutTool).value, i < 4 ? article[i][0] : 0.0,
                         i < 4 ? article[i][1] : 0.0);
+        }
+
+        // Layout search over all permutations of the movable modules: layouts per second
+        // in this process (the MPI scaling is scripts/bench-cluster-mpi), how many layouts
+        // the lower bound prunes, and how far below the best lot time it stays.
+        std::printf("# layout search, layouts, pruned, wall s, layouts/s, bound gap min %%, mean %%, max %%\n");
+        for (const auto& [label, lot] : std::vector<std::pair<std::string, std::pair<int, int>>>{
+                 {"article lot 8 + 7", {8, 7}}, {"lot 2 + 0", {2, 0}}})
+        {
+            Json json = loadJsonFile(path);
+            json["recipes"][0]["count"] = lot.first;
+            json["recipes"][1]["count"] = lot.second;
+            const Study variant = parseStudy(json, path);
+            Progress progress;
+            start = std::chrono::steady_clock::now();
+            const LayoutSearchResult search = searchLayouts(variant, 0, layoutCount(variant), progress, 0);
+            const double wall = secondsSince(start);
+            double low = 1e300, high = 0.0, sum = 0.0;
+            int gaps = 0;
+            for (const auto& record : search.records)
+                if (record.evaluated && !record.deadlocked)
+                {
+                    const double gap = 100.0 * (record.bestTime - record.lowerBound) / record.lowerBound;
+                    low = std::min(low, gap);
+                    high = std::max(high, gap);
+                    sum += gap;
+                    ++gaps;
+                }
+            std::printf("%s, %zu, %lld, %.3f, %.2f, %.2f, %.2f, %.2f\n", label.c_str(), search.records.size(),
+                        static_cast<long long>(search.pruned), wall, static_cast<double>(search.records.size()) / wall,
+                        low, sum / std::max(1, gaps), high);
         }
     }
     catch (const std::exception& error)
