@@ -210,8 +210,9 @@ constexpr double kPairSequenceLimit = 20000.0;
 
 /// Two-machine relaxation for stations a → b. `onA[r]` / `onB[r]`: the visit of type r to
 /// a / b (type index −1 = none). Every type visits each of them at most once, and a
-/// before b where it visits both. Returns 0 when the pair does not qualify.
-double pairBound(const std::vector<const Visit*>& onA, const std::vector<const Visit*>& onB)
+/// before b where it visits both. Returns 0 when the pair does not qualify. Stops as soon
+/// as some order gives ≤ `floor` (the bound so far): the pair cannot raise it then.
+double pairBound(const std::vector<const Visit*>& onA, const std::vector<const Visit*>& onB, double floor)
 {
     std::vector<int> sequence;
     double lgammaSum = 0.0;
@@ -253,6 +254,8 @@ double pairBound(const std::vector<const Visit*>& onA, const std::vector<const V
                 jobs.push_back({t + lag(r), onB[r]->occupancy, onB[r]->tail});
         }
         best = std::min(best, releaseBound(jobs));
+        if (best <= floor)
+            break;
     } while (std::next_permutation(sequence.begin(), sequence.end()));
     return best;
 }
@@ -397,7 +400,7 @@ LowerBound lowerBound(const Tool& tool)
                 if (byType[a][r] && byType[b][r] && byType[b][r]->position < byType[a][r]->position)
                     ordered = false;
             if (ordered)
-                raise(pairBound(byType[a], byType[b]),
+                raise(pairBound(byType[a], byType[b], bound.value),
                       tool.stations()[a].name + " → " + tool.stations()[b].name);
         }
     return bound;
