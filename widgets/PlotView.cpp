@@ -2,6 +2,7 @@
 #include "PlotView.h"
 
 #include "FigureExport.h"
+#include "PaintExport.h"
 
 #include <qcustomplot.h>
 
@@ -41,32 +42,13 @@ namespace verstak {
 
 namespace {
 
-constexpr double kLayoutDpi = 96.0;    // a layout pixel is 1/96 inch (CSS pixel)
-constexpr double kMmPerInch = 25.4;
 constexpr double kHoverRadiusPx = 40.0;
-
-// Colour-blind-friendly, print-safe categorical palette (Tableau 10 order).
-constexpr std::array<QRgb, 10> kPalette = {0x1f77b4, 0xd62728, 0x2ca02c, 0xff7f0e, 0x9467bd,
-                                           0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
 
 const QColor kTextColor(0x22, 0x26, 0x2b);
 const QColor kAxisColor(0x5f, 0x66, 0x6e);
 const QColor kGridColor(0xe4, 0xe7, 0xeb);
 const QColor kZeroLineColor(0xc3, 0xc8, 0xce);
 const QColor kHiddenSeriesColor(0xa8, 0xad, 0xb3);
-
-// Pixel-sized fonts of a fixed family: the layout is then independent of the screen's
-// DPI, and exports and image baselines are reproducible.
-QFont plotFont(int pixelSize, QFont::Weight weight = QFont::Normal)
-{
-    QFont font(QStringLiteral("DejaVu Sans"));
-    font.setStyleHint(QFont::SansSerif);
-    font.setPixelSize(pixelSize);
-    font.setWeight(weight);
-    return font;
-}
-
-double layoutPixelsFromMm(double mm) { return mm / kMmPerInch * kLayoutDpi; }
 
 // Fills a QCustomPlot container straight from the Figure's vectors: one copy of the data,
 // no intermediate QVector (QCPDataContainer has no public bulk-append without a copy).
@@ -603,7 +585,7 @@ void PlotView::buildPlot()
     series_.reserve(figure_.series.size());
     for (std::size_t index = 0; index < figure_.series.size(); ++index) {
         const Series& series = figure_.series[index];
-        const QColor colour = series.color.empty() ? QColor(kPalette[nextPaletteColour++ % kPalette.size()])
+        const QColor colour = series.color.empty() ? QColor(kPlotPalette[nextPaletteColour++ % kPlotPalette.size()])
                                                    : QColor(QString::fromStdString(series.color));
         QPen pen(colour, 1.6);
         pen.setCapStyle(Qt::RoundCap);
@@ -895,90 +877,31 @@ bool PlotView::exportPng(const QString& path, QSize layoutSize, double scale, QS
             *error = tr("Cannot render a %1×%2 image").arg(layoutSize.width()).arg(layoutSize.height());
         return false;
     }
-    const int dotsPerMetre = qRound(kLayoutDpi * scale / kMmPerInch * 1000.0);
-    image.setDotsPerMeterX(dotsPerMetre);
-    image.setDotsPerMeterY(dotsPerMetre);
-    image.setDevicePixelRatio(1.0);
-    QImageWriter writer(path, "png");
-    if (!writer.write(image)) {
-        if (error)
-            *error = tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), writer.errorString());
-        return false;
-    }
-    return true;
+    return writePngFile(std::move(image), scale, path, error);
 }
 
 bool PlotView::exportSvg(const QString& path, QSize layoutSize, QString* error)
 {
-    QBuffer buffer;
-    buffer.open(QIODevice::WriteOnly);
-    QSvgGenerator generator;
-    generator.setOutputDevice(&buffer);
-    generator.setSize(layoutSize);
-    generator.setViewBox(QRect(QPoint(0, 0), layoutSize));
-    generator.setResolution(int(kLayoutDpi));
-    generator.setTitle(QString::fromStdString(figure_.title));
-    generator.setDescription(tr("Created by Verstak %1").arg(QStringLiteral(VERSTAK_VERSION)));
-    const bool painted = paintOffscreen(layoutSize, [&](QSize size) {
-        QCPPainter painter;
-        if (!painter.begin(&generator))
-            return false;
-        painter.setMode(QCPPainter::pmVectorized);
-        painter.setMode(QCPPainter::pmNoCaching);
-        canvas_->toPainter(&painter, size.width(), size.height());
-        return painter.end();
-    });
-    if (!painted) {
-        if (error)
-            *error = tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), tr("rendering failed"));
-        return false;
-    }
-    // QSvgGenerator gives the size in mm, which viewers convert back with different DPIs
-    // (Qt: 90, browsers: 96); plain pixel units make the intrinsic size the layout size.
-    static const QRegularExpression sizeInMm(QStringLiteral("<svg([^>]*?) width=\"[0-9.]+mm\" height=\"[0-9.]+mm\""));
-    QString text = QString::fromUtf8(buffer.data());
-    text.replace(sizeInMm, QStringLiteral("<svg\\1 width=\"%1\" height=\"%2\"").arg(layoutSize.width()).arg(layoutSize.height()));
-    const QByteArray svg = text.toUtf8();
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(svg) != svg.size() || !file.commit()) {
-        if (error)
-            *error = tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
-        return false;
-    }
-    return true;
+    return writeSvgFile(path, layoutSize, QString::fromStdString(figure_.title), [&](QPaintDevice* generator) {
+        return paintOffscreen(layoutSize, [&](QSize size) {
+            QCPPainter painter;
+            if (!painter.begin(generator))
+                return false;
+            painter.setMode(QCPPainter::pmVectorized);
+            painter.setMode(QCPPainter::pmNoCaching);
+            canvas_->toPainter(&painter, size.width(), size.height());
+            return painter.end();
+        });
+    }, error);
 }
 
 bool PlotView::exportPdf(const QString& path, QSizeF size, PageUnit unit, QString* error)
 {
     const QSizeF pageMm = unit == PageUnit::Millimetre ? size : size / kLayoutDpi * kMmPerInch;
-    const QSize layoutSize(qRound(layoutPixelsFromMm(pageMm.width())), qRound(layoutPixelsFromMm(pageMm.height())));
-    if (layoutSize.isEmpty()) {
-        if (error)
-            *error = tr("Invalid PDF page size %1×%2 mm").arg(pageMm.width()).arg(pageMm.height());
-        return false;
-    }
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-        if (error)
-            *error = tr("Cannot write %1: %2").arg(QDir::toNativeSeparators(path), file.errorString());
-        return false;
-    }
-    bool painted = false;
-    {
-        // At 96 dpi one device unit is one layout pixel, so the PDF shows exactly the
-        // layout a PNG of the same size has, as vectors.
-        QPdfWriter writer(&file);
-        writer.setResolution(int(kLayoutDpi));
-        writer.setCreator(tr("Verstak %1").arg(QStringLiteral(VERSTAK_VERSION)));
-        writer.setTitle(QString::fromStdString(figure_.title));
-        const bool landscape = pageMm.width() > pageMm.height();
-        const QSizeF portraitMm = landscape ? pageMm.transposed() : pageMm;
-        writer.setPageLayout(QPageLayout(QPageSize(portraitMm, QPageSize::Millimeter, QString(), QPageSize::ExactMatch),
-                                         landscape ? QPageLayout::Landscape : QPageLayout::Portrait,
-                                         QMarginsF(0, 0, 0, 0)));
-        painted = paintOffscreen(layoutSize, [&](QSize layout) {
+    return writePdfFile(path, pageMm, QString::fromStdString(figure_.title), [&](QPaintDevice* writer, QSize layoutSize) {
+        return paintOffscreen(layoutSize, [&](QSize layout) {
             QCPPainter painter;
-            if (!painter.begin(&writer))
+            if (!painter.begin(writer))
                 return false;
             painter.setMode(QCPPainter::pmVectorized);
             painter.setMode(QCPPainter::pmNoCaching);
@@ -986,165 +909,12 @@ bool PlotView::exportPdf(const QString& path, QSizeF size, PageUnit unit, QStrin
             canvas_->toPainter(&painter, layout.width(), layout.height());
             return painter.end();
         });
-    }
-    file.close();
-    if (!painted || file.error() != QFileDevice::NoError) {
-        if (error)
-            *error = tr("Cannot write %1: %2")
-                         .arg(QDir::toNativeSeparators(path), painted ? file.errorString() : tr("rendering failed"));
-        return false;
-    }
-    return true;
+    }, error);
 }
 
 bool PlotView::exportCsv(const QString& path, QString* error) const { return writeFigureCsv(figure_, path, error); }
 
 // ---- interactive export ----------------------------------------------------------------
-
-namespace {
-
-// Where the last export went, so the next file dialog opens there (for this session).
-QString& lastExportDirectory()
-{
-    static QString directory = QDir::homePath();
-    return directory;
-}
-
-void rememberExportDirectory(const QString& filePath)
-{
-    lastExportDirectory() = QFileInfo(filePath).absolutePath();
-}
-
-struct ImageExportRequest
-{
-    QString path;
-    QString format; // "png", "svg" or "pdf"
-    QSizeF size;
-    bool millimetres = false;
-    double dpi = kLayoutDpi;
-};
-
-// The export dialog: file, format, size in px or mm, and the PNG resolution. A size is the
-// figure's physical size (px are 1/96 inch); the DPI only sets how many pixels a PNG has.
-std::optional<ImageExportRequest> askForImageExport(QWidget* parent, QSize currentSize, const QString& stem)
-{
-    QDialog dialog(parent);
-    dialog.setWindowTitle(PlotView::tr("Export image"));
-
-    auto* pathEdit = new QLineEdit(QDir(lastExportDirectory()).filePath(stem + QStringLiteral(".png")));
-    pathEdit->setMinimumWidth(320);
-    auto* browseButton = new QPushButton(PlotView::tr("Browse…"));
-    auto* pathRow = new QHBoxLayout;
-    pathRow->addWidget(pathEdit, 1);
-    pathRow->addWidget(browseButton);
-
-    auto* formatBox = new QComboBox;
-    formatBox->addItem(PlotView::tr("PNG image"), QStringLiteral("png"));
-    formatBox->addItem(PlotView::tr("SVG vector image"), QStringLiteral("svg"));
-    formatBox->addItem(PlotView::tr("PDF document"), QStringLiteral("pdf"));
-
-    auto makeSizeBox = [](double value) {
-        auto* box = new QDoubleSpinBox;
-        box->setRange(10, 20000);
-        box->setDecimals(0);
-        box->setValue(value);
-        return box;
-    };
-    auto* widthBox = makeSizeBox(currentSize.width());
-    auto* heightBox = makeSizeBox(currentSize.height());
-    auto* unitBox = new QComboBox;
-    unitBox->addItem(PlotView::tr("px"));
-    unitBox->addItem(PlotView::tr("mm"));
-    auto* sizeRow = new QHBoxLayout;
-    sizeRow->addWidget(widthBox);
-    sizeRow->addWidget(new QLabel(QStringLiteral("×")));
-    sizeRow->addWidget(heightBox);
-    sizeRow->addWidget(unitBox);
-
-    auto* dpiBox = new QSpinBox;
-    dpiBox->setRange(48, 1200);
-    dpiBox->setValue(int(kLayoutDpi));
-    dpiBox->setSuffix(PlotView::tr(" dpi"));
-    dpiBox->setToolTip(PlotView::tr("Pixels per inch of the PNG; 96 dpi is the size on screen"));
-    auto* resultLabel = new QLabel;
-
-    auto* form = new QFormLayout;
-    form->addRow(PlotView::tr("File:"), pathRow);
-    form->addRow(PlotView::tr("Format:"), formatBox);
-    form->addRow(PlotView::tr("Size:"), sizeRow);
-    form->addRow(PlotView::tr("Resolution:"), dpiBox);
-    form->addRow(QString(), resultLabel);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-    auto* layout = new QVBoxLayout(&dialog);
-    layout->addLayout(form);
-    layout->addWidget(buttons);
-
-    auto isMm = [unitBox] { return unitBox->currentIndex() == 1; };
-    auto format = [formatBox] { return formatBox->currentData().toString(); };
-    auto inches = [&] {
-        const QSizeF size(widthBox->value(), heightBox->value());
-        return isMm() ? size / kMmPerInch : size / kLayoutDpi;
-    };
-    auto updateResult = [&] {
-        dpiBox->setEnabled(format() == QLatin1String("png"));
-        const QSizeF in = inches();
-        if (format() == QLatin1String("png"))
-            resultLabel->setText(PlotView::tr("%1 × %2 pixels")
-                                     .arg(qRound(in.width() * dpiBox->value()))
-                                     .arg(qRound(in.height() * dpiBox->value())));
-        else
-            resultLabel->setText(PlotView::tr("%1 × %2 mm")
-                                     .arg(in.width() * kMmPerInch, 0, 'f', 1)
-                                     .arg(in.height() * kMmPerInch, 0, 'f', 1));
-    };
-    QObject::connect(formatBox, &QComboBox::currentIndexChanged, &dialog, [&] {
-        QFileInfo info(pathEdit->text());
-        pathEdit->setText(QDir(info.path()).filePath(info.completeBaseName() + QLatin1Char('.') + format()));
-        updateResult();
-    });
-    QObject::connect(unitBox, &QComboBox::currentIndexChanged, &dialog, [&] {
-        // Keep the physical size when switching units.
-        const double factor = isMm() ? kMmPerInch / kLayoutDpi : kLayoutDpi / kMmPerInch;
-        widthBox->setDecimals(isMm() ? 1 : 0);
-        heightBox->setDecimals(isMm() ? 1 : 0);
-        widthBox->setValue(widthBox->value() * factor);
-        heightBox->setValue(heightBox->value() * factor);
-        updateResult();
-    });
-    for (QDoubleSpinBox* box : {widthBox, heightBox})
-        QObject::connect(box, &QDoubleSpinBox::valueChanged, &dialog, updateResult);
-    QObject::connect(dpiBox, &QSpinBox::valueChanged, &dialog, updateResult);
-    QObject::connect(browseButton, &QPushButton::clicked, &dialog, [&] {
-        const QString filters = PlotView::tr("PNG image (*.png);;SVG vector image (*.svg);;PDF document (*.pdf)");
-        QString selectedFilter = filters.split(QStringLiteral(";;")).value(formatBox->currentIndex());
-        const QString chosen = QFileDialog::getSaveFileName(&dialog, PlotView::tr("Export image"), pathEdit->text(),
-                                                            filters, &selectedFilter);
-        if (chosen.isEmpty())
-            return;
-        pathEdit->setText(chosen);
-        const int index = formatBox->findData(QFileInfo(chosen).suffix().toLower());
-        if (index >= 0) {
-            const QSignalBlocker blocker(formatBox);
-            formatBox->setCurrentIndex(index);
-        }
-        updateResult();
-    });
-    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    updateResult();
-
-    if (dialog.exec() != QDialog::Accepted || pathEdit->text().trimmed().isEmpty())
-        return std::nullopt;
-    ImageExportRequest request;
-    request.path = pathEdit->text().trimmed();
-    request.format = format();
-    request.size = QSizeF(widthBox->value(), heightBox->value());
-    request.millimetres = isMm();
-    request.dpi = dpiBox->value();
-    return request;
-}
-
-} // namespace
 
 void PlotView::exportImageInteractively()
 {
@@ -1152,8 +922,7 @@ void PlotView::exportImageInteractively()
     const std::optional<ImageExportRequest> request = askForImageExport(this, canvas_->size(), stem);
     if (!request)
         return;
-    const QSizeF layoutSizeF = request->millimetres ? request->size / kMmPerInch * kLayoutDpi : request->size;
-    const QSize layoutSize = layoutSizeF.toSize();
+    const QSize layoutSize = request->layoutSize();
     QString error;
     bool written = false;
     if (request->format == QLatin1String("svg"))
@@ -1172,9 +941,7 @@ void PlotView::exportImageInteractively()
 void PlotView::exportCsvInteractively()
 {
     const QString stem = figure_.id.empty() ? QStringLiteral("figure") : QString::fromStdString(figure_.id);
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export data as CSV"),
-                                                      QDir(lastExportDirectory()).filePath(stem + QStringLiteral(".csv")),
-                                                      tr("CSV files (*.csv)"));
+    const QString path = askForCsvPath(this, tr("Export data as CSV"), stem);
     if (path.isEmpty())
         return;
     QString error;

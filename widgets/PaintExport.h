@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Painting a widget's picture into image and vector files, shared by every view that
+// exports what it draws (PlotView, GanttView): one PNG writer, one SVG writer, one PDF
+// writer, the common export dialog, and the pixel-sized fonts and palette of all plots.
+//
+// Sizes: a "layout size" is in logical pixels of 1/96 inch; fonts are pixel-sized, so a
+// picture looks the same on screen, in a PNG, an SVG or a PDF of the same layout size.
+#pragma once
+
+#include <QFont>
+#include <QImage>
+#include <QRgb>
+#include <QSize>
+#include <QSizeF>
+#include <QString>
+
+#include <array>
+#include <functional>
+#include <optional>
+
+class QPaintDevice;
+class QWidget;
+
+namespace verstak {
+
+inline constexpr double kLayoutDpi = 96.0; ///< a layout pixel is 1/96 inch (CSS pixel)
+inline constexpr double kMmPerInch = 25.4;
+
+/// Colour-blind-friendly, print-safe categorical palette (Tableau 10 order).
+inline constexpr std::array<QRgb, 10> kPlotPalette = {0x1f77b4, 0xd62728, 0x2ca02c, 0xff7f0e, 0x9467bd,
+                                                      0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
+
+/// A pixel-sized font of a fixed family: the layout is then independent of the screen's
+/// DPI, and exports and image baselines are reproducible.
+QFont plotFont(int pixelSize, QFont::Weight weight = QFont::Normal);
+
+/// Write `image` (rendered at `scale` × the layout size) as PNG tagged with its DPI.
+bool writePngFile(QImage image, double scale, const QString& path, QString* error = nullptr);
+
+/// Write an SVG of `layoutSize` whose intrinsic size is that many pixels; `paint` draws on
+/// the generator (begin/end its own painter) and returns false if it could not.
+bool writeSvgFile(const QString& path, QSize layoutSize, const QString& title,
+                  const std::function<bool(QPaintDevice*)>& paint, QString* error = nullptr);
+
+/// Write a one-page vector PDF of exactly `pageMm`; `paint` draws on the writer (96 dpi, so
+/// one device unit is one layout pixel) at the layout size it is given.
+bool writePdfFile(const QString& path, QSizeF pageMm, const QString& title,
+                  const std::function<bool(QPaintDevice*, QSize layoutSize)>& paint, QString* error = nullptr);
+
+/// Layout pixels of a size given in millimetres.
+QSize layoutSizeFromMm(QSizeF mm);
+
+struct ImageExportRequest
+{
+    QString path;
+    QString format; ///< "png", "svg" or "pdf"
+    QSizeF size;    ///< in millimetres or layout pixels
+    bool millimetres = false;
+    double dpi = kLayoutDpi;
+    QSize layoutSize() const;
+};
+
+/// The export dialog: file, format, size in px or mm, and the PNG resolution. A size is the
+/// picture's physical size (px are 1/96 inch); the DPI only sets how many pixels a PNG has.
+std::optional<ImageExportRequest> askForImageExport(QWidget* parent, QSize currentSize, const QString& stem);
+
+/// A save dialog for a CSV file named `stem`.csv in the last export folder; empty if cancelled.
+QString askForCsvPath(QWidget* parent, const QString& title, const QString& stem);
+
+/// Where the last export went, so the next file dialog opens there (for this session).
+QString lastExportDirectory();
+void rememberExportDirectory(const QString& filePath);
+
+} // namespace verstak
