@@ -53,6 +53,9 @@ bool isDark(const QColor& colour)
     return 0.299 * colour.redF() + 0.587 * colour.greenF() + 0.114 * colour.blueF() < 0.6;
 }
 
+/// The rows' font size: as large as fits the row, at most the labels' 12 px.
+int rowFontPixels(double rowHeight) { return static_cast<int>(std::clamp(rowHeight * 0.62, 6.0, 12.0)); }
+
 QString number(double value) { return QString::fromStdString(formatNumber(value, 6)); }
 
 QString percentText(double share) { return QString::number(100.0 * share, 'f', 1) + QStringLiteral(" %"); }
@@ -145,17 +148,6 @@ GanttView::Geometry GanttView::geometry(QSizeF size) const
     Geometry g;
     g.t0 = t0_;
     g.t1 = t1_;
-    const QFontMetricsF labels(plotFont(12));
-    const QFontMetricsF bold(plotFont(12, QFont::DemiBold));
-    double labelWidth = 60.0;
-    for (const GanttChart& chart : charts_)
-        for (const QString& row : chart.rows)
-            labelWidth = std::max(labelWidth, labels.horizontalAdvance(row));
-    labelWidth += bold.horizontalAdvance(QStringLiteral("100.0 %")) + 20.0;
-
-    g.legend = QRectF(kMargin, kMargin, size.width() - 2 * kMargin, kLegendHeight);
-    g.plotLeft = kMargin + labelWidth;
-    g.plotWidth = std::max(size.width() - g.plotLeft - kMargin - 4.0, 10.0);
     const double panels = static_cast<double>(std::max<std::size_t>(charts_.size(), 1));
     double rows = 0.0;
     for (const GanttChart& chart : charts_)
@@ -163,6 +155,18 @@ GanttView::Geometry GanttView::geometry(QSizeF size) const
     const double available = size.height() - 2 * kMargin - kLegendHeight - kAxisHeight - panels * kTitleHeight -
                              (panels - 1) * kPanelGap;
     const double rowHeight = std::clamp(available / std::max(rows, 1.0), kMinRowHeight, kMaxRowHeight);
+    // The label column fits the longest row label and a utilisation in the rows' font.
+    const QFontMetricsF labels(plotFont(rowFontPixels(rowHeight)));
+    const QFontMetricsF bold(plotFont(rowFontPixels(rowHeight), QFont::DemiBold));
+    double labelWidth = 40.0;
+    for (const GanttChart& chart : charts_)
+        for (const QString& row : chart.rows)
+            labelWidth = std::max(labelWidth, bold.horizontalAdvance(row));
+    labelWidth += labels.horizontalAdvance(QStringLiteral("100.0 %")) + 24.0;
+
+    g.legend = QRectF(kMargin, kMargin, size.width() - 2 * kMargin, kLegendHeight);
+    g.plotLeft = kMargin + labelWidth;
+    g.plotWidth = std::max(size.width() - g.plotLeft - kMargin - 4.0, 10.0);
     double top = g.legend.bottom();
     for (const GanttChart& chart : charts_)
     {
@@ -269,6 +273,12 @@ void GanttView::setTimeLabel(const QString& label)
 void GanttView::setWaitingLabel(const QString& label)
 {
     waitingLabel_ = label;
+    update();
+}
+
+void GanttView::setPlaceholderText(const QString& text)
+{
+    placeholder_ = text;
     update();
 }
 
@@ -387,6 +397,13 @@ void GanttView::paint(QPainter& painter, QSizeF size, bool interactive) const
 {
     painter.fillRect(QRectF(QPointF(0, 0), size), Qt::white);
     painter.setRenderHint(QPainter::Antialiasing, false);
+    if (charts_.empty())
+    {
+        painter.setFont(plotFont(13));
+        painter.setPen(kAxisColor);
+        painter.drawText(QRectF(QPointF(0, 0), size), Qt::AlignCenter | Qt::TextWordWrap, placeholder_);
+        return;
+    }
     const Geometry g = geometry(size);
     const QFont labelFont = plotFont(12);
     const QFont boldFont = plotFont(12, QFont::DemiBold);
@@ -444,9 +461,9 @@ void GanttView::paint(QPainter& painter, QSizeF size, bool interactive) const
         painter.drawText(panel.title.adjusted(0, 0, 0, -3), Qt::AlignLeft | Qt::AlignBottom, title);
 
         // Row backgrounds, labels and utilisation.
-        const double rowFontPx = std::clamp(panel.rowHeight * 0.62, 6.0, 12.0);
-        const QFont rowFont = plotFont(static_cast<int>(rowFontPx));
-        const QFont rowBold = plotFont(static_cast<int>(rowFontPx), QFont::DemiBold);
+        const int rowFontPx = rowFontPixels(panel.rowHeight);
+        const QFont rowFont = plotFont(rowFontPx);
+        const QFont rowBold = plotFont(rowFontPx, QFont::DemiBold);
         for (int r = 0; r < chart.rows.size(); ++r)
         {
             const QRectF rowRect(panel.labelLeft, panel.plot.top() + r * panel.rowHeight,
@@ -517,13 +534,15 @@ void GanttView::paint(QPainter& painter, QSizeF size, bool interactive) const
         painter.restore();
         if (!chart.horizonLabel.isEmpty() && horizon >= g.t0 && horizon <= g.t1)
         {
+            // Inside the frame, just left of the line at its top, on a white ground.
             painter.setFont(smallFont);
-            painter.setPen(kTextColor);
             const QFontMetricsF m(smallFont);
-            const double w = m.horizontalAdvance(chart.horizonLabel) + 4;
-            const double x = std::min(g.x(horizon) - w / 2, panel.plot.right() - w);
-            painter.drawText(QRectF(x, panel.title.top(), w, panel.title.height() - 3), Qt::AlignCenter | Qt::AlignBottom,
-                             chart.horizonLabel);
+            const double w = m.horizontalAdvance(chart.horizonLabel) + 8;
+            const double x = std::max(g.x(horizon) - w - 2, panel.plot.left() + 1);
+            const QRectF box(x, panel.plot.top() + 1, w, m.height() + 2);
+            painter.fillRect(box, QColor(255, 255, 255, 225));
+            painter.setPen(kTextColor);
+            painter.drawText(box, Qt::AlignCenter, chart.horizonLabel);
         }
 
         painter.setPen(QPen(kAxisColor, 1));

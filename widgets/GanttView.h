@@ -89,6 +89,8 @@ public:
     void setTimeLabel(const QString& label);
     /// Legend text of the bars that are not busy (default "waiting").
     void setWaitingLabel(const QString& label);
+    /// Text shown while there are no charts (e.g. what to do to get some).
+    void setPlaceholderText(const QString& text);
     /// The file name stem suggested by the export dialogs.
     void setExportStem(const QString& stem) { exportStem_ = stem; }
 
@@ -152,6 +154,7 @@ private:
     std::vector<int> bottleneck_;                  ///< per chart
     QString timeLabel_;
     QString waitingLabel_;
+    QString placeholder_;
     QString exportStem_ = QStringLiteral("gantt");
     double t0_ = 0.0;
     double t1_ = 1.0;

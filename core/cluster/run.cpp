@@ -310,6 +310,7 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
                      {"study", study.name},
                      {"dispatch", dispatchRuleId(study.simulation.dispatch)},
                      {"parameters", parameters},
+                     {"resources", resourceNames(study)}, // the Gantt rows, in display order
                      {"layouts", layouts}};
     return output;
 }

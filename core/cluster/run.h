@@ -29,7 +29,8 @@ struct Result
 /// Search the launch orders of every layout. threads ≤ 0: the study's setting.
 Result runStudy(const Study& study, Progress& progress, int threads = -1);
 
-/// Title, parameters (every modelling constant), result.json (per layout: min_lot_time,
+/// Title, parameters (every modelling constant), result.json (resources: the Gantt rows —
+/// modules, links, robot arms; per layout: min_lot_time,
 /// max_lot_time, best_order, worst_order, lower_bound, histogram, gantt), figures
 /// (lot-time histogram as step lines, lot time per layout), tables (Table 2-like summary,
 /// utilisation per resource for the best and worst order of each layout).
