@@ -10,14 +10,12 @@
 #include <QContextMenuEvent>
 #include <QFontMetricsF>
 #include <QMenu>
-#include <QMessageBox>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 
 namespace verstak {
@@ -716,9 +714,8 @@ bool GanttView::exportSvg(const QString& path, QSize layoutSize, QString* error)
 
 bool GanttView::exportPdf(const QString& path, QSizeF size, PageUnit unit, QString* error) const
 {
-    const QSizeF pageMm = unit == PageUnit::Millimetre ? size : size / kLayoutDpi * kMmPerInch;
     const QString title = charts_.empty() ? QString() : charts_.front().title;
-    return writePdfFile(path, pageMm, title, [&](QPaintDevice* device, QSize layoutSize) {
+    return writePdfFile(path, pageSizeMm(size, unit), title, [&](QPaintDevice* device, QSize layoutSize) {
         QPainter painter;
         if (!painter.begin(device))
             return false;
@@ -744,34 +741,20 @@ bool GanttView::exportCsv(const QString& path, QString* error) const
 void GanttView::exportImageInteractively()
 {
     const QSize current = isVisible() && !size().isEmpty() ? size() : naturalSize(1200);
-    const std::optional<ImageExportRequest> request = askForImageExport(this, current, exportStem_);
-    if (!request)
-        return;
-    QString error;
-    bool written = false;
-    if (request->format == QLatin1String("svg"))
-        written = exportSvg(request->path, request->layoutSize(), &error);
-    else if (request->format == QLatin1String("pdf"))
-        written = exportPdf(request->path, request->size, request->millimetres ? PageUnit::Millimetre : PageUnit::Pixel,
-                            &error);
-    else
-        written = exportPng(request->path, request->layoutSize(), request->dpi / kLayoutDpi, &error);
-    if (written)
-        rememberExportDirectory(request->path);
-    else
-        QMessageBox::warning(this, tr("Export image"), error);
+    exportImageWithDialog(this, current, exportStem_,
+                          {[this](const QString& path, QSize layout, double scale, QString* error) {
+                               return exportPng(path, layout, scale, error);
+                           },
+                           [this](const QString& path, QSize layout, QString* error) { return exportSvg(path, layout, error); },
+                           [this](const QString& path, QSizeF page, PageUnit unit, QString* error) {
+                               return exportPdf(path, page, unit, error);
+                           }});
 }
 
 void GanttView::exportCsvInteractively()
 {
-    const QString path = askForCsvPath(this, tr("Export bars as CSV"), exportStem_);
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (exportCsv(path, &error))
-        rememberExportDirectory(path);
-    else
-        QMessageBox::warning(this, tr("Export bars as CSV"), error);
+    exportCsvWithDialog(this, tr("Export bars as CSV"), exportStem_,
+                        [this](const QString& path, QString* error) { return exportCsv(path, error); });
 }
 
 void GanttView::copyImageToClipboard()

@@ -21,6 +21,8 @@
 // Rendering and export never need the widget to be shown.
 #pragma once
 
+#include "PaintExport.h"
+
 #include <QColor>
 #include <QImage>
 #include <QSize>
@@ -72,7 +74,7 @@ class GanttView : public QWidget
     Q_OBJECT
 
 public:
-    enum class PageUnit { Millimetre, Pixel };
+    using PageUnit = verstak::PageUnit;
 
     explicit GanttView(QWidget* parent = nullptr);
     ~GanttView() override;

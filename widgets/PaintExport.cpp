@@ -17,6 +17,7 @@
 #include <QImageWriter>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
@@ -26,6 +27,8 @@
 #include <QSpinBox>
 #include <QSvgGenerator>
 #include <QVBoxLayout>
+
+#include <optional>
 
 // User-visible strings keep the PlotView translation context they have always had.
 
@@ -45,9 +48,9 @@ QSize layoutSizeFromMm(QSizeF mm)
     return {qRound(mm.width() / kMmPerInch * kLayoutDpi), qRound(mm.height() / kMmPerInch * kLayoutDpi)};
 }
 
-QSize ImageExportRequest::layoutSize() const
+QSizeF pageSizeMm(QSizeF size, PageUnit unit)
 {
-    return millimetres ? layoutSizeFromMm(size) : size.toSize();
+    return unit == PageUnit::Millimetre ? size : size / kLayoutDpi * kMmPerInch;
 }
 
 bool writePngFile(QImage image, double scale, const QString& path, QString* error)
@@ -159,11 +162,18 @@ QString lastExportDirectory() { return exportDirectory(); }
 
 void rememberExportDirectory(const QString& filePath) { exportDirectory() = QFileInfo(filePath).absolutePath(); }
 
-QString askForCsvPath(QWidget* parent, const QString& title, const QString& stem)
+namespace {
+
+struct ImageExportRequest
 {
-    return QFileDialog::getSaveFileName(parent, title, QDir(lastExportDirectory()).filePath(stem + QStringLiteral(".csv")),
-                                        PlotView::tr("CSV files (*.csv)"));
-}
+    QString path;
+    QString format; // "png", "svg" or "pdf"
+    QSizeF size;    // in millimetres or layout pixels
+    bool millimetres = false;
+    double dpi = kLayoutDpi;
+    QSize layoutSize() const { return millimetres ? layoutSizeFromMm(size) : size.toSize(); }
+};
+
 
 std::optional<ImageExportRequest> askForImageExport(QWidget* parent, QSize currentSize, const QString& stem)
 {
@@ -283,5 +293,42 @@ std::optional<ImageExportRequest> askForImageExport(QWidget* parent, QSize curre
     return request;
 }
 
+
+} // namespace
+
+void exportImageWithDialog(QWidget* parent, QSize currentSize, const QString& stem, const ImageWriters& writers)
+{
+    const std::optional<ImageExportRequest> request = askForImageExport(parent, currentSize, stem);
+    if (!request)
+        return;
+    QString error;
+    bool written = false;
+    if (request->format == QLatin1String("svg"))
+        written = writers.svg(request->path, request->layoutSize(), &error);
+    else if (request->format == QLatin1String("pdf"))
+        written = writers.pdf(request->path, request->size, request->millimetres ? PageUnit::Millimetre : PageUnit::Pixel,
+                              &error);
+    else
+        written = writers.png(request->path, request->layoutSize(), request->dpi / kLayoutDpi, &error);
+    if (written)
+        rememberExportDirectory(request->path);
+    else
+        QMessageBox::warning(parent, PlotView::tr("Export image"), error);
+}
+
+void exportCsvWithDialog(QWidget* parent, const QString& title, const QString& stem,
+                         const std::function<bool(const QString&, QString*)>& write)
+{
+    const QString path = QFileDialog::getSaveFileName(parent, title,
+                                                      QDir(lastExportDirectory()).filePath(stem + QStringLiteral(".csv")),
+                                                      PlotView::tr("CSV files (*.csv)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (write(path, &error))
+        rememberExportDirectory(path);
+    else
+        QMessageBox::warning(parent, title, error);
+}
 
 } // namespace verstak

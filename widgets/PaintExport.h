@@ -17,7 +17,6 @@
 
 #include <array>
 #include <functional>
-#include <optional>
 
 class QPaintDevice;
 class QWidget;
@@ -51,22 +50,26 @@ bool writePdfFile(const QString& path, QSizeF pageMm, const QString& title,
 /// Layout pixels of a size given in millimetres.
 QSize layoutSizeFromMm(QSizeF mm);
 
-struct ImageExportRequest
+enum class PageUnit { Millimetre, Pixel };
+/// A page size in millimetres from a size in `unit`.
+QSizeF pageSizeMm(QSizeF size, PageUnit unit);
+
+/// One writer per image format, for the interactive export of a view.
+struct ImageWriters
 {
-    QString path;
-    QString format; ///< "png", "svg" or "pdf"
-    QSizeF size;    ///< in millimetres or layout pixels
-    bool millimetres = false;
-    double dpi = kLayoutDpi;
-    QSize layoutSize() const;
+    std::function<bool(const QString& path, QSize layoutSize, double scale, QString* error)> png;
+    std::function<bool(const QString& path, QSize layoutSize, QString* error)> svg;
+    std::function<bool(const QString& path, QSizeF size, PageUnit unit, QString* error)> pdf;
 };
 
-/// The export dialog: file, format, size in px or mm, and the PNG resolution. A size is the
-/// picture's physical size (px are 1/96 inch); the DPI only sets how many pixels a PNG has.
-std::optional<ImageExportRequest> askForImageExport(QWidget* parent, QSize currentSize, const QString& stem);
+/// The export dialog (file, format, size in px or mm, PNG resolution; a size is the
+/// picture's physical size, px are 1/96 inch), then the writer of the chosen format.
+/// Failures are shown in a message box; the folder is remembered for the next export.
+void exportImageWithDialog(QWidget* parent, QSize currentSize, const QString& stem, const ImageWriters& writers);
 
-/// A save dialog for a CSV file named `stem`.csv in the last export folder; empty if cancelled.
-QString askForCsvPath(QWidget* parent, const QString& title, const QString& stem);
+/// A save dialog for `stem`.csv, then `write`; failures are shown in a message box.
+void exportCsvWithDialog(QWidget* parent, const QString& title, const QString& stem,
+                         const std::function<bool(const QString& path, QString* error)>& write);
 
 /// Where the last export went, so the next file dialog opens there (for this session).
 QString lastExportDirectory();

@@ -8,35 +8,14 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QBuffer>
 #include <QClipboard>
-#include <QComboBox>
-#include <QDialog>
-#include <QDialogButtonBox>
-#include <QDir>
-#include <QDoubleSpinBox>
 #include <QFile>
-#include <QFileDialog>
-#include <QFileInfo>
-#include <QFormLayout>
-#include <QHBoxLayout>
-#include <QImageWriter>
-#include <QLabel>
-#include <QLineEdit>
 #include <QMenu>
-#include <QMessageBox>
-#include <QPdfWriter>
-#include <QPushButton>
-#include <QRegularExpression>
-#include <QSaveFile>
-#include <QSpinBox>
-#include <QSvgGenerator>
 #include <QVBoxLayout>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <optional>
 
 namespace verstak {
 
@@ -897,8 +876,7 @@ bool PlotView::exportSvg(const QString& path, QSize layoutSize, QString* error)
 
 bool PlotView::exportPdf(const QString& path, QSizeF size, PageUnit unit, QString* error)
 {
-    const QSizeF pageMm = unit == PageUnit::Millimetre ? size : size / kLayoutDpi * kMmPerInch;
-    return writePdfFile(path, pageMm, QString::fromStdString(figure_.title), [&](QPaintDevice* writer, QSize layoutSize) {
+    return writePdfFile(path, pageSizeMm(size, unit), QString::fromStdString(figure_.title), [&](QPaintDevice* writer, QSize layoutSize) {
         return paintOffscreen(layoutSize, [&](QSize layout) {
             QCPPainter painter;
             if (!painter.begin(writer))
@@ -919,36 +897,21 @@ bool PlotView::exportCsv(const QString& path, QString* error) const { return wri
 void PlotView::exportImageInteractively()
 {
     const QString stem = figure_.id.empty() ? QStringLiteral("figure") : QString::fromStdString(figure_.id);
-    const std::optional<ImageExportRequest> request = askForImageExport(this, canvas_->size(), stem);
-    if (!request)
-        return;
-    const QSize layoutSize = request->layoutSize();
-    QString error;
-    bool written = false;
-    if (request->format == QLatin1String("svg"))
-        written = exportSvg(request->path, layoutSize, &error);
-    else if (request->format == QLatin1String("pdf"))
-        written = exportPdf(request->path, request->size, request->millimetres ? PageUnit::Millimetre : PageUnit::Pixel,
-                            &error);
-    else
-        written = exportPng(request->path, layoutSize, request->dpi / kLayoutDpi, &error);
-    if (written)
-        rememberExportDirectory(request->path);
-    else
-        QMessageBox::warning(this, tr("Export image"), error);
+    exportImageWithDialog(this, canvas_->size(), stem,
+                          {[this](const QString& path, QSize size, double scale, QString* error) {
+                               return exportPng(path, size, scale, error);
+                           },
+                           [this](const QString& path, QSize size, QString* error) { return exportSvg(path, size, error); },
+                           [this](const QString& path, QSizeF size, PageUnit unit, QString* error) {
+                               return exportPdf(path, size, unit, error);
+                           }});
 }
 
 void PlotView::exportCsvInteractively()
 {
     const QString stem = figure_.id.empty() ? QStringLiteral("figure") : QString::fromStdString(figure_.id);
-    const QString path = askForCsvPath(this, tr("Export data as CSV"), stem);
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (exportCsv(path, &error))
-        rememberExportDirectory(path);
-    else
-        QMessageBox::warning(this, tr("Export data as CSV"), error);
+    exportCsvWithDialog(this, tr("Export data as CSV"), stem,
+                        [this](const QString& path, QString* error) { return exportCsv(path, error); });
 }
 
 void PlotView::copyImageToClipboard()

@@ -16,6 +16,7 @@
 // but a QApplication must exist because QCustomPlot is a QWidget).
 #pragma once
 
+#include "PaintExport.h"
 #include "common/output.h"
 
 #include <QImage>
@@ -40,7 +41,7 @@ class PlotView : public QWidget
     Q_OBJECT
 
 public:
-    enum class PageUnit { Millimetre, Pixel };
+    using PageUnit = verstak::PageUnit;
 
     explicit PlotView(QWidget* parent = nullptr);
     ~PlotView() override;

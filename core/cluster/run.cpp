@@ -211,8 +211,9 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
     Series boundSeries{"lower bound", {}, {}, "#7f7f7f", false, true};
     Table summary{"summary",
                   "Lot times per layout (cf. the article's Table 2)",
-                  {"layout", "routes (module(ring))", "min lot time, s", "max lot time, s", "lower bound, s",
-                   "gap of min to bound, %", "bottleneck of the bound", "orders", "best order", "worst order"},
+                  // Routes last: they are long, and the lot times are what one reads first.
+                  {"layout", "min lot time, s", "max lot time, s", "lower bound, s", "gap of min to bound, %",
+                   "bottleneck of the bound", "orders", "best order", "worst order", "routes (module(ring))"},
                   {},
                   true};
     std::vector<Table> utilisation;
@@ -274,12 +275,12 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
         boundSeries.x.push_back(x);
         boundSeries.y.push_back(r.bound.value);
 
-        summary.rows.push_back({layout.name, routesText, formatNumber(o.bestTime, 8), formatNumber(o.worstTime, 8),
+        summary.rows.push_back({layout.name, formatNumber(o.bestTime, 8), formatNumber(o.worstTime, 8),
                                 formatNumber(r.bound.value, 8),
                                 formatNumber(gapPercent(o.bestTime, r.bound.value), 4), r.bound.bottleneck,
                                 std::to_string(o.evaluated) + (o.exhaustive ? " (all)" : " (local search)") +
                                     (o.deadlocked ? ", " + std::to_string(o.deadlocked) + " deadlocked" : ""),
-                                orderText(study, o.best), orderText(study, o.worst)});
+                                orderText(study, o.best), orderText(study, o.worst), routesText});
 
         Table usage{"utilisation_" + std::to_string(i + 1),
                     "Utilisation per resource, layout " + layout.name,
