@@ -456,7 +456,9 @@ void GanttView::paint(QPainter& painter, QSizeF size, bool interactive) const
         QString title = chart.title;
         if (bottleneck >= 0)
             title += tr(" — bottleneck: %1 (%2)").arg(chart.rows[bottleneck], percentText(shares[static_cast<std::size_t>(bottleneck)]));
-        painter.drawText(panel.title.adjusted(0, 0, 0, -3), Qt::AlignLeft | Qt::AlignBottom, title);
+        const QRectF titleRect = panel.title.adjusted(0, 0, 0, -3);
+        painter.drawText(titleRect, Qt::AlignLeft | Qt::AlignBottom,
+                         QFontMetricsF(titleFont).elidedText(title, Qt::ElideRight, titleRect.width()));
 
         // Row backgrounds, labels and utilisation.
         const int rowFontPx = rowFontPixels(panel.rowHeight);

@@ -902,7 +902,24 @@ bool ClusterWorkspace::writeReport(const QString& path, QString* error)
     report.addSection(tr("Results"));
     for (const auto& table : output.tables)
         if (table.id == "summary")
-            report.addTable(table);
+        {
+            // The long routes go to a table of their own, so the lot times stay readable.
+            verstak::Table times = table;
+            verstak::Table routes{"routes", tr("Routes of the wafer types per layout (module(ring))").toStdString(),
+                                  {table.columns.front(), table.columns.back()}, {}, true};
+            if (times.columns.size() > 2 && times.columns.back().rfind("routes", 0) == 0)
+            {
+                times.columns.pop_back();
+                for (auto& row : times.rows)
+                {
+                    routes.rows.push_back({row.front(), row.back()});
+                    row.pop_back();
+                }
+            }
+            report.addTable(times);
+            if (!routes.rows.empty())
+                report.addTable(routes);
+        }
     for (const auto& figure : output.figures)
         report.addFigure(figure);
 

@@ -1,5 +1,7 @@
 #include "cluster/ToolEditor.h"
 
+#include "PaintExport.h"
+
 #include <QGraphicsEllipseItem>
 #include <QGraphicsRectItem>
 #include <QGraphicsScene>
@@ -26,10 +28,7 @@ const QColor kText(0x22, 0x26, 0x2b);
 
 QFont editorFont(int pixelSize, bool bold = false)
 {
-    QFont font(QStringLiteral("DejaVu Sans"));
-    font.setPixelSize(pixelSize);
-    font.setBold(bold);
-    return font;
+    return verstak::plotFont(pixelSize, bold ? QFont::Bold : QFont::Normal);
 }
 
 QGraphicsSimpleTextItem* centredText(const QString& text, const QFont& font, QGraphicsItem* parent)

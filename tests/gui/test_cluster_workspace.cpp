@@ -259,9 +259,13 @@ private slots:
 
         if (const QByteArray shot = qgetenv("VERSTAK_SCREENSHOT"); !shot.isEmpty())
         {
+            // The README's picture: layout 1 in the editor, a fresh run, the search result.
+            cluster->setEditedLayout(0);
+            cluster->runStudy();
+            QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 2, 120000);
             cluster->setGanttLayout(0);
-            QTest::qWait(200);
-            window.grab().save(QString::fromLocal8Bit(shot));
+            QTest::qWait(300);
+            QVERIFY(window.grab().save(QString::fromLocal8Bit(shot)));
         }
     }
 
