@@ -11,6 +11,7 @@
 
 #include <QComboBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -159,7 +160,10 @@ QWidget* ClusterWorkspace::buildEditor()
     layoutButtons->addWidget(duplicateLayout_);
     layoutButtons->addWidget(removeLayout_);
     layoutRows->addLayout(layoutButtons);
-    connect(layouts_, &QComboBox::activated, this, [this](int index) { setEditedLayout(index); });
+    // Queued: showing the layout refills this combo box, which must not happen inside its own signal.
+    connect(layouts_, &QComboBox::activated, this, [this](int index) {
+        QMetaObject::invokeMethod(this, [this, index] { setEditedLayout(index); }, Qt::QueuedConnection);
+    });
     connect(duplicateLayout_, &QPushButton::clicked, this, [this] { duplicateLayout(editedLayout()); });
     connect(removeLayout_, &QPushButton::clicked, this, [this] { removeLayout(editedLayout()); });
     column->addWidget(layoutBox);
@@ -219,10 +223,19 @@ QWidget* ClusterWorkspace::buildEditor()
         if (recipe >= 0)
             removeOperation(recipe, step);
     });
-    auto* recipeButtons = new QHBoxLayout;
-    recipeButtons->addWidget(addOperation_);
-    recipeButtons->addWidget(removeOperation_);
-    recipeButtons->addStretch(1);
+    auto* addType = new QPushButton(tr("Add wafer type"), recipeBox);
+    addType->setToolTip(tr("A new wafer type with the route of the selected row's type"));
+    auto* removeType = new QPushButton(tr("Remove wafer type"), recipeBox);
+    connect(addType, &QPushButton::clicked, this, [this, selectedOperation] { addWaferType(std::max(selectedOperation().first, 0)); });
+    connect(removeType, &QPushButton::clicked, this, [this, selectedOperation] {
+        if (selectedOperation().first >= 0)
+            removeWaferType(selectedOperation().first);
+    });
+    auto* recipeButtons = new QGridLayout;
+    recipeButtons->addWidget(addOperation_, 0, 0);
+    recipeButtons->addWidget(removeOperation_, 0, 1);
+    recipeButtons->addWidget(addType, 1, 0);
+    recipeButtons->addWidget(removeType, 1, 1);
     recipeLayout->addLayout(recipeButtons);
     column->addWidget(recipeBox);
     column->addStretch(1);
@@ -438,6 +451,37 @@ bool ClusterWorkspace::removeOperation(int recipe, int step)
     return commitIfValid(edited, tr("Remove step %1 of type %2")
                                      .arg(step + 1)
                                      .arg(text(edited["recipes"][static_cast<std::size_t>(recipe)].value("type", std::string()))));
+}
+
+bool ClusterWorkspace::addWaferType(int recipe)
+{
+    Json edited = study();
+    Json& recipes = edited["recipes"];
+    if (recipe < 0 || recipe >= static_cast<int>(recipes.size()))
+        return false;
+    // The next free number as the type id ("3" after "1" and "2").
+    QStringList taken;
+    for (const auto& r : recipes)
+        taken << text(r.value("type", std::string()));
+    int id = static_cast<int>(recipes.size()) + 1;
+    while (taken.contains(QString::number(id)))
+        ++id;
+    Json added = recipes[static_cast<std::size_t>(recipe)];
+    added["type"] = QString::number(id).toStdString();
+    added["count"] = 1;
+    recipes.push_back(added);
+    return commitIfValid(edited, tr("Add wafer type %1").arg(id));
+}
+
+bool ClusterWorkspace::removeWaferType(int recipe)
+{
+    Json edited = study();
+    Json& recipes = edited["recipes"];
+    if (recipe < 0 || recipe >= static_cast<int>(recipes.size()))
+        return false;
+    const QString type = text(recipes[static_cast<std::size_t>(recipe)].value("type", std::string()));
+    recipes.erase(static_cast<std::size_t>(recipe));
+    return commitIfValid(edited, tr("Remove wafer type %1").arg(type));
 }
 
 bool ClusterWorkspace::duplicateLayout(int layout)
@@ -772,7 +816,7 @@ std::vector<verstak::GanttChart> ClusterWorkspace::ganttCharts(int layout) const
         chart.rows = rows;
         chart.horizon = lotTime;
         chart.horizonLabel = tr("lot time %1 s").arg(number(lotTime));
-        for (const auto& e : entry["gantt"].value(which, Json::array()))
+        for (const auto& e : entry.value("gantt", Json::object()).value(which, Json::array()))
         {
             const QString resource = text(e.value("resource", std::string()));
             int row = static_cast<int>(chart.rows.indexOf(resource));

@@ -65,6 +65,9 @@ public:
     bool setOperation(int recipe, int step, const QString& module, double duration);
     bool addOperation(int recipe);
     bool removeOperation(int recipe, int step);
+    /// A new wafer type (next free number, 1 wafer) with the route of `recipe`.
+    bool addWaferType(int recipe);
+    bool removeWaferType(int recipe);
     bool duplicateLayout(int layout);
     bool removeLayout(int layout);
     /// Add the last layout search's best layout to the study's layouts.

@@ -231,6 +231,17 @@ private slots:
         cluster->undoStack()->undo();
         QCOMPARE(cluster->study(), before);
         QCOMPARE(lot->value(), 7);
+        QVERIFY(cluster->addWaferType(1)); // a type "3" with type 2's route
+        QCOMPARE(cluster->study()["recipes"].size(), std::size_t(3));
+        QCOMPARE(cluster->study()["recipes"][2]["type"].get<std::string>(), std::string("3"));
+        QCOMPARE(recipes->rowCount(), 10 + 6 + 6);
+        QVERIFY(cluster->findChild<QSpinBox*>(QStringLiteral("lotSize2")));
+        QVERIFY(cluster->removeWaferType(0));
+        QCOMPARE(cluster->study()["recipes"][0]["type"].get<std::string>(), std::string("2"));
+        cluster->undoStack()->undo();
+        cluster->undoStack()->undo();
+        QCOMPARE(cluster->study(), before);
+        QCOMPARE(recipes->rowCount(), 10 + 6);
 
         // ---- a run can be cancelled -------------------------------------------------------
         QSignalSpy cancelled(cluster->taskRunner(), &TaskRunner::cancelled);
