@@ -43,6 +43,50 @@ struct Polyline3D
     double width = 2.0;
 };
 
+/// Points coloured by a scalar through a colour map, with a colour bar (e.g. measured
+/// points by the magnitude of their error). Every point is a sphere that can be picked in
+/// the 3D view, which then reports its label.
+struct ScalarPoints3D
+{
+    std::string title;                          ///< colour bar title, e.g. "error, mm"
+    std::vector<std::string> labels;           ///< one per point: shown next to it, reported when picked
+    std::vector<std::array<double, 3>> points;
+    std::vector<double> values;                ///< one per point; non-finite = no value (drawn grey)
+    std::string colorMap = "green-red";        ///< "green-red" (small = green) or "viridis"
+};
+
+/// A filled, translucent ellipsoid (e.g. an error ellipsoid): its centre and its three
+/// semi-axis vectors, already scaled as they are to be drawn.
+struct Ellipsoid3D
+{
+    std::string name;                          ///< legend entry; empty = none
+    std::array<double, 3> center{0, 0, 0};
+    std::array<std::array<double, 3>, 3> semiAxes{};
+    std::string color;                         ///< "#rrggbb"
+    double opacity = 0.45;
+};
+
+/// A scalar field on a horizontal rectangular grid at height z (e.g. a heat map on the
+/// ground), drawn as one coloured cell per node with its own colour bar.
+struct ScalarGrid3D
+{
+    std::string title;                          ///< colour bar title
+    std::vector<double> x, y;                  ///< node coordinates, increasing
+    double z = 0.0;
+    std::vector<double> values;                ///< row-major [iy][ix]; non-finite = no value (cell not drawn)
+    std::string colorMap = "green-red";
+    bool logScale = false;                     ///< colours by log10 (values must be positive)
+};
+
+/// A labelled symbol standing for an object of the scene, e.g. an instrument on its stand.
+struct Glyph3D
+{
+    std::string label;                         ///< shown next to it, reported when picked
+    std::array<double, 3> position{0, 0, 0};   ///< the glyph's working point (an instrument's axis)
+    std::string shape = "tripod";              ///< "tripod": an instrument head on three legs below it
+    std::string color;                         ///< "#rrggbb"
+};
+
 struct Scene3D
 {
     std::string id;
@@ -50,6 +94,10 @@ struct Scene3D
     std::array<std::string, 3> axisLabels{"x", "y", "z"};
     std::vector<Polyline3D> polylines;
     std::vector<std::pair<std::string, std::array<double, 3>>> markers; ///< labelled points
+    std::vector<ScalarPoints3D> scalarPoints;
+    std::vector<Ellipsoid3D> ellipsoids;
+    std::vector<ScalarGrid3D> grids;
+    std::vector<Glyph3D> glyphs;
 };
 
 struct Table

@@ -4,6 +4,8 @@
 #include "common/output.h"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -69,6 +71,12 @@ std::string trim(const std::string& text)
     return text.substr(first, last - first + 1);
 }
 
+std::string lowercase(std::string text)
+{
+    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return text;
+}
+
 std::size_t findStation(const std::vector<Station>& stations, const std::string& name, const JsonField& field)
 {
     for (std::size_t k = 0; k < stations.size(); ++k)
@@ -86,30 +94,54 @@ std::string distributionId(Distribution distribution)
 
 std::vector<MeasuredAngle> parseMeasuredAnglesCsv(const std::string& text, const std::string& source)
 {
+    static const char* const columns[] = {"point", "station", "A_deg", "phi_deg"};
     std::vector<MeasuredAngle> rows;
     std::istringstream in(text);
     std::string line;
     int lineNumber = 0;
-    static const char* const columns[] = {"point", "station", "A_deg", "phi_deg"};
+    char delimiter = 0;     // fixed by the first row: ';', tab or ','
+    bool firstRow = true;
     while (std::getline(in, line))
     {
         ++lineNumber;
+        if (lineNumber == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0)
+            line.erase(0, 3); // UTF-8 byte order mark
         const std::string where = source + ":" + std::to_string(lineNumber);
         const std::string content = trim(line);
         if (content.empty() || content[0] == '#')
             continue;
+        if (!delimiter)
+            delimiter = content.find(';') != std::string::npos    ? ';'
+                        : content.find('\t') != std::string::npos ? '\t'
+                                                                  : ',';
         std::vector<std::string> cells;
-        std::stringstream cellStream(content);
-        std::string cell;
-        while (std::getline(cellStream, cell, ','))
-            cells.push_back(trim(cell));
-        if (!content.empty() && content.back() == ',')
-            cells.push_back({});
-        if (rows.empty() && cells.size() == 4 && cells[0] == "point" && cells[1] == "station")
-            continue; // header
+        std::size_t from = 0;
+        for (;;)
+        {
+            const std::size_t at = content.find(delimiter, from);
+            cells.push_back(trim(content.substr(from, at == std::string::npos ? std::string::npos : at - from)));
+            if (at == std::string::npos)
+                break;
+            from = at + 1;
+        }
+        const bool header = firstRow && !cells.empty() && lowercase(cells[0]) == "point";
+        firstRow = false;
+        const std::string separator = delimiter == '\t' ? "tab" : std::string(1, delimiter);
         if (cells.size() != 4)
-            throw InputError(where, "expected 4 columns point,station,A_deg,phi_deg, found " +
-                                        std::to_string(cells.size()));
+            throw InputError(where, "expected 4 columns (point, station, A_deg, phi_deg) separated by " +
+                                        (delimiter == '\t' ? separator : "'" + separator + "'") + ", found " +
+                                        std::to_string(cells.size()) +
+                                        (delimiter == ',' && cells.size() > 4
+                                             ? " (with decimal commas, separate the columns by ';' or tab)"
+                                             : ""));
+        if (header)
+        {
+            for (std::size_t c = 0; c < 4; ++c)
+                if (lowercase(cells[c]) != lowercase(columns[c]))
+                    throw InputError(where, "header column " + std::to_string(c + 1) + ": expected '" + columns[c] +
+                                                "', found '" + cells[c] + "'");
+            continue;
+        }
         MeasuredAngle row;
         row.line = lineNumber;
         row.point = cells[0];
@@ -117,21 +149,19 @@ std::vector<MeasuredAngle> parseMeasuredAnglesCsv(const std::string& text, const
         if (row.point.empty() || row.station.empty())
             throw InputError(where, std::string(row.point.empty() ? "point" : "station") + ": empty name");
         double values[2] = {0, 0};
-        for (int c = 0; c < 2; ++c)
+        for (std::size_t c = 0; c < 2; ++c)
         {
-            const std::string& textValue = cells[static_cast<std::size_t>(2 + c)];
-            std::size_t used = 0;
+            std::string number = cells[2 + c];
+            // A decimal comma is unambiguous once the columns are not comma-separated.
+            if (delimiter != ',')
+                std::replace(number.begin(), number.end(), ',', '.');
+            const char* begin = number.data() + (number.size() > 1 && number[0] == '+' ? 1 : 0);
+            const char* end = number.data() + number.size();
             double value = 0.0;
-            try
-            {
-                value = std::stod(textValue, &used);
-            }
-            catch (const std::exception&)
-            {
-                used = 0;
-            }
-            if (textValue.empty() || used != textValue.size() || !std::isfinite(value))
-                throw InputError(where, std::string(columns[2 + c]) + ": expected a number, found '" + textValue + "'");
+            const auto [stop, error] = std::from_chars(begin, end, value);
+            if (number.empty() || error != std::errc() || stop != end || !std::isfinite(value))
+                throw InputError(where, std::string(columns[2 + c]) + ": expected a number in degrees, found '" +
+                                            cells[2 + c] + "'");
             values[c] = value;
         }
         if (std::abs(values[1]) > 90.0)

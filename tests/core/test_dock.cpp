@@ -463,3 +463,73 @@ TEST(DockInput, MeasuredAnglesFromACsvFileNextToTheStudy)
     }
     std::filesystem::remove_all(dir);
 }
+
+namespace {
+
+std::string csvError(const std::string& text)
+{
+    try
+    {
+        parseMeasuredAnglesCsv(text, "angles.csv");
+    }
+    catch (const InputError& error)
+    {
+        return error.what();
+    }
+    return "(no error)";
+}
+
+} // namespace
+
+TEST(DockInput, MeasuredAnglesCsvDialects)
+{
+    // The same two rows written with ',', ';' + decimal comma, tab + decimal comma, with a
+    // BOM, a header in other case, comments, blank lines and an explicit '+' sign.
+    const std::vector<std::string> dialects = {
+        "point,station,A_deg,phi_deg\nP1,T1,41.94760301,-8.48139571\nP1,T2,-73.59952635,+6.5\n",
+        "# measured 2026-12-13\n\nPOINT;Station;a_deg;PHI_DEG\nP1;T1;41,94760301;-8,48139571\r\nP1;T2;-73,59952635;6,5\n",
+        "\xEF\xBB\xBFP1\tT1\t41,94760301\t-8.48139571\n# second instrument\nP1\tT2\t-73.59952635\t6,5\n",
+    };
+    for (const auto& text : dialects)
+    {
+        const auto rows = parseMeasuredAnglesCsv(text, "angles.csv");
+        ASSERT_EQ(rows.size(), 2u) << text;
+        EXPECT_EQ(rows[0].point, "P1");
+        EXPECT_EQ(rows[0].station, "T1");
+        EXPECT_EQ(rows[1].station, "T2");
+        EXPECT_NEAR(rows[0].angles.azimuth, 41.94760301 * kDegree, 1e-15);
+        EXPECT_NEAR(rows[0].angles.elevation, -8.48139571 * kDegree, 1e-15);
+        EXPECT_NEAR(rows[1].angles.azimuth, -73.59952635 * kDegree, 1e-15);
+        EXPECT_NEAR(rows[1].angles.elevation, 6.5 * kDegree, 1e-15);
+    }
+}
+
+TEST(DockInput, MalformedMeasuredAnglesCsvNamesLineAndColumn)
+{
+    struct Case
+    {
+        std::string text;
+        std::vector<std::string> expected; ///< parts of the message
+    };
+    const std::vector<Case> cases = {
+        // line 3 is the bad one: the header and a comment come first
+        {"point,station,A_deg,phi_deg\n# x\nP1,T1,12.5x,-3.1\n", {"angles.csv:3", "A_deg", "12.5x"}},
+        {"P1;T1;12,5;\n", {"angles.csv:1", "phi_deg", "''"}},
+        {"P1,T1,12,5,-3,1\n", {"angles.csv:1", "found 6", "';' or tab"}},
+        {"P1;T1;12.5\n", {"angles.csv:1", "4 columns", "';'"}},
+        {"P1,T1,12.5,-3.1\nP2;T1;12.5;-3.1\n", {"angles.csv:2", "found 1"}}, // the first row fixed the delimiter
+        {"point,station,azimuth,phi_deg\nP1,T1,1,2\n", {"angles.csv:1", "header column 3", "A_deg", "azimuth"}},
+        {"P1,,12.5,-3.1\n", {"angles.csv:1", "station: empty name"}},
+        {"P1,T1,12.5,-91\n", {"angles.csv:1", "phi_deg", "±90°"}},
+        {"P1,T1,nan,1\n", {"angles.csv:1", "A_deg", "nan"}},
+        {"P1,T1,1e999,1\n", {"angles.csv:1", "A_deg"}},
+    };
+    for (const auto& c : cases)
+    {
+        const std::string message = csvError(c.text);
+        for (const auto& part : c.expected)
+            EXPECT_TRUE(contains(message, part)) << "'" << part << "' not in: " << message;
+    }
+    // Only comments and a header: no rows, and no error.
+    EXPECT_TRUE(parseMeasuredAnglesCsv("# nothing yet\npoint,station,A_deg,phi_deg\n", "angles.csv").empty());
+}
