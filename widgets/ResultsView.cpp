@@ -78,7 +78,7 @@ void ResultsView::setOutput(const verstak::RunOutput& output)
         VtkView* view = scenes_.value(id);
         if (!view)
             scenes_.insert(id, view = new VtkView(this));
-        populateRenderer(view->renderer(), scene);
+        view->setScene(scene);
         view->resetCamera();
         view->update();
         sceneOrder_ << id;

@@ -7,6 +7,7 @@
 #include <QLibrary>
 
 #include <vtkActor.h>
+#include <vtkAppendPolyData.h>
 #include <vtkAxisActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -15,8 +16,12 @@
 #include <vtkCommand.h>
 #include <vtkCoordinate.h>
 #include <vtkCubeAxesActor.h>
+#include <vtkCylinderSource.h>
+#include <vtkDoubleArray.h>
 #include <vtkImageData.h>
 #include <vtkLegendBoxActor.h>
+#include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
@@ -28,11 +33,14 @@
 #include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTextRenderer.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
@@ -213,27 +221,12 @@ vtkSmartPointer<vtkActor> polylineActor(const verstak::Polyline3D& line, const R
     return actor;
 }
 
-void addMarker(vtkRenderer* renderer, const std::string& label, const Point& position,
-               double sceneDiagonal, double dpiScale)
+// A 2D overlay anchored to the 3D point: always drawn on top, so no tube passing in
+// front can hide it, and offset so it never covers the point itself.
+void addLabel(vtkRenderer* renderer, const std::string& label, const Point& position, double dpiScale)
 {
-    vtkNew<vtkSphereSource> sphere;
-    sphere->SetCenter(position.data());
-    sphere->SetRadius(sceneDiagonal * 0.009);
-    sphere->SetThetaResolution(24);
-    sphere->SetPhiResolution(16);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(sphere->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(kMarkerColor[0], kMarkerColor[1], kMarkerColor[2]);
-    actor->GetProperty()->SetSpecular(0.5);
-    actor->GetProperty()->SetSpecularPower(30);
-    renderer->AddActor(actor);
-
     if (label.empty())
         return;
-    // A 2D overlay anchored to the 3D point: always drawn on top, so no tube passing in
-    // front can hide it, and offset so it never covers the point itself.
     vtkNew<vtkCoordinate> anchor;
     anchor->SetCoordinateSystemToWorld();
     anchor->SetValue(position[0], position[1], position[2]);
@@ -252,6 +245,26 @@ void addMarker(vtkRenderer* renderer, const std::string& label, const Point& pos
     property->FrameOn();
     property->SetFrameColor(kGridColor[0], kGridColor[1], kGridColor[2]);
     renderer->AddActor2D(text);
+}
+
+vtkActor* addMarker(vtkRenderer* renderer, const std::string& label, const Point& position,
+                    double sceneDiagonal, double dpiScale, const Rgb& color = kMarkerColor)
+{
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetCenter(position.data());
+    sphere->SetRadius(sceneDiagonal * 0.009);
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(16);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+    actor->GetProperty()->SetSpecular(0.5);
+    actor->GetProperty()->SetSpecularPower(30);
+    renderer->AddActor(actor);
+    addLabel(renderer, label, position, dpiScale);
+    return actor;
 }
 
 // vtkCubeAxesActor places 2D-mode axis titles a fixed number of pixels (40, 50) away
@@ -413,6 +426,281 @@ void addTitle(vtkRenderer* renderer, const std::string& title)
     renderer->AddActor2D(text);
 }
 
+// ---- scalar fields, ellipsoids, glyphs ----------------------------------------------
+
+// Colour maps by name: evenly spaced stops, interpolated in RGB.
+std::vector<Rgb> colorMapStops(const std::string& name)
+{
+    // ColorBrewer RdYlGn reversed (small = green), as the 2D heat map figures use.
+    static const std::vector<const char*> greenRed{"#1a9850", "#91cf60", "#d9ef8b", "#fee08b", "#fc8d59", "#d73027"};
+    static const std::vector<const char*> viridis{"#440154", "#3b528b", "#21918c", "#5ec962", "#fde725"};
+    std::vector<Rgb> stops;
+    for (const char* hex : name == "viridis" ? viridis : greenRed) {
+        const QColor color(QString::fromLatin1(hex));
+        stops.push_back({color.redF(), color.greenF(), color.blueF()});
+    }
+    return stops;
+}
+
+constexpr Rgb kNoValueColor{0.62, 0.62, 0.62};
+
+struct ScalarRange
+{
+    double low = 0.0;
+    double high = 1.0;
+    bool valid = false;
+};
+
+ScalarRange finiteRange(const std::vector<double>& values, bool positiveOnly)
+{
+    ScalarRange range;
+    for (const double v : values) {
+        if (!std::isfinite(v) || (positiveOnly && v <= 0.0))
+            continue;
+        range.low = range.valid ? std::min(range.low, v) : v;
+        range.high = range.valid ? std::max(range.high, v) : v;
+        range.valid = true;
+    }
+    if (range.valid && range.high <= range.low) {
+        // One value: a bar around it, so the colour bar still has a scale.
+        const double pad = range.low != 0.0 ? std::abs(range.low) * 0.05 : 1.0;
+        range.low = positiveOnly ? range.low / 1.1 : range.low - pad;
+        range.high = positiveOnly ? range.high * 1.1 : range.high + pad;
+    }
+    return range;
+}
+
+vtkSmartPointer<vtkLookupTable> lookupTable(const std::string& colorMap, const ScalarRange& range, bool logScale)
+{
+    const std::vector<Rgb> stops = colorMapStops(colorMap);
+    auto table = vtkSmartPointer<vtkLookupTable>::New();
+    constexpr int entries = 256;
+    table->SetNumberOfTableValues(entries);
+    for (int i = 0; i < entries; ++i) {
+        const double t = static_cast<double>(i) / (entries - 1) * static_cast<double>(stops.size() - 1);
+        const auto k = std::min(static_cast<std::size_t>(t), stops.size() - 2);
+        const double f = t - static_cast<double>(k);
+        table->SetTableValue(i, stops[k][0] + f * (stops[k + 1][0] - stops[k][0]),
+                             stops[k][1] + f * (stops[k + 1][1] - stops[k][1]),
+                             stops[k][2] + f * (stops[k + 1][2] - stops[k][2]), 1.0);
+    }
+    if (logScale)
+        table->SetScaleToLog10();
+    table->SetRange(range.low, range.high);
+    table->SetNanColor(kNoValueColor[0], kNoValueColor[1], kNoValueColor[2], 1.0);
+    return table;
+}
+
+Rgb mappedColor(vtkLookupTable* table, double value)
+{
+    if (!std::isfinite(value))
+        return kNoValueColor;
+    double rgb[3];
+    table->GetColor(value, rgb);
+    return {rgb[0], rgb[1], rgb[2]};
+}
+
+// Colour bars are horizontal strips along the bottom edge, right to left in scene order,
+// clear of the orientation axes in the lower-left corner; each is sized in pixels so it
+// keeps its shape in any window. The title is a text actor of its own above the labels
+// (the scalar bar's own title collides with them in the horizontal layout).
+void addColorBar(vtkRenderer* renderer, vtkLookupTable* table, const std::string& title, int slot, double dpiScale)
+{
+    const double width = 280 * dpiScale;
+    const double barHeight = 42 * dpiScale;
+    const double margin = 16 * dpiScale;
+    const double gap = 40 * dpiScale; // room for the end labels, which centre on the bar's ends
+    vtkNew<vtkCoordinate> bottomRight;
+    bottomRight->SetCoordinateSystemToNormalizedViewport();
+    bottomRight->SetValue(1.0, 0.0);
+    const double left = -(width + gap) * (slot + 1);
+
+    vtkNew<vtkScalarBarActor> bar;
+    bar->SetLookupTable(table);
+    bar->SetOrientationToHorizontal();
+    bar->SetNumberOfLabels(5);
+    bar->SetLabelFormat("%-#.3g");
+    bar->UnconstrainedFontSizeOn();
+    bar->SetBarRatio(0.45);
+    bar->SetTextPositionToSucceedScalarBar(); // labels above the colours
+    styleText(bar->GetLabelTextProperty(), 11);
+    bar->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+    bar->GetPositionCoordinate()->SetReferenceCoordinate(bottomRight);
+    bar->GetPositionCoordinate()->SetValue(left, margin);
+    bar->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
+    bar->GetPosition2Coordinate()->SetValue(width, barHeight);
+    renderer->AddActor2D(bar);
+
+    vtkNew<vtkTextActor> caption;
+    caption->SetInput(title.c_str());
+    vtkTextProperty* text = caption->GetTextProperty();
+    styleText(text, 12, true);
+    text->SetJustificationToLeft();
+    text->SetVerticalJustificationToBottom();
+    text->SetBackgroundColor(1.0, 1.0, 1.0);
+    text->SetBackgroundOpacity(0.75);
+    caption->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+    caption->GetPositionCoordinate()->SetReferenceCoordinate(bottomRight);
+    caption->GetPositionCoordinate()->SetValue(left, margin + barHeight + 4 * dpiScale);
+    renderer->AddActor2D(caption);
+}
+
+void addScalarPoints(vtkRenderer* renderer, const verstak::ScalarPoints3D& set, int barSlot, double sceneDiagonal,
+                     double dpiScale, std::vector<PickableProp>* pickable)
+{
+    const ScalarRange range = finiteRange(set.values, false);
+    vtkSmartPointer<vtkLookupTable> table = lookupTable(set.colorMap, range, false);
+    for (std::size_t i = 0; i < set.points.size(); ++i) {
+        if (!isFinite(set.points[i]))
+            continue;
+        const double value = i < set.values.size() ? set.values[i] : std::nan("");
+        const std::string label = i < set.labels.size() ? set.labels[i] : std::string();
+        vtkActor* actor = addMarker(renderer, label, set.points[i], sceneDiagonal * 1.25, dpiScale,
+                                    mappedColor(table, value));
+        if (pickable)
+            pickable->push_back({actor, label});
+    }
+    if (range.valid)
+        addColorBar(renderer, table, set.title, barSlot, dpiScale);
+}
+
+void addEllipsoid(vtkRenderer* renderer, const verstak::Ellipsoid3D& ellipsoid, const Rgb& color)
+{
+    vtkNew<vtkSphereSource> sphere; // unit sphere, mapped onto the ellipsoid by its axes
+    sphere->SetRadius(1.0);
+    sphere->SetThetaResolution(40);
+    sphere->SetPhiResolution(24);
+    vtkNew<vtkMatrix4x4> matrix;
+    for (int row = 0; row < 3; ++row) {
+        for (int axis = 0; axis < 3; ++axis)
+            matrix->SetElement(row, axis, ellipsoid.semiAxes[static_cast<std::size_t>(axis)][static_cast<std::size_t>(row)]);
+        matrix->SetElement(row, 3, ellipsoid.center[static_cast<std::size_t>(row)]);
+    }
+    vtkNew<vtkTransform> transform;
+    transform->SetMatrix(matrix);
+    vtkNew<vtkTransformPolyDataFilter> mapped;
+    mapped->SetTransform(transform);
+    mapped->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(mapped->GetOutputPort());
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    vtkProperty* property = actor->GetProperty();
+    property->SetColor(color[0], color[1], color[2]);
+    property->SetOpacity(std::clamp(ellipsoid.opacity, 0.05, 1.0));
+    property->SetSpecular(0.3);
+    property->SetSpecularPower(30);
+    renderer->AddActor(actor);
+}
+
+void addScalarGrid(vtkRenderer* renderer, const verstak::ScalarGrid3D& grid, int barSlot, double dpiScale)
+{
+    const std::size_t nx = grid.x.size();
+    const std::size_t ny = grid.y.size();
+    if (nx == 0 || ny == 0 || grid.values.size() != nx * ny || !std::isfinite(grid.z))
+        return;
+    const ScalarRange range = finiteRange(grid.values, grid.logScale);
+    if (!range.valid)
+        return;
+    // Cell edges half-way between nodes (and half a spacing beyond the outer nodes).
+    auto edges = [](const std::vector<double>& nodes) {
+        std::vector<double> e(nodes.size() + 1);
+        const double first = nodes.size() > 1 ? nodes[1] - nodes[0] : 1.0;
+        const double last = nodes.size() > 1 ? nodes[nodes.size() - 1] - nodes[nodes.size() - 2] : 1.0;
+        e.front() = nodes.front() - first / 2;
+        e.back() = nodes.back() + last / 2;
+        for (std::size_t i = 1; i < nodes.size(); ++i)
+            e[i] = (nodes[i - 1] + nodes[i]) / 2;
+        return e;
+    };
+    const std::vector<double> ex = edges(grid.x);
+    const std::vector<double> ey = edges(grid.y);
+    vtkNew<vtkPoints> points;
+    for (const double y : ey)
+        for (const double x : ex)
+            points->InsertNextPoint(x, y, grid.z);
+    vtkNew<vtkCellArray> quads;
+    vtkNew<vtkDoubleArray> scalars;
+    for (std::size_t iy = 0; iy < ny; ++iy)
+        for (std::size_t ix = 0; ix < nx; ++ix) {
+            const double value = grid.values[iy * nx + ix];
+            if (!std::isfinite(value) || (grid.logScale && value <= 0.0))
+                continue;
+            const auto corner = static_cast<vtkIdType>(iy * (nx + 1) + ix);
+            const vtkIdType ids[4] = {corner, corner + 1, corner + static_cast<vtkIdType>(nx) + 2,
+                                      corner + static_cast<vtkIdType>(nx) + 1};
+            quads->InsertNextCell(4, ids);
+            scalars->InsertNextValue(value);
+        }
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(points);
+    data->SetPolys(quads);
+    data->GetCellData()->SetScalars(scalars);
+    vtkSmartPointer<vtkLookupTable> table = lookupTable(grid.colorMap, range, grid.logScale);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(data);
+    mapper->SetScalarModeToUseCellData();
+    mapper->SetLookupTable(table);
+    mapper->UseLookupTableScalarRangeOn();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->LightingOff(); // the colours are the data: no shading
+    renderer->AddActor(actor);
+    addColorBar(renderer, table, grid.title, barSlot, dpiScale);
+}
+
+// A surveying instrument: a head (cylinder, vertical axis) at the working point on three
+// splayed legs down to the stand's feet.
+vtkActor* addTripod(vtkRenderer* renderer, const verstak::Glyph3D& glyph, const Rgb& color, double sceneDiagonal,
+                    double dpiScale)
+{
+    const double height = sceneDiagonal * 0.03;
+    const Point& top = glyph.position;
+    vtkNew<vtkAppendPolyData> parts;
+    vtkNew<vtkCylinderSource> head;
+    head->SetRadius(height * 0.16);
+    head->SetHeight(height * 0.34);
+    head->SetResolution(24);
+    vtkNew<vtkTransform> upright; // vtkCylinderSource is along y: stand it on z, centred on the point
+    upright->Translate(top[0], top[1], top[2]);
+    upright->RotateX(90.0);
+    vtkNew<vtkTransformPolyDataFilter> headPlaced;
+    headPlaced->SetTransform(upright);
+    headPlaced->SetInputConnection(head->GetOutputPort());
+    parts->AddInputConnection(headPlaced->GetOutputPort());
+    vtkNew<vtkPoints> legPoints;
+    vtkNew<vtkCellArray> legLines;
+    for (int leg = 0; leg < 3; ++leg) {
+        const double angle = 2.0 * std::acos(-1.0) * leg / 3.0 + 0.5;
+        const vtkIdType from = legPoints->InsertNextPoint(top[0], top[1], top[2] - height * 0.17);
+        const vtkIdType to = legPoints->InsertNextPoint(top[0] + 0.45 * height * std::cos(angle),
+                                                        top[1] + 0.45 * height * std::sin(angle), top[2] - height);
+        const vtkIdType ids[2] = {from, to};
+        legLines->InsertNextCell(2, ids);
+    }
+    vtkNew<vtkPolyData> legs;
+    legs->SetPoints(legPoints);
+    legs->SetLines(legLines);
+    vtkNew<vtkTubeFilter> legTubes;
+    legTubes->SetInputData(legs);
+    legTubes->SetRadius(height * 0.035);
+    legTubes->SetNumberOfSides(10);
+    legTubes->CappingOn();
+    parts->AddInputConnection(legTubes->GetOutputPort());
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(parts->GetOutputPort());
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+    actor->GetProperty()->SetSpecular(0.4);
+    actor->GetProperty()->SetSpecularPower(30);
+    renderer->AddActor(actor);
+    addLabel(renderer, glyph.label, top, dpiScale);
+    return actor;
+}
+
 // VTK's X render window calls abort() when it cannot open the display, so check the
 // display (and that it speaks GLX) ourselves first. libX11/libGL are loaded at run
 // time because VTK already depends on them and the build need not link them.
@@ -518,8 +806,10 @@ void frameCamera(vtkRenderer* renderer)
     renderer->ResetCameraClippingRange();
 }
 
-void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene)
+void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene, std::vector<PickableProp>* pickable)
 {
+    if (pickable)
+        pickable->clear();
     renderer->RemoveAllViewProps();
     double dpiScale = 1.0;
     if (vtkRenderWindow* window = renderer->GetRenderWindow())
@@ -531,6 +821,21 @@ void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene)
             bounds.add(p);
     for (const auto& marker : scene.markers)
         bounds.add(marker.second);
+    for (const auto& set : scene.scalarPoints)
+        for (const Point& p : set.points)
+            bounds.add(p);
+    for (const auto& ellipsoid : scene.ellipsoids)
+        for (int sign : {-1, 1})
+            for (const auto& axis : ellipsoid.semiAxes)
+                bounds.add({ellipsoid.center[0] + sign * axis[0], ellipsoid.center[1] + sign * axis[1],
+                            ellipsoid.center[2] + sign * axis[2]});
+    for (const auto& grid : scene.grids)
+        if (!grid.x.empty() && !grid.y.empty()) {
+            bounds.add({grid.x.front(), grid.y.front(), grid.z});
+            bounds.add({grid.x.back(), grid.y.back(), grid.z});
+        }
+    for (const auto& glyph : scene.glyphs)
+        bounds.add(glyph.position);
     const double diagonal = bounds.diagonal();
 
     std::vector<std::pair<std::string, Rgb>> legendEntries;
@@ -544,8 +849,30 @@ void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene)
         }
     }
     for (const auto& [label, position] : scene.markers)
-        if (isFinite(position))
-            addMarker(renderer, label, position, diagonal, dpiScale);
+        if (isFinite(position)) {
+            vtkActor* actor = addMarker(renderer, label, position, diagonal, dpiScale);
+            if (pickable && !label.empty())
+                pickable->push_back({actor, label});
+        }
+    for (const auto& ellipsoid : scene.ellipsoids) {
+        if (!isFinite(ellipsoid.center))
+            continue;
+        const Rgb color = colorOf(ellipsoid.color, &nextPaletteColor);
+        addEllipsoid(renderer, ellipsoid, color);
+        if (!ellipsoid.name.empty())
+            legendEntries.emplace_back(ellipsoid.name, color);
+    }
+    for (const auto& glyph : scene.glyphs)
+        if (isFinite(glyph.position)) {
+            vtkActor* actor = addTripod(renderer, glyph, colorOf(glyph.color, &nextPaletteColor), diagonal, dpiScale);
+            if (pickable && !glyph.label.empty())
+                pickable->push_back({actor, glyph.label});
+        }
+    int colorBars = 0;
+    for (const auto& set : scene.scalarPoints)
+        addScalarPoints(renderer, set, colorBars++, diagonal, dpiScale, pickable);
+    for (const auto& grid : scene.grids)
+        addScalarGrid(renderer, grid, colorBars++, dpiScale);
     if (bounds.valid)
         addCubeAxes(renderer, scene, bounds, dpiScale);
     addLegend(renderer, legendEntries, dpiScale);

@@ -16,7 +16,10 @@
 #include <QString>
 
 #include <array>
+#include <string>
+#include <vector>
 
+class vtkProp;
 class vtkRenderer;
 
 /// Direction from the focal point towards the camera for the default (isometric) view.
@@ -36,10 +39,23 @@ void frameCamera(vtkRenderer* renderer);
 void orientCamera(vtkRenderer* renderer, const std::array<double, 3>& towardsCamera,
                   const std::array<double, 3>& viewUp);
 
+/// A prop the user can pick in a populated scene, with the label it stands for (a
+/// labelled marker, a scalar point, a glyph).
+struct PickableProp
+{
+    vtkProp* prop = nullptr;
+    std::string label;
+};
+
 /// Remove every prop from `renderer`, add the props for `scene` and frame the camera
 /// isometrically around them. Line widths follow the DPI of the renderer's render
-/// window at the time of the call (72 × device pixel ratio), if it has one.
-void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene);
+/// window at the time of the call (72 × device pixel ratio), if it has one. Polylines
+/// are tubes, markers and scalar points labelled spheres (scalar points coloured by their
+/// colour map), ellipsoids translucent surfaces, grids flat coloured cells; each scalar
+/// set and grid gets a colour bar along the bottom edge. `pickable`, if given, receives
+/// the props that stand for labelled things.
+void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene,
+                      std::vector<PickableProp>* pickable = nullptr);
 
 /// Render `scene` without a window into an image of size × devicePixelRatio pixels
 /// (the returned QImage carries that ratio). Needs an X display with GLX (Xvfb will

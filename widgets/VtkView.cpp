@@ -24,6 +24,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCaptionActor2D.h>
+#include <vtkCellPicker.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -339,10 +340,44 @@ void VtkView::requestRender()
 
 void VtkView::setScene(const verstak::Scene3D& scene)
 {
-    populateRenderer(renderer_, scene);
+    populateRenderer(renderer_, scene, &pickable_);
     const auto& labels = scene.axisLabels;
     setOrientationAxisLabels(QString::fromStdString(labels[0]), QString::fromStdString(labels[1]),
                              QString::fromStdString(labels[2]));
+}
+
+QString VtkView::pickAt(const QPoint& position)
+{
+    if (pickable_.empty())
+        return {};
+    // Ray casting on the CPU against the pickable props only: no render pass, so it
+    // works whatever the state of the GL context.
+    syncRenderWindowSize();
+    vtkNew<vtkCellPicker> picker;
+    picker->SetTolerance(0.004);
+    picker->PickFromListOn();
+    for (const PickableProp& p : pickable_)
+        picker->AddPickList(p.prop);
+    const qreal ratio = devicePixelRatioF();
+    const double x = position.x() * ratio;
+    const double y = (height() - 1 - position.y()) * ratio; // VTK's origin is bottom left
+    if (!picker->Pick(x, y, 0.0, renderer_))
+        return {};
+    vtkProp* hit = picker->GetViewProp();
+    for (const PickableProp& p : pickable_)
+        if (p.prop == hit)
+            return QString::fromStdString(p.label);
+    return {};
+}
+
+QPointF VtkView::widgetPosition(const std::array<double, 3>& world) const
+{
+    renderer_->SetWorldPoint(world[0], world[1], world[2], 1.0);
+    renderer_->WorldToDisplay();
+    double display[3];
+    renderer_->GetDisplayPoint(display);
+    const qreal ratio = devicePixelRatioF();
+    return {display[0] / ratio, height() - 1 - display[1] / ratio};
 }
 
 void VtkView::resetCamera()
@@ -624,7 +659,10 @@ void VtkView::forwardMouseEvent(QMouseEvent* event, unsigned long vtkEvent, int 
 void VtkView::mousePressEvent(QMouseEvent* event)
 {
     switch (event->button()) {
-    case Qt::LeftButton: forwardMouseEvent(event, vtkCommand::LeftButtonPressEvent); break;
+    case Qt::LeftButton:
+        leftPressPosition_ = event->position();
+        forwardMouseEvent(event, vtkCommand::LeftButtonPressEvent);
+        break;
     case Qt::MiddleButton: forwardMouseEvent(event, vtkCommand::MiddleButtonPressEvent); break;
     case Qt::RightButton:
         rightPressPosition_ = event->position();
@@ -648,7 +686,17 @@ void VtkView::mouseDoubleClickEvent(QMouseEvent* event)
 void VtkView::mouseReleaseEvent(QMouseEvent* event)
 {
     switch (event->button()) {
-    case Qt::LeftButton: forwardMouseEvent(event, vtkCommand::LeftButtonReleaseEvent); break;
+    case Qt::LeftButton: {
+        forwardMouseEvent(event, vtkCommand::LeftButtonReleaseEvent);
+        // Left-drag turns the camera; a left click without a drag picks.
+        const QPointF moved = event->position() - leftPressPosition_;
+        if (moved.manhattanLength() <= QApplication::startDragDistance()) {
+            const QString label = pickAt(event->position().toPoint());
+            if (!label.isEmpty())
+                emit pointPicked(label);
+        }
+        break;
+    }
     case Qt::MiddleButton: forwardMouseEvent(event, vtkCommand::MiddleButtonReleaseEvent); break;
     case Qt::RightButton: {
         forwardMouseEvent(event, vtkCommand::RightButtonReleaseEvent);

@@ -24,6 +24,9 @@
 
 #include <vtkSmartPointer.h>
 
+#include "SceneRenderer.h"
+
+#include <array>
 #include <map>
 #include <vector>
 
@@ -61,8 +64,15 @@ public:
     vtkGenericRenderWindowInteractor* interactor() const;
 
     /// Show a core run's scene: populateRenderer() plus the scene's axis labels on the
-    /// orientation axes.
+    /// orientation axes. Its labelled markers, scalar points and glyphs can be picked.
     void setScene(const verstak::Scene3D& scene);
+
+    /// The label of the pickable prop (see setScene) under `position` (widget
+    /// coordinates), or an empty string.
+    QString pickAt(const QPoint& position);
+    /// Where the scene point `world` is drawn, in widget coordinates (for tests and
+    /// overlays); meaningful once the view has its size.
+    QPointF widgetPosition(const std::array<double, 3>& world) const;
 
     /// Keep the view direction, move the camera so every visible prop fits.
     void resetCamera();
@@ -91,6 +101,8 @@ public:
 signals:
     /// VTK finished drawing a frame into the widget.
     void frameRendered();
+    /// A left click (no drag) landed on a pickable prop of the scene with this label.
+    void pointPicked(const QString& label);
 
 public slots:
     /// Schedule a repaint; several requests before the next frame make one render.
@@ -147,6 +159,8 @@ private:
     int renderedFrames_ = 0;
     double wheelAccumulator_ = 0; ///< eighths of a degree not yet sent to VTK
     QPointF rightPressPosition_;
+    QPointF leftPressPosition_;
+    std::vector<PickableProp> pickable_; ///< of the scene set by setScene()
 
     QMenu* contextMenu_ = nullptr;
     QAction* resetCameraAction_ = nullptr;

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <thread>
+#include <utility>
 
 namespace verstak::dock {
 
@@ -14,6 +16,7 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kArcSecond = kDegree / 3600.0;
+constexpr double kEllipsoidScale95 = 2.7954834829151074; // √χ²₃(0.95): the 95 % ellipsoid in 1σ units
 
 double angleVariance(const Study& study)
 {
@@ -398,7 +401,7 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
               {"std_mm", vec(p.linear.covariance.diagonal().cwiseMax(0.0).cwiseSqrt(), 1e3)},
               {"ellipsoid_semi_axes_1sigma_mm", vec(p.linear.semiAxes, 1e3)},
               {"ellipsoid_axes_columns", mat(p.linear.axes)},
-              {"ellipsoid_scale_95", 2.7954834829151074}}}, // √χ²₃(0.95): 95 % ellipsoid
+              {"ellipsoid_scale_95", kEllipsoidScale95}}},
             {"monte_carlo",
              {{"frame", "dock"},
               {"mean_mm", vec(p.monteCarlo.mean, 1e3)},
@@ -607,9 +610,9 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
     const double L = study.dockLength, W = study.dockWidth, D = study.dockDepth;
     const double halfW = W / 2.0;
     scene.polylines.push_back({"dock floor", {{0, -halfW, -D}, {L, -halfW, -D}, {L, halfW, -D}, {0, halfW, -D}, {0, -halfW, -D}}, "#607d8b", 2.0});
-    scene.polylines.push_back({"dock wall (port)", {{0, -halfW, -D}, {0, -halfW, 0}, {L, -halfW, 0}, {L, -halfW, -D}}, "#455a64", 2.0});
-    scene.polylines.push_back({"dock wall (starboard)", {{0, halfW, -D}, {0, halfW, 0}, {L, halfW, 0}, {L, halfW, -D}}, "#455a64", 2.0});
-    scene.polylines.push_back({"dock head wall", {{0, -halfW, 0}, {0, halfW, 0}}, "#455a64", 2.0});
+    scene.polylines.push_back({"dock walls", {{0, -halfW, -D}, {0, -halfW, 0}, {L, -halfW, 0}, {L, -halfW, -D}}, "#455a64", 2.0});
+    scene.polylines.push_back({"", {{0, halfW, -D}, {0, halfW, 0}, {L, halfW, 0}, {L, halfW, -D}}, "#455a64", 2.0});
+    scene.polylines.push_back({"", {{0, -halfW, 0}, {0, halfW, 0}}, "#455a64", 2.0});
     scene.polylines.push_back({"pre-dock area",
                                {{study.predockXMin, study.predockYMin, study.predockZ},
                                 {study.predockXMax, study.predockYMin, study.predockZ},
@@ -631,40 +634,57 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
         for (const auto& [i, j] : {std::pair{1, 0}, std::pair{1, 1}, std::pair{0, 1}})
             scene.polylines.push_back({"", {corner(i, j, 0), corner(i, j, 1)}, "#8d6e63", 2.0});
     }
+    bool firstSight = true;
     for (const auto& p : result.points)
         for (const std::size_t k : p.stations)
         {
             const Vec3& T = study.stations[k].position;
-            scene.polylines.push_back({"sight " + study.stations[k].name + " → " + p.name,
+            scene.polylines.push_back({std::exchange(firstSight, false) ? "lines of sight" : "",
                                        {{T(0), T(1), T(2)}, {p.nominal(0), p.nominal(1), p.nominal(2)}}, "#ffb300", 1.0});
         }
-    // The 95 % error ellipsoid of each point (first order), magnified, as its three
-    // principal ellipses.
+    // The 95 % error ellipsoid of each point (first order), magnified, at its intersection.
     for (const auto& p : result.points)
     {
-        const double scale = 2.7954834829151074 * study.ellipsoidMagnification;
-        for (int plane = 0; plane < 3; ++plane)
+        Ellipsoid3D ellipsoid;
+        if (&p == &result.points.front()) // one legend entry for all
+            ellipsoid.name = "95 % error ellipsoids ×" + formatNumber(study.ellipsoidMagnification, 4);
+        ellipsoid.center = {p.intersection.point(0), p.intersection.point(1), p.intersection.point(2)};
+        for (int a = 0; a < 3; ++a)
         {
-            const int u = plane, v = (plane + 1) % 3;
-            Polyline3D ellipse{plane == 0 ? "95 % ellipsoid " + p.name + " ×" + formatNumber(study.ellipsoidMagnification, 4) : "",
-                               {}, "#e53935", 1.0};
-            for (int k = 0; k <= 48; ++k)
-            {
-                const double t = 2.0 * std::numbers::pi * k / 48.0;
-                const Vec3 q = p.intersection.point +
-                               scale * (std::cos(t) * p.linear.semiAxes(u) * p.linear.axes.col(u) +
-                                        std::sin(t) * p.linear.semiAxes(v) * p.linear.axes.col(v));
-                ellipse.points.push_back({q(0), q(1), q(2)});
-            }
-            scene.polylines.push_back(std::move(ellipse));
+            const Vec3 axis = kEllipsoidScale95 * study.ellipsoidMagnification * p.linear.semiAxes(a) * p.linear.axes.col(a);
+            ellipsoid.semiAxes[static_cast<std::size_t>(a)] = {axis(0), axis(1), axis(2)};
         }
+        ellipsoid.color = "#e53935";
+        ellipsoid.opacity = 0.35;
+        scene.ellipsoids.push_back(ellipsoid);
     }
     for (const auto& s : study.stations)
-        scene.markers.push_back({"station " + s.name, {s.position(0), s.position(1), s.position(2)}});
+        scene.glyphs.push_back({s.name, {s.position(0), s.position(1), s.position(2)}, "tripod", "#283593"});
+    // The points coloured by the size of their expected error √tr C (the heat map's measure).
+    ScalarPoints3D points3d;
+    points3d.title = "point error √tr C, mm";
     for (const auto& p : result.points)
-        scene.markers.push_back({p.name, {p.intersection.point(0), p.intersection.point(1), p.intersection.point(2)}});
+    {
+        points3d.labels.push_back(p.name);
+        points3d.points.push_back({p.intersection.point(0), p.intersection.point(1), p.intersection.point(2)});
+        points3d.values.push_back(std::sqrt(std::max(0.0, p.linear.covariance.trace())) * 1e3);
+    }
+    scene.scalarPoints.push_back(std::move(points3d));
     for (const auto& c : study.commonPoints)
         scene.markers.push_back({"common " + c.name, {c.position(0), c.position(1), c.position(2)}});
+    if (result.heatMap)
+    {
+        // On the pre-dock ground, under the stations it is about.
+        const HeatMap& h = *result.heatMap;
+        ScalarGrid3D grid;
+        grid.title = "error of " + study.points[h.point].name + " with " + study.stations[h.station].name + " here, mm";
+        grid.x = h.x;
+        grid.y = h.y;
+        grid.z = study.predockZ;
+        for (const auto& e : h.error)
+            grid.values.push_back(e ? *e * 1e3 : std::numeric_limits<double>::quiet_NaN());
+        scene.grids.push_back(std::move(grid));
+    }
     out.scenes.push_back(std::move(scene));
     return out;
 }

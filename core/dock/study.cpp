@@ -399,8 +399,10 @@ Study parseStudy(const Json& json, const std::string& source)
         rejectUnknownFields(f, {"csv", "csv_file"});
         if (f.has("csv") == f.has("csv_file"))
             f.fail("give exactly one of csv (the text) and csv_file (a path relative to the study)");
+        // Rows are named "<csv source>:<line>" in every message, as the CSV parser names them.
+        std::string csvSource = source + ": " + (f.has("csv") ? f["csv"].path() : f["csv_file"].path());
         if (f.has("csv"))
-            study.measured = parseMeasuredAnglesCsv(f["csv"].string(), source + ": " + f["csv"].path());
+            study.measured = parseMeasuredAnglesCsv(f["csv"].string(), csvSource);
         else
         {
             std::filesystem::path path = f["csv_file"].string();
@@ -411,12 +413,13 @@ Study parseStudy(const Json& json, const std::string& source)
                 f["csv_file"].fail("cannot read '" + path.string() + "'");
             std::stringstream text;
             text << file.rdbuf();
-            study.measured = parseMeasuredAnglesCsv(text.str(), path.string());
+            csvSource = path.string();
+            study.measured = parseMeasuredAnglesCsv(text.str(), csvSource);
         }
         std::set<std::pair<std::string, std::string>> seen;
         for (const auto& row : study.measured)
         {
-            const std::string where = f.path() + " line " + std::to_string(row.line);
+            const std::string where = csvSource + ":" + std::to_string(row.line);
             const CharacteristicPoint* point = nullptr;
             for (const auto& p : study.points)
                 if (p.name == row.point)
@@ -424,7 +427,7 @@ Study parseStudy(const Json& json, const std::string& source)
             const bool common = std::any_of(study.commonPoints.begin(), study.commonPoints.end(),
                                             [&](const CommonPoint& c) { return c.name == row.point; });
             if (!point && !common)
-                throw InputError(source + ": " + where, "point: unknown point '" + row.point + "'");
+                throw InputError(where, "point: unknown point '" + row.point + "'");
             bool sights = false;
             if (point)
                 for (const std::size_t k : point->stations)
@@ -433,10 +436,9 @@ Study parseStudy(const Json& json, const std::string& source)
                 for (const auto& station : study.stations)
                     sights = sights || station.name == row.station;
             if (!sights)
-                throw InputError(source + ": " + where,
-                                 "station: '" + row.station + "' does not sight point '" + row.point + "'");
+                throw InputError(where, "station: '" + row.station + "' does not sight point '" + row.point + "'");
             if (!seen.insert({row.point, row.station}).second)
-                throw InputError(source + ": " + where, "a second measurement of " + row.point + " from " + row.station);
+                throw InputError(where, "a second measurement of " + row.point + " from " + row.station);
         }
     }
 

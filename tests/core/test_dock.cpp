@@ -358,7 +358,7 @@ TEST(DockInput, BadInputNamesTheField)
         Json json = base;
         json["measured_angles"]["csv"] = "P1,T9,12.5,1.0\n";
         const std::string message = parseError(json);
-        EXPECT_TRUE(contains(message, "line 1")) << message;
+        EXPECT_TRUE(contains(message, "measured_angles.csv:1")) << message;
         EXPECT_TRUE(contains(message, "T9")) << message;
     }
     {
