@@ -96,42 +96,10 @@ void ResultsView::setOutput(const verstak::RunOutput& output)
             view->setEditTriggers(QAbstractItemView::NoEditTriggers);
             view->setAlternatingRowColors(true);
             view->setContextMenuPolicy(Qt::CustomContextMenu);
-            connect(view, &QWidget::customContextMenuRequested, this, [this, view, table](const QPoint& at) {
+            connect(view, &QWidget::customContextMenuRequested, this, [this, view](const QPoint& at) {
                 QMenu menu;
-                menu.addAction(tr("Copy table"), [view] {
-                    QString text;
-                    QStringList header;
-                    for (int k = 0; k < view->columnCount(); ++k)
-                        header << view->horizontalHeaderItem(k)->text();
-                    text += header.join(QLatin1Char('\t')) + QLatin1Char('\n');
-                    for (int i = 0; i < view->rowCount(); ++i)
-                    {
-                        QStringList row;
-                        for (int k = 0; k < view->columnCount(); ++k)
-                            row << (view->item(i, k) ? view->item(i, k)->text() : QString());
-                        text += row.join(QLatin1Char('\t')) + QLatin1Char('\n');
-                    }
-                    QApplication::clipboard()->setText(text);
-                });
-                menu.addAction(tr("Export CSV…"), [this, view] {
-                    const QString path = QFileDialog::getSaveFileName(this, tr("Export table"), view->objectName() + QStringLiteral(".csv"),
-                                                                      tr("CSV (*.csv)"));
-                    if (path.isEmpty())
-                        return;
-                    verstak::Table t;
-                    for (int k = 0; k < view->columnCount(); ++k)
-                        t.columns.push_back(view->horizontalHeaderItem(k)->text().toStdString());
-                    for (int i = 0; i < view->rowCount(); ++i)
-                    {
-                        std::vector<std::string> row;
-                        for (int k = 0; k < view->columnCount(); ++k)
-                            row.push_back(view->item(i, k) ? view->item(i, k)->text().toStdString() : std::string());
-                        t.rows.push_back(row);
-                    }
-                    QString error;
-                    if (!verstak::writeTableCsv(t, path, &error))
-                        QMessageBox::warning(this, tr("Export table"), error);
-                });
+                menu.addAction(tr("Copy table"), [this, view] { copyTable(view->objectName()); });
+                menu.addAction(tr("Export CSV…"), [this, view] { exportTableInteractively(view->objectName()); });
                 menu.exec(view->viewport()->mapToGlobal(at));
             });
             tables_.insert(id, view);
@@ -205,4 +173,68 @@ QList<QImage> ResultsView::sceneImages() const
                 images << image;
         }
     return images;
+}
+
+QString ResultsView::currentTableId() const
+{
+    const auto* view = qobject_cast<const QTableWidget*>(currentWidget());
+    return view && tables_.value(view->objectName()) == view ? view->objectName() : QString();
+}
+
+verstak::Table ResultsView::tableContents(const QString& tableId) const
+{
+    verstak::Table t;
+    const QTableWidget* view = tables_.value(tableId);
+    if (!view)
+        return t;
+    t.id = tableId.toStdString();
+    for (int k = 0; k < view->columnCount(); ++k)
+        t.columns.push_back(view->horizontalHeaderItem(k) ? view->horizontalHeaderItem(k)->text().toStdString() : std::string());
+    for (int i = 0; i < view->rowCount(); ++i)
+    {
+        std::vector<std::string> row;
+        for (int k = 0; k < view->columnCount(); ++k)
+            row.push_back(view->item(i, k) ? view->item(i, k)->text().toStdString() : std::string());
+        t.rows.push_back(row);
+    }
+    return t;
+}
+
+void ResultsView::copyTable(const QString& tableId) const
+{
+    const verstak::Table t = tableContents(tableId);
+    auto line = [](const std::vector<std::string>& cells) {
+        QStringList row;
+        for (const auto& c : cells)
+            row << QString::fromStdString(c);
+        return row.join(QLatin1Char('\t')) + QLatin1Char('\n');
+    };
+    QString text = line(t.columns);
+    for (const auto& row : t.rows)
+        text += line(row);
+    QApplication::clipboard()->setText(text);
+}
+
+bool ResultsView::exportTableCsv(const QString& tableId, const QString& path, QString* error) const
+{
+    if (!tables_.contains(tableId))
+    {
+        if (error)
+            *error = tr("There is no table \"%1\".").arg(tableId);
+        return false;
+    }
+    return verstak::writeTableCsv(tableContents(tableId), path, error);
+}
+
+void ResultsView::exportTableInteractively(const QString& tableId)
+{
+    if (!tables_.contains(tableId))
+        return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export table"), tableId + QStringLiteral(".csv"),
+                                                      tr("CSV (*.csv)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!exportTableCsv(tableId, path, &error))
+        QMessageBox::warning(this, tr("Export table"), error);
 }

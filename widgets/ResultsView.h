@@ -32,6 +32,16 @@ public:
     /// Screenshots of the 3D views in output order (for the report).
     QList<QImage> sceneImages() const;
 
+    /// Id of the table in the current tab, or empty.
+    QString currentTableId() const;
+    /// A shown table as it is displayed (header and cells).
+    verstak::Table tableContents(const QString& tableId) const;
+    /// Put the table on the clipboard, tab-separated with its header (pastes into spreadsheets).
+    void copyTable(const QString& tableId) const;
+    bool exportTableCsv(const QString& tableId, const QString& path, QString* error) const;
+    /// Ask for a file name and export the table there as CSV.
+    void exportTableInteractively(const QString& tableId);
+
 private:
     QWidget* tabFor(const QString& key, const QString& title, QWidget* (ResultsView::*create)());
     static void fillTable(QTableWidget* view, const verstak::Table& table);

@@ -500,20 +500,24 @@ Rgb mappedColor(vtkLookupTable* table, double value)
     return {rgb[0], rgb[1], rgb[2]};
 }
 
-// Colour bars are horizontal strips along the bottom edge, right to left in scene order,
-// clear of the orientation axes in the lower-left corner; each is sized in pixels so it
-// keeps its shape in any window. The title is a text actor of its own above the labels
-// (the scalar bar's own title collides with them in the horizontal layout).
+// Colour bars are horizontal strips along the bottom edge, right to left in scene order
+// (each 28 % of the view wide, so two fit next to the orientation axes in the lower-left
+// corner), a fixed number of pixels high. The title is a text actor of its own above the
+// labels: the scalar bar's own title collides with them in the horizontal layout.
 void addColorBar(vtkRenderer* renderer, vtkLookupTable* table, const std::string& title, int slot, double dpiScale)
 {
-    const double width = 280 * dpiScale;
+    const double right = 0.96 - 0.36 * slot;
+    const double left = right - 0.28;
     const double barHeight = 42 * dpiScale;
-    const double margin = 16 * dpiScale;
-    const double gap = 40 * dpiScale; // room for the end labels, which centre on the bar's ends
-    vtkNew<vtkCoordinate> bottomRight;
-    bottomRight->SetCoordinateSystemToNormalizedViewport();
-    bottomRight->SetValue(1.0, 0.0);
-    const double left = -(width + gap) * (slot + 1);
+    const double margin = 12 * dpiScale;
+    auto anchor = [](double x) {
+        auto c = vtkSmartPointer<vtkCoordinate>::New();
+        c->SetCoordinateSystemToNormalizedViewport();
+        c->SetValue(x, 0.0);
+        return c;
+    };
+    const vtkSmartPointer<vtkCoordinate> leftAnchor = anchor(left);
+    const vtkSmartPointer<vtkCoordinate> rightAnchor = anchor(right);
 
     vtkNew<vtkScalarBarActor> bar;
     bar->SetLookupTable(table);
@@ -525,23 +529,24 @@ void addColorBar(vtkRenderer* renderer, vtkLookupTable* table, const std::string
     bar->SetTextPositionToSucceedScalarBar(); // labels above the colours
     styleText(bar->GetLabelTextProperty(), 11);
     bar->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-    bar->GetPositionCoordinate()->SetReferenceCoordinate(bottomRight);
-    bar->GetPositionCoordinate()->SetValue(left, margin);
+    bar->GetPositionCoordinate()->SetReferenceCoordinate(leftAnchor);
+    bar->GetPositionCoordinate()->SetValue(0.0, margin);
     bar->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
-    bar->GetPosition2Coordinate()->SetValue(width, barHeight);
+    bar->GetPosition2Coordinate()->SetReferenceCoordinate(rightAnchor);
+    bar->GetPosition2Coordinate()->SetValue(0.0, margin + barHeight);
     renderer->AddActor2D(bar);
 
     vtkNew<vtkTextActor> caption;
     caption->SetInput(title.c_str());
     vtkTextProperty* text = caption->GetTextProperty();
-    styleText(text, 12, true);
+    styleText(text, 11, true);
     text->SetJustificationToLeft();
     text->SetVerticalJustificationToBottom();
     text->SetBackgroundColor(1.0, 1.0, 1.0);
     text->SetBackgroundOpacity(0.75);
     caption->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-    caption->GetPositionCoordinate()->SetReferenceCoordinate(bottomRight);
-    caption->GetPositionCoordinate()->SetValue(left, margin + barHeight + 4 * dpiScale);
+    caption->GetPositionCoordinate()->SetReferenceCoordinate(leftAnchor);
+    caption->GetPositionCoordinate()->SetValue(0.0, margin + barHeight + 4 * dpiScale);
     renderer->AddActor2D(caption);
 }
 
@@ -555,7 +560,8 @@ void addScalarPoints(vtkRenderer* renderer, const verstak::ScalarPoints3D& set, 
             continue;
         const double value = i < set.values.size() ? set.values[i] : std::nan("");
         const std::string label = i < set.labels.size() ? set.labels[i] : std::string();
-        vtkActor* actor = addMarker(renderer, label, set.points[i], sceneDiagonal * 1.25, dpiScale,
+        // Smaller than plain markers: these usually sit inside ellipsoids or on other geometry.
+        vtkActor* actor = addMarker(renderer, label, set.points[i], sceneDiagonal * 0.6, dpiScale,
                                     mappedColor(table, value));
         if (pickable)
             pickable->push_back({actor, label});

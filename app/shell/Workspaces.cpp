@@ -1,9 +1,10 @@
 #include "shell/Workspaces.h"
 
+#include "dock/DockWorkspace.h"
 #include "lamps/LampsWorkspace.h"
 #include "sdre/SdreWorkspace.h"
 
 QList<Workspace*> createWorkspaces(QWidget* parent)
 {
-    return {new SdreWorkspace(parent), new LampsWorkspace(parent)};
+    return {new SdreWorkspace(parent), new LampsWorkspace(parent), new DockWorkspace(parent)};
 }

@@ -677,7 +677,7 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
         // On the pre-dock ground, under the stations it is about.
         const HeatMap& h = *result.heatMap;
         ScalarGrid3D grid;
-        grid.title = "error of " + study.points[h.point].name + " with " + study.stations[h.station].name + " here, mm";
+        grid.title = study.points[h.point].name + " error with " + study.stations[h.station].name + " here, mm";
         grid.x = h.x;
         grid.y = h.y;
         grid.z = study.predockZ;
