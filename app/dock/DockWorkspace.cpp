@@ -954,6 +954,7 @@ void DockWorkspace::frameWorkingArea()
         return;
     vtkRenderer* renderer = view_->renderer();
     renderer->ResetCamera(bounds);
+    renderer->GetActiveCamera()->Zoom(0.85); // room for the title, legend and colour bars, as frameCamera()
     renderer->ResetCameraClippingRange();
     view_->update();
 }
