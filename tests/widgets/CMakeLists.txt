@@ -35,3 +35,11 @@ verstak_image_test(NAME plot_markers_hidden_series SCENE plot_markers_hidden_ser
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vtk_tests.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/vtk_tests.cmake)
 endif()
+
+# Scalar points, grids, ellipsoids, glyphs and picking of SceneRenderer/VtkView.
+add_executable(test_scene_fields test_scene_fields.cpp)
+target_link_libraries(test_scene_fields PRIVATE verstak_widgets Qt6::Test verstak_warnings)
+vtk_module_autoinit(TARGETS test_scene_fields MODULES ${VTK_LIBRARIES})
+add_test(NAME widgets.test_scene_fields COMMAND test_scene_fields)
+set_tests_properties(widgets.test_scene_fields PROPERTIES LABELS widgets TIMEOUT 300
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;LC_ALL=C.UTF-8;LANG=C.UTF-8")
