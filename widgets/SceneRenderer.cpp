@@ -247,6 +247,21 @@ void addLabel(vtkRenderer* renderer, const std::string& label, const Point& posi
     renderer->AddActor2D(text);
 }
 
+// A lit, solid-coloured actor for a shape (markers, glyphs, ellipsoids).
+vtkActor* addShadedActor(vtkRenderer* renderer, vtkAlgorithmOutput* shape, const Rgb& color, double specular)
+{
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(shape);
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+    actor->GetProperty()->SetSpecular(specular);
+    actor->GetProperty()->SetSpecularPower(30);
+    renderer->AddActor(actor);
+    return actor;
+}
+
 vtkActor* addMarker(vtkRenderer* renderer, const std::string& label, const Point& position,
                     double sceneDiagonal, double dpiScale, const Rgb& color = kMarkerColor)
 {
@@ -255,14 +270,7 @@ vtkActor* addMarker(vtkRenderer* renderer, const std::string& label, const Point
     sphere->SetRadius(sceneDiagonal * 0.009);
     sphere->SetThetaResolution(24);
     sphere->SetPhiResolution(16);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(sphere->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(color[0], color[1], color[2]);
-    actor->GetProperty()->SetSpecular(0.5);
-    actor->GetProperty()->SetSpecularPower(30);
-    renderer->AddActor(actor);
+    vtkActor* actor = addShadedActor(renderer, sphere->GetOutputPort(), color, 0.5);
     addLabel(renderer, label, position, dpiScale);
     return actor;
 }
@@ -587,17 +595,8 @@ void addEllipsoid(vtkRenderer* renderer, const verstak::Ellipsoid3D& ellipsoid, 
     vtkNew<vtkTransformPolyDataFilter> mapped;
     mapped->SetTransform(transform);
     mapped->SetInputConnection(sphere->GetOutputPort());
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(mapped->GetOutputPort());
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    vtkProperty* property = actor->GetProperty();
-    property->SetColor(color[0], color[1], color[2]);
-    property->SetOpacity(std::clamp(ellipsoid.opacity, 0.05, 1.0));
-    property->SetSpecular(0.3);
-    property->SetSpecularPower(30);
-    renderer->AddActor(actor);
+    vtkActor* actor = addShadedActor(renderer, mapped->GetOutputPort(), color, 0.3);
+    actor->GetProperty()->SetOpacity(std::clamp(ellipsoid.opacity, 0.05, 1.0));
 }
 
 void addScalarGrid(vtkRenderer* renderer, const verstak::ScalarGrid3D& grid, int barSlot, double dpiScale)
@@ -694,15 +693,7 @@ vtkActor* addTripod(vtkRenderer* renderer, const verstak::Glyph3D& glyph, const 
     legTubes->SetNumberOfSides(10);
     legTubes->CappingOn();
     parts->AddInputConnection(legTubes->GetOutputPort());
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(parts->GetOutputPort());
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(color[0], color[1], color[2]);
-    actor->GetProperty()->SetSpecular(0.4);
-    actor->GetProperty()->SetSpecularPower(30);
-    renderer->AddActor(actor);
+    vtkActor* actor = addShadedActor(renderer, parts->GetOutputPort(), color, 0.4);
     addLabel(renderer, glyph.label, top, dpiScale);
     return actor;
 }

@@ -299,36 +299,32 @@ QWidget* DockWorkspace::buildEditor()
     passport->addWidget(deltaT_, r, 1);
     passport->addWidget(deltaTDistribution_, r, 2, 1, 2);
     ++r;
-    stationErrorBox_ = new QGroupBox(tr("Station (network point) errors Δx0, Δy0, Δz0"), passportBox);
-    auto* stationGrid = new QGridLayout(stationErrorBox_);
-    for (int i = 0; i < 3; ++i)
-    {
-        stationError_[i] = numberBox(0, 1000, 2, tr(" mm"));
-        stationGrid->addWidget(stationError_[i], 0, i);
-    }
-    stationErrorDistribution_ = distributionBox();
-    stationGrid->addWidget(stationErrorDistribution_, 1, 0, 1, 3);
+    // A group of limits, three to a row, with their distribution below.
+    auto limitGroup = [this, passportBox](const QString& title, QDoubleSpinBox** boxes, int count,
+                                          const std::function<QDoubleSpinBox*(int)>& create, QComboBox** distribution) {
+        auto* group = new QGroupBox(title, passportBox);
+        auto* grid = new QGridLayout(group);
+        for (int i = 0; i < count; ++i)
+        {
+            boxes[i] = create(i);
+            grid->addWidget(boxes[i], i / 3, i % 3);
+        }
+        *distribution = distributionBox();
+        grid->addWidget(*distribution, (count + 2) / 3, 0, 1, 3);
+        return group;
+    };
+    auto millimetres = [this](int) { return numberBox(0, 1000, 2, tr(" mm")); };
+    stationErrorBox_ = limitGroup(tr("Station (network point) errors Δx0, Δy0, Δz0"), stationError_, 3, millimetres,
+                                  &stationErrorDistribution_);
     passport->addWidget(stationErrorBox_, r++, 0, 1, 4);
-    auto* poseErrorBox = new QGroupBox(tr("Pose errors Δa, Δb, Δc and Δψ, Δϑ, Δγ"), passportBox);
-    auto* poseErrorGrid = new QGridLayout(poseErrorBox);
-    for (int i = 0; i < 6; ++i)
-    {
-        poseError_[i] = i < 3 ? numberBox(0, 1000, 2, tr(" mm")) : numberBox(0, 36000, 2, tr(" ″"));
-        poseErrorGrid->addWidget(poseError_[i], i / 3, i % 3);
-    }
-    poseErrorDistribution_ = distributionBox();
-    poseErrorGrid->addWidget(poseErrorDistribution_, 2, 0, 1, 3);
-    passport->addWidget(poseErrorBox, r++, 0, 1, 4);
-    auto* drawingErrorBox = new QGroupBox(tr("Drawing coordinate errors Δx1, Δy1, Δz1"), passportBox);
-    auto* drawingGrid = new QGridLayout(drawingErrorBox);
-    for (int i = 0; i < 3; ++i)
-    {
-        drawingError_[i] = numberBox(0, 1000, 2, tr(" mm"));
-        drawingGrid->addWidget(drawingError_[i], 0, i);
-    }
-    drawingErrorDistribution_ = distributionBox();
-    drawingGrid->addWidget(drawingErrorDistribution_, 1, 0, 1, 3);
-    passport->addWidget(drawingErrorBox, r++, 0, 1, 4);
+    passport->addWidget(limitGroup(tr("Pose errors Δa, Δb, Δc and Δψ, Δϑ, Δγ"), poseError_, 6,
+                                   [this](int i) { return i < 3 ? numberBox(0, 1000, 2, tr(" mm"))
+                                                                : numberBox(0, 36000, 2, tr(" ″")); },
+                                   &poseErrorDistribution_),
+                        r++, 0, 1, 4);
+    passport->addWidget(limitGroup(tr("Drawing coordinate errors Δx1, Δy1, Δz1"), drawingError_, 3, millimetres,
+                                   &drawingErrorDistribution_),
+                        r++, 0, 1, 4);
     column->addWidget(passportBox);
 
     // ---- measured angles ----
