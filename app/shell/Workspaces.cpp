@@ -1,10 +1,12 @@
 #include "shell/Workspaces.h"
 
 #include "cluster/ClusterWorkspace.h"
+#include "dock/DockWorkspace.h"
 #include "lamps/LampsWorkspace.h"
 #include "sdre/SdreWorkspace.h"
 
 QList<Workspace*> createWorkspaces(QWidget* parent)
 {
-    return {new SdreWorkspace(parent), new LampsWorkspace(parent), new ClusterWorkspace(parent)};
+    return {new SdreWorkspace(parent), new LampsWorkspace(parent), new DockWorkspace(parent),
+            new ClusterWorkspace(parent)};
 }

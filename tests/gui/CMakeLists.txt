@@ -1,3 +1,4 @@
 verstak_qt_test(test_sdre_workspace test_sdre_workspace.cpp)
 verstak_qt_test(test_lamps_workspace test_lamps_workspace.cpp)
 verstak_qt_test(test_cluster_workspace test_cluster_workspace.cpp)
+verstak_qt_test(test_dock_workspace test_dock_workspace.cpp)
