@@ -42,9 +42,12 @@ find_library(SUNDIALS_CVODE sundials_cvode REQUIRED)
 find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)
 find_library(SUNDIALS_SUNMATRIXDENSE sundials_sunmatrixdense REQUIRED)
 find_library(SUNDIALS_SUNLINSOLDENSE sundials_sunlinsoldense REQUIRED)
+find_library(SUNDIALS_SUNMATRIXBAND sundials_sunmatrixband REQUIRED)
+find_library(SUNDIALS_SUNLINSOLBAND sundials_sunlinsolband REQUIRED)
 add_library(verstak_sundials INTERFACE)
 target_link_libraries(verstak_sundials INTERFACE ${SUNDIALS_CVODE} ${SUNDIALS_NVECSERIAL}
-                      ${SUNDIALS_SUNMATRIXDENSE} ${SUNDIALS_SUNLINSOLDENSE})
+                      ${SUNDIALS_SUNMATRIXDENSE} ${SUNDIALS_SUNLINSOLDENSE}
+                      ${SUNDIALS_SUNMATRIXBAND} ${SUNDIALS_SUNLINSOLBAND})
 
 # fuzzylite (GPL-3) ships no CMake package on Debian: library + headers under fl/.
 find_library(FUZZYLITE_LIBRARY fuzzylite REQUIRED)

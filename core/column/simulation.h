@@ -152,6 +152,8 @@ public:
     void setTuning(const std::string& loop, double kp, double ti_s, double td_s);
     const std::vector<Violation>& violations() const;     ///< all so far, in start order
     Accounting accounting() const;
+    /// Integrator work so far: CVODE internal steps and right-hand-side evaluations.
+    std::pair<long, long> solverWork() const;
 
 private:
     struct Impl;

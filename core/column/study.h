@@ -120,6 +120,11 @@ struct Study
     double absoluteTolerance = 1e-9;
 };
 
+/// Stage 1 feed at time t: flow F (kmol/h) and the MEA, DEA fractions, disturbances
+/// added to the base values (not clipped: parseStudy() rejects scenarios that leave the
+/// physical range within the duration).
+void feedAt(const Scenario& scenario, double t, double& F, double& xMEA, double& xDEA);
+
 /// The default rule base (also what the example studies carry).
 std::vector<std::string> defaultFuzzyRules();
 

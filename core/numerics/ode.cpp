@@ -5,7 +5,9 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
@@ -18,6 +20,7 @@
 #include <string>
 
 namespace verstak {
+
 namespace {
 
 std::string number(double value)
@@ -152,6 +155,86 @@ std::string explainFailure(int flag, double reached, double target, const OdeOpt
 
 } // namespace
 
+/// One CVODE integrator with its SUNDIALS objects, shared by integrate() and OdeStepper.
+/// Not movable: CVODE keeps a pointer to `data`.
+struct CvodeSession
+{
+    CvodeSession(const OdeRhs& rhs, double t0, const Eigen::VectorXd& y0, const OdeOptions& options,
+                 Progress* progress)
+        : n(static_cast<sunindextype>(y0.size()))
+    {
+        data.rhs = &rhs;
+        data.progress = progress;
+        data.y.resize(y0.size());
+        data.dydt.resize(y0.size());
+
+        SUNContext rawContext = nullptr;
+        if (SUNContext_Create(nullptr, &rawContext) != 0 || !rawContext)
+            throw NumericError("ODE solver setup failed: SUNContext_Create");
+        context.reset(rawContext);
+        // BDF: Newton iterations with a dense difference-quotient Jacobian, as stiff problems
+        // need. Adams: fixed-point iterations, cheap and without a Jacobian, for non-stiff ones
+        // (with Newton, low-order Adams would be A-stable too, but costlier than BDF).
+        const bool bdf = options.method == OdeOptions::Method::Bdf;
+        y.reset(N_VNew_Serial(n, context.get()));
+        const bool band = options.upperBandwidth >= 0 && options.lowerBandwidth >= 0;
+        if (band && (options.upperBandwidth >= n || options.lowerBandwidth >= n))
+            throw NumericError("ODE: band widths must be below the system size " + std::to_string(n));
+        if (y && bdf && band) {
+            jacobian.reset(SUNBandMatrix(n, options.upperBandwidth, options.lowerBandwidth, context.get()));
+            linearSolver.reset(jacobian ? SUNLinSol_Band(y.get(), jacobian.get(), context.get()) : nullptr);
+        } else {
+            jacobian.reset(y && bdf ? SUNDenseMatrix(n, n, context.get()) : nullptr);
+            linearSolver.reset(jacobian ? SUNLinSol_Dense(y.get(), jacobian.get(), context.get()) : nullptr);
+        }
+        fixedPoint.reset(y && !bdf ? SUNNonlinSol_FixedPoint(y.get(), 0, context.get()) : nullptr);
+        cvode.reset(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, context.get()));
+        if (!y || (bdf && !linearSolver) || (!bdf && !fixedPoint) || !cvode)
+            throw NumericError("ODE solver setup failed: out of memory for a system of size " + std::to_string(n));
+        Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y.get()), n) = y0;
+
+        check(CVodeSetErrHandlerFn(cvode.get(), odeErrorHandler, &data), "CVodeSetErrHandlerFn");
+        check(CVodeInit(cvode.get(), odeRightHandSide, t0, y.get()), "CVodeInit");
+        check(CVodeSetUserData(cvode.get(), &data), "CVodeSetUserData");
+        check(CVodeSStolerances(cvode.get(), options.relativeTolerance, options.absoluteTolerance),
+              "CVodeSStolerances");
+        if (bdf)
+            check(CVodeSetLinearSolver(cvode.get(), linearSolver.get(), jacobian.get()), "CVodeSetLinearSolver");
+        else
+            check(CVodeSetNonlinearSolver(cvode.get(), fixedPoint.get()), "CVodeSetNonlinearSolver");
+        if (options.maxStep > 0.0)
+            check(CVodeSetMaxStep(cvode.get(), options.maxStep), "CVodeSetMaxStep");
+    }
+    CvodeSession(const CvodeSession&) = delete;
+    CvodeSession& operator=(const CvodeSession&) = delete;
+
+    sunindextype n;
+    CallbackData data;
+    ContextOwner context;
+    VectorOwner y;
+    MatrixOwner jacobian;
+    LinearSolverOwner linearSolver;
+    NonlinearSolverOwner fixedPoint;
+    CvodeOwner cvode;
+};
+
+namespace {
+
+/// The options checks both entry points share.
+void checkOptions(const OdeOptions& options)
+{
+    if (!(options.relativeTolerance >= 0.0) || !(options.absoluteTolerance >= 0.0) ||
+        options.relativeTolerance + options.absoluteTolerance <= 0.0)
+        throw NumericError("ODE: tolerances must be non-negative and not both zero (rtol = " +
+                           number(options.relativeTolerance) + ", atol = " + number(options.absoluteTolerance) + ")");
+    if (options.maxSteps <= 0)
+        throw NumericError("ODE: the step budget maxSteps must be positive, got " + std::to_string(options.maxSteps));
+    if (!(options.maxStep >= 0.0))
+        throw NumericError("ODE: maxStep must be non-negative (0 = no limit), got " + number(options.maxStep));
+}
+
+} // namespace
+
 OdeSolution integrate(const OdeRhs& rhs, double t0, const Eigen::VectorXd& y0, const std::vector<double>& outputTimes,
                       const OdeOptions& options, Progress* progress)
 {
@@ -171,14 +254,7 @@ OdeSolution integrate(const OdeRhs& rhs, double t0, const Eigen::VectorXd& y0, c
                                ", but t[" + std::to_string(k) + "] = " + number(outputTimes[k]) +
                                (k == 0 ? std::string() : " follows " + number(previous)));
     }
-    if (!(options.relativeTolerance >= 0.0) || !(options.absoluteTolerance >= 0.0) ||
-        options.relativeTolerance + options.absoluteTolerance <= 0.0)
-        throw NumericError("ODE: tolerances must be non-negative and not both zero (rtol = " +
-                           number(options.relativeTolerance) + ", atol = " + number(options.absoluteTolerance) + ")");
-    if (options.maxSteps <= 0)
-        throw NumericError("ODE: the step budget maxSteps must be positive, got " + std::to_string(options.maxSteps));
-    if (!(options.maxStep >= 0.0))
-        throw NumericError("ODE: maxStep must be non-negative (0 = no limit), got " + number(options.maxStep));
+    checkOptions(options);
 
     OdeSolution solution;
     if (outputTimes.empty())
@@ -205,40 +281,11 @@ OdeSolution integrate(const OdeRhs& rhs, double t0, const Eigen::VectorXd& y0, c
         return solution;
 
     // ---- CVODE setup -----------------------------------------------------------------------
-    const auto n = static_cast<sunindextype>(y0.size());
-    CallbackData data;
-    data.rhs = &rhs;
-    data.progress = progress;
-    data.y.resize(y0.size());
-    data.dydt.resize(y0.size());
-
-    SUNContext rawContext = nullptr;
-    if (SUNContext_Create(nullptr, &rawContext) != 0 || !rawContext)
-        throw NumericError("ODE solver setup failed: SUNContext_Create");
-    const ContextOwner context(rawContext);
-    // BDF: Newton iterations with a dense difference-quotient Jacobian, as stiff problems
-    // need. Adams: fixed-point iterations, cheap and without a Jacobian, for non-stiff ones
-    // (with Newton, low-order Adams would be A-stable too, but costlier than BDF).
-    const bool bdf = options.method == OdeOptions::Method::Bdf;
-    const VectorOwner y(N_VNew_Serial(n, context.get()));
-    const MatrixOwner jacobian(y && bdf ? SUNDenseMatrix(n, n, context.get()) : nullptr);
-    const LinearSolverOwner linearSolver(jacobian ? SUNLinSol_Dense(y.get(), jacobian.get(), context.get()) : nullptr);
-    const NonlinearSolverOwner fixedPoint(y && !bdf ? SUNNonlinSol_FixedPoint(y.get(), 0, context.get()) : nullptr);
-    const CvodeOwner cvode(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, context.get()));
-    if (!y || (bdf && !linearSolver) || (!bdf && !fixedPoint) || !cvode)
-        throw NumericError("ODE solver setup failed: out of memory for a system of size " + std::to_string(n));
-    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y.get()), n) = y0;
-
-    check(CVodeSetErrHandlerFn(cvode.get(), odeErrorHandler, &data), "CVodeSetErrHandlerFn");
-    check(CVodeInit(cvode.get(), odeRightHandSide, t0, y.get()), "CVodeInit");
-    check(CVodeSetUserData(cvode.get(), &data), "CVodeSetUserData");
-    check(CVodeSStolerances(cvode.get(), options.relativeTolerance, options.absoluteTolerance), "CVodeSStolerances");
-    if (bdf)
-        check(CVodeSetLinearSolver(cvode.get(), linearSolver.get(), jacobian.get()), "CVodeSetLinearSolver");
-    else
-        check(CVodeSetNonlinearSolver(cvode.get(), fixedPoint.get()), "CVodeSetNonlinearSolver");
-    if (options.maxStep > 0.0)
-        check(CVodeSetMaxStep(cvode.get(), options.maxStep), "CVodeSetMaxStep");
+    CvodeSession session(rhs, t0, y0, options, progress);
+    const auto n = session.n;
+    CallbackData& data = session.data;
+    const CvodeOwner& cvode = session.cvode;
+    const VectorOwner& y = session.y;
     // Never step past the last output: the right-hand side may be undefined beyond it.
     check(CVodeSetStopTime(cvode.get(), tEnd), "CVodeSetStopTime");
 
@@ -268,6 +315,67 @@ OdeSolution integrate(const OdeRhs& rhs, double t0, const Eigen::VectorXd& y0, c
     solution.rhsEvaluations = data.evaluations;
     return solution;
 }
+
+OdeStepper::OdeStepper(OdeRhs rhs, double t0, const Eigen::VectorXd& y0, const OdeOptions& options)
+    : rhs_(std::move(rhs)), options_(options)
+{
+    if (!rhs_)
+        throw NumericError("ODE: no right-hand side given");
+    checkOptions(options_);
+    reset(t0, y0);
+}
+
+OdeStepper::~OdeStepper() = default;
+
+void OdeStepper::reset(double t, const Eigen::VectorXd& y)
+{
+    if (y.size() == 0)
+        throw NumericError("ODE: the initial state is empty");
+    if (!y.allFinite() || !std::isfinite(t))
+        throw NumericError("ODE: the initial state or time is not finite");
+    session_.reset();
+    session_ = std::make_unique<CvodeSession>(rhs_, t, y, options_, nullptr);
+    time_ = t;
+    state_ = y;
+}
+
+const Eigen::VectorXd& OdeStepper::advanceTo(double t)
+{
+    if (!(t >= time_))
+        throw NumericError("ODE: cannot step back from t = " + number(time_) + " to " + number(t));
+    const double tooClose = 4.0 * std::numeric_limits<double>::epsilon() * std::max({1.0, std::abs(time_), std::abs(t)});
+    if (t - time_ <= tooClose)
+        return state_;
+    CvodeSession& s = *session_;
+    check(CVodeSetStopTime(s.cvode.get(), t), "CVodeSetStopTime");
+    check(CVodeSetMaxNumSteps(s.cvode.get(), options_.maxSteps), "CVodeSetMaxNumSteps");
+    realtype reached = time_;
+    const int flag = CVode(s.cvode.get(), t, s.y.get(), &reached, CV_NORMAL);
+    if (s.data.error) {
+        const std::exception_ptr error = s.data.error;
+        s.data.error = nullptr;
+        std::rethrow_exception(error);
+    }
+    if (flag < 0) {
+        std::string message = "ODE integration failed at t = " + number(reached) + ": " +
+                              explainFailure(flag, reached, t, options_, options_.maxSteps);
+        if (!s.data.lastCvodeMessage.empty())
+            message += " (CVODE: " + s.data.lastCvodeMessage + ")";
+        throw NumericError(message);
+    }
+    time_ = t;
+    state_ = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(s.y.get()), s.n);
+    return state_;
+}
+
+long OdeStepper::steps() const
+{
+    long steps = 0;
+    check(CVodeGetNumSteps(session_->cvode.get(), &steps), "CVodeGetNumSteps");
+    return steps;
+}
+
+long OdeStepper::rhsEvaluations() const { return session_->data.evaluations; }
 
 std::vector<double> linspace(double t0, double t1, std::size_t n)
 {

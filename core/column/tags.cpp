@@ -1,0 +1,89 @@
+#include "column/tags.h"
+
+namespace verstak::column {
+
+std::string tagName(const char* prefix, int column, int number)
+{
+    return std::string(prefix) + "-" + std::to_string(column + 1) + "0" + std::to_string(number);
+}
+
+std::vector<LoopDefinition> loopCatalogue()
+{
+    std::vector<LoopDefinition> loops;
+    for (int c = 0; c < 2; ++c) {
+        const std::string stage = c == 0 ? "stage 1" : "stage 2";
+        loops.push_back({LoopRole::SteamPressure, c, tagName("PC", c, 1), "P1 reboiler steam pressure, " + stage,
+                         tagName("PT", c, 1), true, true});
+        loops.push_back({LoopRole::ColumnPressure, c, tagName("PC", c, 2), "column top pressure (local), " + stage,
+                         tagName("PT", c, 2), true, true});
+        loops.push_back({LoopRole::Reflux, c, tagName("FC", c, 3), "P3 reflux flow, " + stage, tagName("FT", c, 3),
+                         true, true});
+        loops.push_back({LoopRole::Distillate, c, tagName("FC", c, 4), "P6 distillate flow, " + stage,
+                         tagName("FT", c, 4), true, true});
+        loops.push_back({LoopRole::Xd, c, tagName("XC", c, 5), "P5 distillate composition Xd, " + stage,
+                         tagName("AT", c, 5), true, true});
+        loops.push_back({LoopRole::Fuzzy, c, tagName("XY", c, 4), "P4 fuzzy deviation regulator (Xd, Xw → ΔD), " + stage,
+                         tagName("AT", c, 6), true, false});
+        loops.push_back({LoopRole::Xw, c, tagName("AC", c, 6), "bottoms composition Xw → steam pressure, " + stage,
+                         tagName("AT", c, 6), false, true});
+        loops.push_back({LoopRole::BottomsLevel, c, tagName("LC", c, 1), "reboiler level (local), " + stage,
+                         tagName("LT", c, 1), true, true});
+        loops.push_back({LoopRole::DrumLevel, c, tagName("LC", c, 3), "reflux drum level (local), " + stage,
+                         tagName("LT", c, 3), true, true});
+    }
+    return loops;
+}
+
+std::vector<TagInfo> tagCatalogue()
+{
+    std::vector<TagInfo> tags;
+    auto add = [&](std::string tag, std::string description, std::string unit) {
+        tags.push_back({std::move(tag), std::move(description), std::move(unit), kNoLimit, kNoLimit});
+    };
+    for (int c = 0; c < 2; ++c) {
+        const std::string lk = c == 0 ? "MEA" : "DEA";
+        const std::string stage = c == 0 ? " (stage 1)" : " (stage 2)";
+        add(tagName("FT", c, 1), "feed flow" + stage, "kmol/h");
+        add(tagName("AT", c, 1), "feed " + lk + " fraction" + stage, "mol/mol");
+        add(tagName("PT", c, 1), "reboiler jacket steam pressure" + stage, "MPa");
+        add(tagName("PT", c, 2), "column top pressure" + stage, "kPa");
+        add(tagName("FT", c, 3), "reflux flow" + stage, "kmol/h");
+        add(tagName("FT", c, 4), "distillate flow" + stage, "kmol/h");
+        add(tagName("AT", c, 5), "distillate " + lk + " fraction Xd" + stage, "mol/mol");
+        add(tagName("AT", c, 6), "bottoms " + lk + " fraction Xw" + stage, "mol/mol");
+        add(tagName("FT", c, 7), "bottoms flow" + stage, "kmol/h");
+        add(tagName("FT", c, 8), "heating steam flow" + stage, "t/h");
+        add(tagName("LT", c, 1), "reboiler level" + stage, "%");
+        add(tagName("LT", c, 3), "reflux drum level" + stage, "%");
+        add(tagName("TT", c, 1), "bottom temperature" + stage, "K");
+        add(tagName("TT", c, 2), "top temperature" + stage, "K");
+        add(tagName("FI", c, 9), "boil-up G (true)" + stage, "kmol/h");
+        add(tagName("XI", c, 5), "distillate " + lk + " fraction Xd (true)" + stage, "mol/mol");
+        add(tagName("XI", c, 6), "bottoms " + lk + " fraction Xw (true)" + stage, "mol/mol");
+        if (c == 1)
+            add(tagName("XI", c, 7), "bottoms TEA fraction (true, TEA product purity)", "mol/mol");
+        add(tagName("JI", c, 1), "reboiler duty (true)" + stage, "kW");
+        add(tagName("FY", c, 4), "M4 distillate flow by (1)" + stage, "kmol/h");
+        add(tagName("FY", c, 3), "M1 reflux flow α·D" + stage, "kmol/h");
+        add(tagName("FY", c, 9), "M2 boil-up (α+1)·D + level trim" + stage, "kmol/h");
+        add(tagName("PY", c, 1), "M3 steam pressure for the boil-up" + stage, "MPa");
+    }
+    for (const LoopDefinition& loop : loopCatalogue()) {
+        std::string spUnit, opUnit;
+        for (const TagInfo& t : tags)
+            if (t.tag == loop.pvTag)
+                spUnit = t.unit;
+        switch (loop.role) {
+        case LoopRole::Xd: opUnit = "α or kmol/h"; break;
+        case LoopRole::Fuzzy: opUnit = "kmol/h"; break;
+        case LoopRole::Xw: opUnit = "MPa"; break;
+        case LoopRole::DrumLevel: opUnit = "kmol/h"; break;
+        default: opUnit = "%"; break;
+        }
+        add(loop.tag + ".SP", "set-point of " + loop.description, spUnit);
+        add(loop.tag + ".OP", "output of " + loop.description, opUnit);
+    }
+    return tags;
+}
+
+} // namespace verstak::column
