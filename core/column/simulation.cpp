@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <unordered_map>
 
@@ -97,6 +98,7 @@ struct Tracker
 {
     int side = 0;              ///< 0 none, −1 low, +1 high active
     std::size_t index = 0;     ///< into violations
+    double insideSince = std::numeric_limits<double>::quiet_NaN(); ///< back inside the band since (debounce)
 };
 
 Measurement pvMeasurement(LoopRole role)
@@ -518,7 +520,8 @@ void Simulation::Impl::initialiseControl()
                     l.opUnit = "";
                 } else {
                     t = {1000.0 * d.D / 10.0, 1200.0, 0.0};
-                    hi = d.capacity[RefluxValve];
+                    lo = spec.alphaMin * d.D;   // the same reflux floor as P5's α range
+                    hi = std::min(spec.alphaMax * d.D, d.capacity[RefluxValve]);
                     l.op = d.L;
                     l.opUnit = "kmol/h";
                 }
@@ -730,24 +733,27 @@ void Simulation::Impl::checkViolations()
         Tracker& tr = trackers[i];
         if (tr.side != 0) {
             Violation& active = violations[tr.index];
-            const double band = study.violationDeadband * std::abs(active.limit);
-            const bool back = tr.side < 0 ? v >= active.limit + band : v <= active.limit - band;
-            if (tr.side < 0)
-                active.peak = std::min(active.peak, v);
-            else
-                active.peak = std::max(active.peak, v);
-            if (back) {
-                active.end_s = time;
-                tr.side = 0;
+            const bool inside = tr.side < 0 ? v >= active.limit : v <= active.limit;
+            if (!inside) {
+                tr.insideSince = kNoLimit;
+                active.peak = tr.side < 0 ? std::min(active.peak, v) : std::max(active.peak, v);
+                continue;
             }
-            continue;
+            if (!std::isfinite(tr.insideSince))
+                tr.insideSince = time;
+            if (time - tr.insideSince >= study.violationHold_s) {
+                active.end_s = tr.insideSince;
+                tr = {};
+            } else {
+                continue;
+            }
         }
         if (std::isfinite(t.low_limit) && v < t.low_limit) {
             violations.push_back({t.tag, "low", time, kNoLimit, v, t.low_limit});
-            tr = {-1, violations.size() - 1};
+            tr = {-1, violations.size() - 1, kNoLimit};
         } else if (std::isfinite(t.high_limit) && v > t.high_limit) {
             violations.push_back({t.tag, "high", time, kNoLimit, v, t.high_limit});
-            tr = {1, violations.size() - 1};
+            tr = {1, violations.size() - 1, kNoLimit};
         }
     }
 }

@@ -248,7 +248,7 @@ Study parseStudy(const Json& json, const std::string& source)
     checkStudyHeader(json, source, "column");
     const JsonField root = JsonField::root(json, source);
     rejectUnknownFields(root, {"verstak", "domain", "name", "description", "columns", "scenario", "instruments", "fuzzy",
-                               "loops", "limits", "sample_s", "record_s", "violation_deadband", "integrator"});
+                               "loops", "limits", "sample_s", "record_s", "violation_hold_s", "integrator"});
     Study study;
     study.name = root.stringOr("name", "Column study");
     study.description = root.stringOr("description", "");
@@ -338,7 +338,7 @@ Study parseStudy(const Json& json, const std::string& source)
     study.record_s = root.has("record_s") ? positive(root["record_s"]) : study.record_s;
     if (study.record_s < study.sample_s)
         root["record_s"].fail("must not be shorter than sample_s");
-    study.violationDeadband = optionalNonNegative(root, "violation_deadband", study.violationDeadband);
+    study.violationHold_s = optionalNonNegative(root, "violation_hold_s", study.violationHold_s);
     if (auto f = root.optional("integrator")) {
         rejectUnknownFields(*f, {"rtol", "atol"});
         study.relativeTolerance = optionalPositive(*f, "rtol", study.relativeTolerance);
@@ -449,7 +449,7 @@ Json toJson(const Study& study)
                             std::isfinite(band.second) ? Json(band.second) : Json(nullptr)};
     j["sample_s"] = study.sample_s;
     j["record_s"] = study.record_s;
-    j["violation_deadband"] = study.violationDeadband;
+    j["violation_hold_s"] = study.violationHold_s;
     j["integrator"] = {{"rtol", study.relativeTolerance}, {"atol", study.absoluteTolerance}};
     return j;
 }

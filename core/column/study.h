@@ -115,7 +115,7 @@ struct Study
     std::map<std::string, std::pair<double, double>> limits;     ///< regulation band by tag (NaN = open side)
     double sample_s = 1.0;              ///< controller sampling period
     double record_s = 30.0;             ///< batch run: series decimation
-    double violationDeadband = 0.0;     ///< a violation ends when back inside by this fraction of |limit|
+    double violationHold_s = 0.0;       ///< a violation ends once the value has stayed back inside this long
     double relativeTolerance = 1e-6;    ///< CVODE
     double absoluteTolerance = 1e-9;
 };

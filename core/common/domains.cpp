@@ -1,6 +1,7 @@
 #include "common/domain.h"
 
 #include "cluster/run.h"
+#include "column/run.h"
 #include "dock/run.h"
 #include "lamps/run.h"
 #include "sdre/run.h"
@@ -9,7 +10,8 @@ namespace verstak {
 
 const std::vector<Domain>& domains()
 {
-    static const std::vector<Domain> all = {sdre::domain(), lamps::domain(), dock::domain(), cluster::domain()};
+    static const std::vector<Domain> all = {sdre::domain(), lamps::domain(), dock::domain(), cluster::domain(),
+                                               column::domain()};
     return all;
 }
 

@@ -1,0 +1,208 @@
+// Column domain building blocks against independent values: IAPWS-IF97 verification
+// tables, the ChemSep-derived saturation table (computed separately in Python), Raoult
+// bubble points, the PID's anti-windup and bumpless transfer in closed form, the fuzzy
+// rule base's parse errors, and the study parser's field-named errors.
+#include "column/fuzzy.h"
+#include "column/pid.h"
+#include "column/study.h"
+#include "column/thermo.h"
+#include "common/error.h"
+#include "io/json.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+using namespace verstak;
+using namespace verstak::column;
+
+namespace {
+
+Json articleJson()
+{
+    return loadJsonFile(std::string(VERSTAK_SOURCE_DIR) + "/resources/studies/column/article.json");
+}
+
+/// The message of the InputError that parsing `study` throws ("" if none).
+std::string parseError(const Json& study)
+{
+    try {
+        parseStudy(study, "bad.json");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return {};
+}
+
+} // namespace
+
+TEST(ColumnThermo, SteamSaturationMatchesIf97VerificationTables)
+{
+    // IAPWS R7-97(2012) Tables 35 and 36.
+    EXPECT_NEAR(steamSaturationPressure(300.0), 0.353658941e-2, 1e-11);
+    EXPECT_NEAR(steamSaturationPressure(500.0), 0.263889776e1, 1e-8);
+    EXPECT_NEAR(steamSaturationPressure(600.0), 0.123443146e2, 1e-7);
+    EXPECT_NEAR(steamSaturationTemperature(0.1), 0.372755919e3, 1e-6);
+    EXPECT_NEAR(steamSaturationTemperature(1.0), 0.453035632e3, 1e-6);
+    EXPECT_NEAR(steamSaturationTemperature(10.0), 0.584149488e3, 1e-6);
+    // Latent heat (Watson): 2015 kJ/kg at 1 MPa in the steam tables; within 2 %.
+    EXPECT_NEAR(steamLatentHeat(steamSaturationTemperature(1.0)) / 2015.3e3, 1.0, 0.02);
+}
+
+TEST(ColumnThermo, AmineSaturationMatchesTheDerivedTable)
+{
+    // resources/ethanolamines/derived_tsat_vs_pressure.csv (0.1 K rounding).
+    const double p10 = 1333.2, p760 = 101324.7;
+    EXPECT_NEAR(saturationTemperature(0, p10), 341.7, 0.1);
+    EXPECT_NEAR(saturationTemperature(1, p10), 424.5, 0.1);
+    EXPECT_NEAR(saturationTemperature(2, p10), 478.8, 0.1);
+    EXPECT_NEAR(saturationTemperature(0, p760), 443.4, 0.1);
+    EXPECT_NEAR(saturationTemperature(1, p760), 541.2, 0.1);
+    EXPECT_NEAR(saturationTemperature(2, p760), 609.2, 0.1);
+    // Consistent with the databank's normal boiling points (TEA decomposes near its Tb,
+    // the listed values span 608.6–623 K).
+    for (int i = 0; i < kComponents; ++i)
+        EXPECT_NEAR(saturationTemperature(i, 101325.0), normalBoilingPoint(i), 4.0) << componentName(i);
+}
+
+TEST(ColumnThermo, BubblePointsAtColumnPressureAreOrderedAndSatisfyRaoult)
+{
+    const Study study = parseStudy(articleJson(), "article.json");
+    for (const ColumnSpec& column : study.columns) {
+        const double P = column.pressure_kPa * 1000.0;
+        const double mea = bubbleTemperature({1.0, 0.0, 0.0}, P);
+        const double dea = bubbleTemperature({0.0, 1.0, 0.0}, P);
+        const double tea = bubbleTemperature({0.0, 0.0, 1.0}, P);
+        EXPECT_LT(mea, dea);
+        EXPECT_LT(dea, tea);
+        // Pure bubble point = saturation temperature; both ≥ 60 K below the normal boiling point (vacuum).
+        EXPECT_NEAR(mea, saturationTemperature(0, P), 1e-6);
+        EXPECT_LT(tea, normalBoilingPoint(2) - 60.0);
+        // A mixture boils between its pure components and satisfies Σ xᵢ Psatᵢ(T) = P.
+        const Composition x{0.2, 0.5, 0.3};
+        const double T = bubbleTemperature(x, P);
+        EXPECT_GT(T, mea);
+        EXPECT_LT(T, tea);
+        double sum = 0.0;
+        for (int i = 0; i < kComponents; ++i)
+            sum += x[static_cast<std::size_t>(i)] * vapourPressure(i, T);
+        EXPECT_NEAR(sum / P, 1.0, 1e-9);
+    }
+}
+
+TEST(ColumnPid, AntiWindupLeavesTheLimitAtOnceWhenTheErrorReverses)
+{
+    Pid pid({1.0, 10.0, 0.0}, false, 0.0, 10.0);
+    pid.track(0.0, 1.0, 0.0);
+    for (int k = 0; k < 1000; ++k)
+        pid.update(1.0, 0.0, 1.0);            // e = +1 for 1000 s: unlimited PI would reach 101
+    EXPECT_DOUBLE_EQ(pid.output(), 10.0);
+    // Back-calculated integral = 10 − P = 9. Error −1: P = −1, I = 9 − 0.1 → 7.9.
+    EXPECT_NEAR(pid.update(1.0, 2.0, 1.0), 7.9, 1e-12);
+}
+
+TEST(ColumnPid, BumplessTransferAndRetuning)
+{
+    Pid pid({2.0, 20.0, 0.0}, false, 0.0, 100.0);
+    pid.track(42.0, 5.0, 3.0);                // manual at 42 %, e = 2
+    // First automatic sample: 42 + one integral increment kp·e·dt/Ti = 0.2.
+    EXPECT_NEAR(pid.update(5.0, 3.0, 1.0), 42.2, 1e-12);
+    // Retuning keeps the output; the next sample moves by the new increment 5·2·1/40.
+    pid.setTuning({5.0, 40.0, 0.0}, 5.0, 3.0);
+    EXPECT_NEAR(pid.update(5.0, 3.0, 1.0), 42.2 + 0.25, 1e-12);
+    // Direct action: PV above SP raises the output.
+    Pid direct({1.0, 0.0, 0.0}, true, 0.0, 100.0);
+    direct.track(50.0, 1.0, 1.0);
+    EXPECT_NEAR(direct.update(1.0, 3.0, 1.0), 52.0, 1e-12);
+    // Derivative acts on the measurement: a set-point step moves P only.
+    Pid pd({1.0, 0.0, 10.0}, false, -100.0, 100.0);
+    pd.track(0.0, 0.0, 0.0);
+    EXPECT_NEAR(pd.update(1.0, 0.0, 1.0), 1.0, 1e-12);
+}
+
+TEST(ColumnFuzzy, RuleBaseErrorsNameTheRule)
+{
+    std::vector<std::string> rules = defaultFuzzyRules();
+    rules[1] = "if Xd is lowish and Xw is ok then dD is decrease";
+    try {
+        FuzzyRegulator p4(rules, "fuzzy.rules");
+        FAIL() << "an unknown term was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where(), "fuzzy.rules[1]");
+        EXPECT_NE(std::string(e.what()).find("lowish"), std::string::npos) << e.what();
+    }
+    rules = defaultFuzzyRules();
+    rules[4] = "if Xd is ok and Xq is ok then dD is hold";
+    EXPECT_THROW(FuzzyRegulator(rules, "fuzzy.rules"), InputError);
+    rules[4] = "Xd ok then hold";
+    EXPECT_THROW(FuzzyRegulator(rules, "fuzzy.rules"), InputError);
+    EXPECT_THROW(FuzzyRegulator({}, "fuzzy.rules"), InputError);
+
+    Json study = articleJson();
+    study["fuzzy"]["rules"][2] = "if Xd is low and Xw is high then dD is faster";
+    EXPECT_NE(parseError(study).find("fuzzy.rules[2]"), std::string::npos) << parseError(study);
+}
+
+TEST(ColumnFuzzy, DefaultRulesMoveTheDistillateTheRightWay)
+{
+    FuzzyRegulator p4(defaultFuzzyRules(), "fuzzy.rules");
+    EXPECT_NEAR(p4.evaluate(0.0, 0.0), 0.0, 1e-9);       // on target: hold (symmetric term)
+    EXPECT_GT(p4.evaluate(0.0, 1.0), 0.3);               // light key lost in the bottoms: more D
+    EXPECT_LT(p4.evaluate(-1.0, 0.0), -0.3);             // heavies in the distillate: less D
+    EXPECT_GT(p4.evaluate(1.0, 1.0), p4.evaluate(0.0, 1.0)); // both say "more": move faster
+}
+
+TEST(ColumnStudy, RoundTripsThroughJson)
+{
+    const Study a = parseStudy(articleJson(), "article.json");
+    const Study b = parseStudy(toJson(a), "round trip");
+    EXPECT_EQ(toJson(a), toJson(b));
+    EXPECT_EQ(b.columns.size(), 2u);
+    EXPECT_EQ(b.scenario.disturbances.size(), a.scenario.disturbances.size());
+}
+
+TEST(ColumnStudy, BadInputGetsFieldNamedErrors)
+{
+    Json s = articleJson();
+    s["scenario"]["feed_kmol_h"] = -5.0;
+    EXPECT_NE(parseError(s).find("scenario.feed_kmol_h: must be positive"), std::string::npos) << parseError(s);
+
+    s = articleJson();
+    s["columns"][1]["xd_target"] = 0.004;                       // Xd ≤ Xw
+    EXPECT_NE(parseError(s).find("impossible targets"), std::string::npos) << parseError(s);
+    EXPECT_NE(parseError(s).find("columns[1]"), std::string::npos) << parseError(s);
+
+    s = articleJson();                                           // a ramp that drives the feed negative
+    s["scenario"]["disturbances"] = Json::array({{{"signal", "F"}, {"kind", "ramp"}, {"start_s", 100},
+                                                  {"end_s", 1000}, {"amplitude", -30}}});
+    EXPECT_NE(parseError(s).find("flows must be positive"), std::string::npos) << parseError(s);
+
+    s = articleJson();
+    s["columns"][0]["hetp"] = 0.5;                               // typo
+    EXPECT_NE(parseError(s).find("columns[0].hetp"), std::string::npos) << parseError(s);
+
+    s = articleJson();
+    s["columns"][0]["hetp_m"] = 10.0;                            // < 2 stages
+    EXPECT_NE(parseError(s).find("columns[0].hetp_m"), std::string::npos) << parseError(s);
+
+    s = articleJson();
+    s["limits"]["AT-999"] = {0.1, 0.2};
+    EXPECT_NE(parseError(s).find("limits.AT-999: unknown tag"), std::string::npos) << parseError(s);
+
+    s = articleJson();
+    s["loops"]["FC-103"] = {{"kp", -1.0}};
+    EXPECT_NE(parseError(s).find("loops.FC-103.kp"), std::string::npos) << parseError(s);
+
+    s = articleJson();
+    s["scenario"]["x_MEA"] = 0.001;                              // below stage 1's xw target: no D by (1)
+    EXPECT_NE(parseError(s).find("outside (xw, xd)"), std::string::npos) << parseError(s);
+
+    s = articleJson();
+    s["scenario"]["disturbances"][0]["kind"] = "wobble";
+    EXPECT_NE(parseError(s).find("scenario.disturbances[0].kind"), std::string::npos) << parseError(s);
+
+    s = articleJson();
+    s["domain"] = "sdre";
+    EXPECT_FALSE(parseError(s).empty());
+}
