@@ -97,9 +97,9 @@ struct LoopTuning
 struct FuzzySpec
 {
     std::vector<std::string> rules;     ///< fuzzylite rule text, e.g. "if Xd is low and Xw is ok then dD is decrease"
-    double xdScale = 0.002;
-    double xwScale = 0.002;
-    double gain = 0.3;
+    double xdScale = 0.003;
+    double xwScale = 0.003;
+    double gain = 0.1;
     double deltaMax_kmol_h = 4.0;
 };
 

@@ -218,7 +218,57 @@ def case_cluster_article(cli, src, work):
     check_file(os.path.join(out, "report.pdf"), PDF, 5000)
 
 
-CASES = {"cluster_article": case_cluster_article, "dock_network": case_dock_network, "lamps_analyze": case_lamps_analyze, "lamps_article": case_lamps_article, "sdre_article": case_article, "sdre_override": case_override, "sdre_bad_input": case_bad_input, "usage": case_usage}
+def case_column_article(cli, src, work):
+    """Column, the article's plant with a feed-composition drift: both schemes carry the
+    time series of every tag, violations, purities, steam per tonne and a closed material
+    balance; the combined scheme is out of spec no longer than feedback alone; bad targets
+    and negative flows exit 65 naming the field."""
+    out = os.path.join(work, "article")
+    study = os.path.join(src, "resources/studies/column/article.json")
+    proc = run(cli, "column", "run", study, "--out", out, "--json", "--quiet")
+    r = json.loads(proc.stdout)
+    tags = [t["tag"] for t in r["tags"]]
+    for tag in ("FT-101", "AT-105", "AT-106", "PT-101", "FT-103", "FT-104", "AT-205", "AT-206", "LT-101",
+                "PC-101.SP", "XY-104.OP", "FY-104", "PY-101"):
+        if tag not in tags:
+            sys.exit(f"FAIL: tag {tag} missing from result.json")
+    oos = {}
+    for name in ("combined", "feedback"):
+        s = r["schemes"][name]
+        n = len(s["t_s"])
+        if n < 2 or abs(s["t_s"][-1] - 8 * 3600) > 1e-6:
+            sys.exit(f"FAIL: {name}: time axis {n} points ending at {s['t_s'][-1] if n else None}")
+        for tag in tags:
+            values = s["series"][tag]
+            if len(values) != n or not all(isinstance(v, (int, float)) and math.isfinite(v) for v in values):
+                sys.exit(f"FAIL: {name}: series {tag} has {len(values)} values or a non-finite one")
+        acc = s["accounting"]
+        if acc["balance"]["closure"] > 1e-5 or max(acc["balance"]["component_closure"].values()) > 1e-4:
+            sys.exit(f"FAIL: {name}: material balance closure {acc['balance']}")
+        for p in acc["products"]:
+            if not (0.9 < p["purity_mean"] <= 1.0) or not (0 < p["steam_t_per_t"] < 10) or p["produced_t"] <= 0:
+                sys.exit(f"FAIL: {name}: implausible product account {p}")
+        for v in s["violations"]:
+            if v["tag"] not in tags or v["side"] not in ("low", "high") or v["start_s"] < 0:
+                sys.exit(f"FAIL: {name}: malformed violation {v}")
+        oos[name] = sum(acc["time_out_of_spec_s"])
+    if oos["combined"] > oos["feedback"]:
+        sys.exit(f"FAIL: combined scheme out of spec {oos['combined']} s, feedback {oos['feedback']} s")
+    for figure in ("xd_stage1", "xw_stage1", "xd_stage2", "xw_stage2", "feed_flow", "feed_composition",
+                   "distillate", "steam"):
+        check_file(os.path.join(out, figure + ".png"), PNG, 2000)
+    check_file(os.path.join(out, "comparison.csv"))
+    check_file(os.path.join(out, "report.pdf"), PDF, 5000)
+
+    proc = run(cli, "column", "run", study, "--set", "columns[0].xd_target=0.001", expect=65)
+    if "columns[0]" not in proc.stderr or "impossible" not in proc.stderr:
+        sys.exit(f"FAIL: Xd <= Xw not reported: {proc.stderr!r}")
+    proc = run(cli, "column", "run", study, "--set", "scenario.feed_kmol_h=-3", expect=65)
+    if "scenario.feed_kmol_h" not in proc.stderr:
+        sys.exit(f"FAIL: negative feed not reported by field: {proc.stderr!r}")
+
+
+CASES = {"column_article": case_column_article, "cluster_article": case_cluster_article, "dock_network": case_dock_network, "lamps_analyze": case_lamps_analyze, "lamps_article": case_lamps_article, "sdre_article": case_article, "sdre_override": case_override, "sdre_bad_input": case_bad_input, "usage": case_usage}
 
 if __name__ == "__main__":
     case, cli, src, work = sys.argv[1:5]
