@@ -24,15 +24,18 @@ fl::InputVariable* deviationInput(const char* name)
 
 std::vector<std::string> defaultFuzzyRules()
 {
+    // Act only on a product that is off (Xd low, Xw high): a product purer than its target
+    // is no reason to move D, and chasing both set-points at once limit-cycles around the
+    // sharp split of these easily separated amines (measured).
     return {
         "if Xd is low and Xw is low then dD is decrease_much",
         "if Xd is low and Xw is ok then dD is decrease",
         "if Xd is low and Xw is high then dD is hold",
-        "if Xd is ok and Xw is low then dD is decrease",
+        "if Xd is ok and Xw is low then dD is hold",
         "if Xd is ok and Xw is ok then dD is hold",
         "if Xd is ok and Xw is high then dD is increase",
         "if Xd is high and Xw is low then dD is hold",
-        "if Xd is high and Xw is ok then dD is increase",
+        "if Xd is high and Xw is ok then dD is hold",
         "if Xd is high and Xw is high then dD is increase_much",
     };
 }
