@@ -23,3 +23,9 @@ target_compile_definitions(bench_dock PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE
 add_executable(bench_cluster bench_cluster.cpp)
 target_link_libraries(bench_cluster PRIVATE verstak_core verstak_warnings)
 target_compile_definitions(bench_cluster PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Column: simulated seconds per wall second of the two-column plant (both schemes) and RSS
+# after 1 and 24 simulated hours.
+add_executable(bench_column bench_column.cpp)
+target_link_libraries(bench_column PRIVATE verstak_core verstak_warnings)
+target_compile_definitions(bench_column PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
