@@ -113,12 +113,8 @@ void Plant::columnRhs(int c, double t, const Eigen::VectorXd& y, Eigen::VectorXd
     const double tB = bubbleTemperature(xB, P, temperature[static_cast<std::size_t>(n + 1)]);
     if (std::isfinite(tB))
         temperature[static_cast<std::size_t>(n + 1)] = tB;
-    Composition yB{};
-    double hvap = 0.0;
-    for (int i = 0; i < kComponents; ++i) {
-        yB[i] = xB[i] * vapourPressure(i, tB) / P;
-        hvap += yB[i] * heatOfVaporisation(i, tB);
-    }
+    const Composition yB = equilibriumVapour(xB, tB, P);
+    const double hvap = mixtureHeatOfVaporisation(yB, tB);
     const double tSteam = steamSaturationTemperature(pJacket);
     const double duty = d.ua_W_per_K * std::max(tSteam - tB, 0.0) * drawFactor(holdupB, d.reboilerHoldup);
     const double V = fixedFlows_ ? d.V : duty / hvap * 3600.0;   // kmol/h
@@ -154,9 +150,7 @@ void Plant::columnRhs(int c, double t, const Eigen::VectorXd& y, Eigen::VectorXd
         const double T = bubbleTemperature(x, P, temperature[static_cast<std::size_t>(j)]);
         if (std::isfinite(T))
             temperature[static_cast<std::size_t>(j)] = T;
-        Composition yj{};
-        for (int i = 0; i < kComponents; ++i)
-            yj[i] = x[i] * vapourPressure(i, T) / P;
+        const Composition yj = equilibriumVapour(x, T, P);
         const double lDesign = d.L + (j >= d.feedStage ? d.F : 0.0);
         const double lOut = fixedFlows_ ? lDesign
                                         : lDesign * std::pow(std::max(holdup, 0.0) / d.stageHoldup, kWeirExponent);

@@ -82,7 +82,6 @@ public:
     /// actuator lag. Positions are exact functions of time, not ODE states; with the slew
     /// the right-hand side stays C¹ across samples, so CVODE keeps its step size and order.
     void setValveCommand(int column, int valve, double fraction, double t);
-    double valveCommand(int column, int valve) const { return valves_[column][valve].command; }
     /// Position (0..1) at time t.
     double valvePosition(int column, int valve, double t) const;
     void setCommandRamp(double seconds) { ramp_ = seconds; }
@@ -97,7 +96,6 @@ public:
     int steamIntegral(int column) const { return quadrature_ + 12 + column; }
 
 private:
-    struct Flows;
     void columnRhs(int c, double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt, double F,
                    const Composition& z, ColumnReading* reading) const;
     int unitOffset(int c, int unit) const { return offset_[c] + kComponents * unit; }

@@ -342,13 +342,8 @@ void Simulation::Impl::settle()
         const ColumnSpec& spec = study.columns[static_cast<std::size_t>(c)];
         const ColumnReading r = plant->read(c, 0.0, y);
         profiles[static_cast<std::size_t>(c)] = plant->profile(c, y);
-        Composition yB{};
-        double hvap = 0.0;
-        const double P = d.pressure_Pa;
-        for (int i = 0; i < kComponents; ++i) {
-            yB[static_cast<std::size_t>(i)] = r.xB[static_cast<std::size_t>(i)] * vapourPressure(i, r.tBottom) / P;
-            hvap += yB[static_cast<std::size_t>(i)] * heatOfVaporisation(i, r.tBottom);
-        }
+        const Composition yB = equilibriumVapour(r.xB, r.tBottom, d.pressure_Pa);
+        const double hvap = mixtureHeatOfVaporisation(yB, r.tBottom);
         control[static_cast<std::size_t>(c)].vapourForM3 = yB;
         const double duty = d.V / 3600.0 * hvap;
         const double tSteam = r.tBottom + duty / d.ua_W_per_K;
@@ -394,9 +389,7 @@ double Simulation::Impl::boilupFromPressure(int c, double p_MPa) const
     const ColumnDesign& d = design[static_cast<std::size_t>(c)];
     const ColumnControl& cc = control[static_cast<std::size_t>(c)];
     const double tB = cc.measured[BottomT];
-    double hvap = 0.0;
-    for (int i = 0; i < kComponents; ++i)
-        hvap += cc.vapourForM3[static_cast<std::size_t>(i)] * heatOfVaporisation(i, tB);
+    const double hvap = mixtureHeatOfVaporisation(cc.vapourForM3, tB);
     const double tSat = steamSaturationTemperature(std::max(p_MPa, 1e-3));
     return d.ua_W_per_K * std::max(tSat - tB, 0.0) / hvap * 3600.0;
 }
@@ -407,9 +400,7 @@ double Simulation::Impl::pressureForBoilup(int c, double G) const
     const ColumnDesign& d = design[static_cast<std::size_t>(c)];
     const ColumnControl& cc = control[static_cast<std::size_t>(c)];
     const double tB = cc.measured[BottomT];
-    double hvap = 0.0;
-    for (int i = 0; i < kComponents; ++i)
-        hvap += cc.vapourForM3[static_cast<std::size_t>(i)] * heatOfVaporisation(i, tB);
+    const double hvap = mixtureHeatOfVaporisation(cc.vapourForM3, tB);
     const double duty = std::max(G, 0.0) / 3600.0 * hvap;
     const double tSat = std::min(tB + duty / d.ua_W_per_K, 640.0);
     return std::clamp(steamSaturationPressure(std::max(tSat, 274.0)), 0.001, d.header_MPa);

@@ -45,6 +45,10 @@
 //   LC-k01  reboiler level → bottoms valve %; Auto
 //   LC-k03  drum level: Combined → G trim kmol/h (added in M2); Feedback → distillate SP kmol/h
 // The tag list is the same for both schemes; loops() lists only the loops of the scheme.
+// values() are refreshed at every controller sample (study.sample_s); advance() by a
+// fraction of a sample integrates the plant without a new sample. Violations are judged on
+// the tag values (transmitted, with noise; debounced by study.violationHold_s); the
+// accounting's time out of specification uses the true compositions against the AT bands.
 #pragma once
 
 #include "column/study.h"

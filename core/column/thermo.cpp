@@ -123,6 +123,22 @@ double bubbleTemperature(const Composition& x, double P, double guess)
     throw NumericError("bubble point did not converge at P = " + std::to_string(P) + " Pa");
 }
 
+Composition equilibriumVapour(const Composition& x, double T, double P)
+{
+    Composition y{};
+    for (int i = 0; i < kComponents; ++i)
+        y[static_cast<std::size_t>(i)] = x[static_cast<std::size_t>(i)] * vapourPressure(i, T) / P;
+    return y;
+}
+
+double mixtureHeatOfVaporisation(const Composition& y, double T)
+{
+    double h = 0.0;
+    for (int i = 0; i < kComponents; ++i)
+        h += y[static_cast<std::size_t>(i)] * heatOfVaporisation(i, T);
+    return h;
+}
+
 double steamSaturationTemperature(double p_MPa)
 {
     const double* n = kIf97;

@@ -35,6 +35,11 @@ double saturationTemperature(int component, double P);
 /// rejected integrator trial point). Throws NumericError if it does not converge.
 double bubbleTemperature(const Composition& x, double P, double guess = 0.0);
 
+/// Raoult vapour in equilibrium with liquid x at its bubble point T and pressure P (Pa).
+Composition equilibriumVapour(const Composition& x, double T, double P);
+/// Heat of vaporisation of a mixture, Σ yᵢ ΔHvapᵢ(T), J/kmol (ideal: no heat of mixing).
+double mixtureHeatOfVaporisation(const Composition& y, double T);
+
 /// IAPWS-IF97 saturation temperature (K) of water at p (MPa), 611.213 Pa ≤ p ≤ 22.064 MPa.
 double steamSaturationTemperature(double p_MPa);
 /// IAPWS-IF97 saturation pressure (MPa) at T (K), 273.15 K ≤ T ≤ 647.096 K.
