@@ -21,7 +21,7 @@
 //   AT-k06  bottoms LK fraction Xw, mol/mol                (PV of XY-k04, P4; of AC-k06 in Feedback)
 //   FT-k07  bottoms flow W, kmol/h
 //   FT-k08  heating steam flow, t/h
-//   LT-k01  reboiler (bottoms) level, %                    (PV of LC-k01, local)
+//   LT-k01  reboiler (bottoms) level, % = 50·holdup/design holdup, not clipped (flooding is not modelled)
 //   LT-k03  reflux drum level, %                           (PV of LC-k03, local)
 //   TT-k01  reboiler (bottom) temperature, K
 //   TT-k02  top stage temperature, K

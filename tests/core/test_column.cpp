@@ -104,6 +104,10 @@ TEST(ColumnSimulation, LiveApiModesSetpointsAndErrors)
     EXPECT_EQ(loops, 16u);
     sim.advance(60.0);
     EXPECT_DOUBLE_EQ(sim.time(), 60.0);
+    // Fractions of a sample integrate the plant; the controllers run when a sample is crossed.
+    for (int k = 0; k < 4; ++k)
+        sim.advance(0.25);
+    EXPECT_NEAR(sim.time(), 61.0, 1e-9);
 
     // Manual: the output holds; back to auto without a bump.
     sim.setMode("PC-102", LoopMode::Manual);
