@@ -504,13 +504,13 @@ void Simulation::Impl::initialiseControl()
             case LoopRole::Xd:
                 l.sp = spec.xdTarget;
                 if (combined) {
-                    t = {100.0, 1800.0, 0.0};
+                    t = {100.0, 1800.0, 0.0};  // coarse: α per unit Xd
                     lo = spec.alphaMin;
                     hi = spec.alphaMax;
                     l.op = spec.refluxRatio;
                     l.opUnit = "";
                 } else {
-                    t = {1000.0 * d.D / 10.0, 1200.0, 0.0};
+                    t = {50.0 * d.D, 2400.0, 0.0};
                     lo = spec.alphaMin * d.D;   // the same reflux floor as P5's α range
                     hi = std::min(spec.alphaMax * d.D, d.capacity[RefluxValve]);
                     l.op = d.L;
@@ -526,7 +526,7 @@ void Simulation::Impl::initialiseControl()
                 l.opUnit = "kmol/h";
                 break;
             case LoopRole::Xw:
-                t = {50.0, 1200.0, 0.0};
+                t = {10.0, 2400.0, 0.0};
                 direct = true;
                 lo = 0.01;
                 hi = d.header_MPa;
