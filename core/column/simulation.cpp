@@ -633,8 +633,11 @@ void Simulation::Impl::controlColumn(int c, double dt)
         if (fuzzy.mode != LoopMode::Manual) {                           // P4: ΔD, integrated
             const double u = cc.fuzzy->evaluate((pv[XdM] - xdSp) / study.fuzzy.xdScale,
                                                 (pv[XwM] - xwSp) / study.fuzzy.xwScale);
-            fuzzy.op = std::clamp(fuzzy.op + fuzzy.pid.tuning().kp * u * dt / 60.0, fuzzy.pid.opLow(),
-                                  fuzzy.pid.opHigh());
+            // Integrated correction; while no rule asks for a move it bleeds back to M4's D, so
+            // a correction made during one upset does not linger into the next.
+            const double bleed = study.fuzzy.bleed_s > 0.0 && std::abs(u) < 1e-9 ? dt / study.fuzzy.bleed_s : 0.0;
+            fuzzy.op = std::clamp(fuzzy.op * (1.0 - bleed) + fuzzy.pid.tuning().kp * u * dt / 60.0,
+                                  fuzzy.pid.opLow(), fuzzy.pid.opHigh());
         }
         runLoop(drumLevel, pv[DrumL], nan, dt);                         // G trim
         const double alpha = xd.op;

@@ -289,13 +289,14 @@ Study parseStudy(const Json& json, const std::string& source)
 
     study.fuzzy.rules = defaultFuzzyRules();
     if (auto f = root.optional("fuzzy")) {
-        rejectUnknownFields(*f, {"rules", "xd_scale", "xw_scale", "gain", "delta_max_kmol_h"});
+        rejectUnknownFields(*f, {"rules", "xd_scale", "xw_scale", "gain", "delta_max_kmol_h", "bleed_s"});
         if (f->has("rules"))
             study.fuzzy.rules = (*f)["rules"].strings();
         study.fuzzy.xdScale = optionalPositive(*f, "xd_scale", study.fuzzy.xdScale);
         study.fuzzy.xwScale = optionalPositive(*f, "xw_scale", study.fuzzy.xwScale);
         study.fuzzy.gain = optionalNonNegative(*f, "gain", study.fuzzy.gain);
         study.fuzzy.deltaMax_kmol_h = optionalPositive(*f, "delta_max_kmol_h", study.fuzzy.deltaMax_kmol_h);
+        study.fuzzy.bleed_s = optionalNonNegative(*f, "bleed_s", study.fuzzy.bleed_s);
     }
     FuzzyRegulator check(study.fuzzy.rules, (source.empty() ? "" : source + ": ") + "fuzzy.rules");
 
@@ -435,7 +436,8 @@ Json toJson(const Study& study)
                   {"xd_scale", study.fuzzy.xdScale},
                   {"xw_scale", study.fuzzy.xwScale},
                   {"gain", study.fuzzy.gain},
-                  {"delta_max_kmol_h", study.fuzzy.deltaMax_kmol_h}};
+                  {"delta_max_kmol_h", study.fuzzy.deltaMax_kmol_h},
+                  {"bleed_s", study.fuzzy.bleed_s}};
     j["loops"] = Json::object();
     for (const auto& [tag, t] : study.loops) {
         Json lj = {{"kp", t.kp}, {"ti_s", t.ti_s}, {"td_s", t.td_s}};

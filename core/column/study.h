@@ -101,6 +101,7 @@ struct FuzzySpec
     double xwScale = 0.003;
     double gain = 0.1;
     double deltaMax_kmol_h = 4.0;
+    double bleed_s = 1800.0;            ///< while dD = 0, ΔD decays to 0 with this time constant (0 = never)
 };
 
 struct Study

@@ -70,29 +70,32 @@ TEST(ColumnSimulation, SteadyStateClosesTheBalancesAndSatisfiesRelationOne)
 
 TEST(ColumnSimulation, CombinedSchemeKeepsProductsInSpecLongerOnAFeedCompositionStep)
 {
-    Json s = studyJson("article.json");
-    s["scenario"]["duration_s"] = 4.0 * 3600.0;
-    // The synthesis shifts: the feed MEA fraction rises from 0.60 to 0.70, DEA and TEA fall.
-    // Measured with the shipped tunings (README): a 0.05 step keeps both schemes in spec;
-    // on MEA *falls* of 0.05–0.10 the combined scheme's stage 2 is out longer than feedback's
-    // (feedback's stage 1 is out instead) — the claim holds for rises, not for every step.
-    s["scenario"]["disturbances"] = Json::array({
-        {{"signal", "x_MEA"}, {"kind", "step"}, {"start_s", 1800}, {"amplitude", 0.10}},
-        {{"signal", "x_DEA"}, {"kind", "step"}, {"start_s", 1800}, {"amplitude", -0.07}},
-    });
-    const Study study = parseStudy(s, "composition step");
-    Progress progress;
-    const SchemeRun combined = runScheme(study, Scheme::Combined, progress, 0.0, 0.5);
-    const SchemeRun feedback = runScheme(study, Scheme::Feedback, progress, 0.5, 1.0);
-    const double combinedOut = total(combined.accounting, true) + total(combined.accounting, false);
-    const double feedbackOut = total(feedback.accounting, true) + total(feedback.accounting, false);
-    std::cout << "time out of spec: combined " << combinedOut << " s, feedback " << feedbackOut << " s\n";
-    EXPECT_GT(feedbackOut, 0.0);           // the step is a real upset for feedback alone
-    EXPECT_LT(combinedOut, feedbackOut);
-    // Feed-forward also spends less steam per tonne of MEA on the way.
-    EXPECT_LT(combined.accounting.products[0].steamPerTonne, feedback.accounting.products[0].steamPerTonne);
-    EXPECT_LT(combined.accounting.balanceClosure, 1e-5);
-    EXPECT_LT(feedback.accounting.balanceClosure, 1e-5);
+    // The synthesis shifts: the feed MEA fraction rises or falls by 0.10 (DEA takes 70 % of
+    // the change, TEA the rest). Measured with the shipped tunings (README): steps of 0.05
+    // keep both schemes in spec; 0.10 in either direction puts feedback alone out of spec.
+    for (double step : {0.10, -0.10}) {
+        Json s = studyJson("article.json");
+        s["scenario"]["duration_s"] = 4.0 * 3600.0;
+        s["scenario"]["disturbances"] = Json::array({
+            {{"signal", "x_MEA"}, {"kind", "step"}, {"start_s", 1800}, {"amplitude", step}},
+            {{"signal", "x_DEA"}, {"kind", "step"}, {"start_s", 1800}, {"amplitude", -0.7 * step}},
+        });
+        const Study study = parseStudy(s, "composition step");
+        Progress progress;
+        const SchemeRun combined = runScheme(study, Scheme::Combined, progress, 0.0, 0.5);
+        const SchemeRun feedback = runScheme(study, Scheme::Feedback, progress, 0.5, 1.0);
+        const double combinedOut = total(combined.accounting, true) + total(combined.accounting, false);
+        const double feedbackOut = total(feedback.accounting, true) + total(feedback.accounting, false);
+        std::cout << "MEA step " << step << ": time out of spec combined " << combinedOut << " s, feedback "
+                  << feedbackOut << " s; steam per t MEA " << combined.accounting.products[0].steamPerTonne << " / "
+                  << feedback.accounting.products[0].steamPerTonne << "\n";
+        EXPECT_GT(feedbackOut, 0.0) << step;   // the step is a real upset for feedback alone
+        EXPECT_LT(combinedOut, 0.5 * feedbackOut) << step;
+        // Feed-forward also spends less steam per tonne of MEA on the way.
+        EXPECT_LT(combined.accounting.products[0].steamPerTonne, feedback.accounting.products[0].steamPerTonne);
+        EXPECT_LT(combined.accounting.balanceClosure, 1e-5);
+        EXPECT_LT(feedback.accounting.balanceClosure, 1e-5);
+    }
 }
 
 TEST(ColumnSimulation, LiveApiModesSetpointsAndErrors)
