@@ -93,7 +93,8 @@ struct LoopTuning
 /// deviations from their set-points divided by xdScale / xwScale, clipped to [−1, 1], with
 /// terms low / ok / high. Output "dD" in [−1, 1] with terms decrease_much, decrease, hold,
 /// increase, increase_much; the regulator integrates it: ΔD += gain · dD · Ts / 60, so
-/// `gain` is kmol/h per minute at full output, ΔD bounded to ±deltaMax.
+/// `gain` is kmol/h per minute at full output, ΔD bounded to ±deltaMax; while dD = 0 the
+/// correction decays towards M4's own D with time constant bleed_s.
 struct FuzzySpec
 {
     std::vector<std::string> rules;     ///< fuzzylite rule text, e.g. "if Xd is low and Xw is ok then dD is decrease"
