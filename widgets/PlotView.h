@@ -53,7 +53,8 @@ public:
     void clear();
 
     /// Rescale both axes to the visible series (with a small margin; equal aspect kept).
-    void resetView();
+    /// Virtual: a live plot (TrendView) draws its own data and rescales to that.
+    virtual void resetView();
     void setSeriesVisible(int index, bool visible);
     bool isSeriesVisible(int index) const;
     /// Current axis ranges (lower, upper).
@@ -75,7 +76,8 @@ public:
     /// Vector PDF, one page of exactly `size` (millimetres, or layout pixels of 1/96 inch).
     bool exportPdf(const QString& path, QSizeF size, PageUnit unit = PageUnit::Millimetre, QString* error = nullptr);
     /// All series' data (hidden ones too), see writeFigureCsv() in FigureExport.h.
-    bool exportCsv(const QString& path, QString* error = nullptr) const;
+    /// Virtual: a live plot writes the data it shows, which is not a Figure.
+    virtual bool exportCsv(const QString& path, QString* error = nullptr) const;
 
 public slots:
     void exportImageInteractively();

@@ -14,6 +14,8 @@ endfunction()
 
 verstak_widget_test(test_plotview test_plotview.cpp)
 verstak_widget_test(test_report test_report.cpp)
+verstak_widget_test(test_trendview test_trendview.cpp)
+verstak_widget_test(test_pidscene test_pidscene.cpp)
 
 # The image checker renders scenes registered by every scenes_*.cpp here (plots, VTK views).
 if(NOT TARGET verstak_image_check)
