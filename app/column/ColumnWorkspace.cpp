@@ -1,0 +1,1118 @@
+#include "column/ColumnWorkspace.h"
+
+#include "FigureExport.h"
+#include "Historian.h"
+#include "PidScene.h"
+#include "ReportWriter.h"
+#include "ResultsView.h"
+#include "TaskRunner.h"
+#include "TrendView.h"
+#include "column/ColumnPid.h"
+#include "column/Faceplate.h"
+#include "shell/StudyFile.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QThread>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+using namespace verstak::column;
+
+namespace {
+
+constexpr int kGuiFrameMs = 50; // 20 frames per second
+
+QString number(double value, int digits = 5)
+{
+    return std::isfinite(value) ? QString::number(value, 'g', digits) : QString();
+}
+
+/// "1:02:03" for archive seconds.
+QString archiveClock(double seconds)
+{
+    if (!std::isfinite(seconds))
+        return QString();
+    const qint64 s = qint64(std::floor(seconds));
+    return QStringLiteral("%1:%2:%3").arg(s / 3600).arg((s / 60) % 60, 2, 10, QLatin1Char('0')).arg(s % 60, 2, 10, QLatin1Char('0'));
+}
+
+double cellNumber(const QTableWidget* table, int row, int column)
+{
+    const QTableWidgetItem* item = table->item(row, column);
+    bool ok = false;
+    const double value = item ? item->text().trimmed().toDouble(&ok) : 0.0;
+    return ok ? value : std::numeric_limits<double>::quiet_NaN();
+}
+
+QString cellText(const QTableWidget* table, int row, int column)
+{
+    const QTableWidgetItem* item = table->item(row, column);
+    return item ? item->text().trimmed() : QString();
+}
+
+void setRow(QTableWidget* table, int row, const QStringList& cells, bool editable = false)
+{
+    for (int c = 0; c < cells.size(); ++c) {
+        auto* item = new QTableWidgetItem(cells[c]);
+        if (!editable)
+            item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+        table->setItem(row, c, item);
+    }
+}
+
+QTableWidget* makeTable(QWidget* parent, const QStringList& headers)
+{
+    auto* table = new QTableWidget(0, int(headers.size()), parent);
+    table->setHorizontalHeaderLabels(headers);
+    table->horizontalHeader()->setStretchLastSection(true);
+    table->verticalHeader()->setVisible(false);
+    table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    return table;
+}
+
+/// A table widget's contents as a core Table (CSV export and the report go through it).
+verstak::Table tableOf(const QTableWidget* view, const std::string& id, const std::string& title)
+{
+    verstak::Table table;
+    table.id = id;
+    table.title = title;
+    for (int c = 0; c < view->columnCount(); ++c)
+        table.columns.push_back(view->horizontalHeaderItem(c)->text().toStdString());
+    for (int r = 0; r < view->rowCount(); ++r) {
+        std::vector<std::string> row;
+        for (int c = 0; c < view->columnCount(); ++c)
+            row.push_back(cellText(view, r, c).toStdString());
+        table.rows.push_back(std::move(row));
+    }
+    return table;
+}
+
+const char* kindName(Disturbance::Kind kind)
+{
+    switch (kind) {
+    case Disturbance::Kind::Step: return "step";
+    case Disturbance::Kind::Ramp: return "ramp";
+    case Disturbance::Kind::Sine: return "sine";
+    case Disturbance::Kind::Noise: return "noise";
+    case Disturbance::Kind::Table: return "table";
+    }
+    return "step";
+}
+
+// The trend charts of one stage: title and the tags of its pens ("%1" = stage number).
+struct TrendGroup
+{
+    const char* title;
+    const char* unit;
+    std::vector<const char*> tags;
+};
+const TrendGroup kTrendGroups[] = {
+    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Flows"), "kmol/h", {"FT-%101", "FT-%103", "FT-%104", "FT-%107"}},
+    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Distillate light key Xd"), "mol/mol", {"AT-%105", "XI-%105"}},
+    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Bottoms light key Xw"), "mol/mol", {"AT-%106", "XI-%106"}},
+    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Reboiler steam pressure"), "MPa", {"PT-%101", "PC-%101.SP"}},
+    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Levels"), "%", {"LT-%101", "LT-%103"}},
+};
+
+} // namespace
+
+// ---- construction ------------------------------------------------------------------------
+
+ColumnWorkspace::ColumnWorkspace(QWidget* parent)
+    : Workspace("column", parent), historian_(new verstak::Historian(this)), frameTimer_(new QTimer(this))
+{
+    setObjectName(QStringLiteral("ColumnWorkspace"));
+    auto* splitter = new QSplitter(Qt::Horizontal, this);
+
+    // Left: editor and run controls.
+    auto* left = new QWidget(splitter);
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(left);
+    scroll->setWidgetResizable(true);
+    scroll->setWidget(buildEditor());
+    scroll->setMinimumWidth(380);
+    leftLayout->addWidget(scroll, 1);
+    leftLayout->addWidget(validation_);
+    leftLayout->addWidget(buildLiveControls());
+    leftLayout->addWidget(new TaskProgressPanel(taskRunner(), left));
+    splitter->addWidget(left);
+
+    // Centre: P&ID over the tabs of trends, alarms, journals, accounting, comparison.
+    auto* centre = new QSplitter(Qt::Vertical, splitter);
+    pid_ = new verstak::PidScene(centre);
+    centre->addWidget(pid_);
+    bottomTabs_ = new QTabWidget(centre);
+    for (int stage = 0; stage < 2; ++stage) {
+        auto* page = new QWidget(bottomTabs_);
+        new QGridLayout(page);
+        bottomTabs_->addTab(page, tr("Trends, stage %1").arg(stage + 1));
+    }
+    auto* alarmPage = new QWidget(bottomTabs_);
+    auto* alarmLayout = new QVBoxLayout(alarmPage);
+    alarms_ = makeTable(alarmPage, {tr("Tag"), tr("Description"), tr("Side"), tr("Value"), tr("Limit"), tr("Since"), tr("State")});
+    alarmLayout->addWidget(alarms_);
+    auto* ackRow = new QHBoxLayout;
+    auto* ack = new QPushButton(tr("Acknowledge"), alarmPage);
+    auto* ackAll = new QPushButton(tr("Acknowledge all"), alarmPage);
+    connect(ack, &QPushButton::clicked, this, [this] {
+        if (alarms_->currentRow() >= 0)
+            acknowledgeAlarms(alarms_->currentRow());
+    });
+    connect(ackAll, &QPushButton::clicked, this, [this] { acknowledgeAlarms(-1); });
+    ackRow->addWidget(ack);
+    ackRow->addWidget(ackAll);
+    ackRow->addStretch(1);
+    alarmLayout->addLayout(ackRow);
+    bottomTabs_->addTab(alarmPage, tr("Alarms"));
+    bottomTabs_->addTab(buildJournals(), tr("Journals"));
+    auto* accountingPage = new QWidget(bottomTabs_);
+    auto* accountingLayout = new QVBoxLayout(accountingPage);
+    accounting_ = makeTable(accountingPage, {tr("Product"), tr("Produced, t"), tr("Mean purity"), tr("Purity now"),
+                                             tr("Steam, t"), tr("Steam per tonne"), tr("Out of spec, h")});
+    balance_ = new QLabel(accountingPage);
+    accountingLayout->addWidget(accounting_);
+    accountingLayout->addWidget(balance_);
+    bottomTabs_->addTab(accountingPage, tr("Accounting"));
+    results_ = new ResultsView(bottomTabs_);
+    bottomTabs_->addTab(results_, tr("Scheme comparison"));
+    centre->addWidget(bottomTabs_);
+    centre->setStretchFactor(0, 3);
+    centre->setStretchFactor(1, 2);
+    centre->setSizes({520, 380});
+    splitter->addWidget(centre);
+
+    faceplate_ = new Faceplate(splitter);
+    faceplate_->setMinimumWidth(300);
+    faceplate_->trend()->setHistoryProvider([this](const QString& tag, double t0, double t1, int maxPoints) {
+        return historian_->isOpen() ? historian_->samples(tag, t0, t1, maxPoints) : QVector<QPointF>();
+    });
+    splitter->addWidget(faceplate_);
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+    splitter->setStretchFactor(2, 0);
+    splitter->setSizes({400, 900, 330});
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(splitter);
+
+    connect(pid_, &verstak::PidScene::clicked, this, [this](const QString& tag) {
+        faceplate_->showInstrument(tag, tags_, frame_.loops);
+        faceplate_->update(frame_, tags_);
+    });
+    connect(faceplate_, &Faceplate::command, this, &ColumnWorkspace::postCommand);
+    connect(historian_, &verstak::Historian::writeFailed, this,
+            [this](const QString& message) { emit statusMessage(tr("Archive: %1").arg(message)); });
+    frameTimer_->setInterval(kGuiFrameMs);
+    connect(frameTimer_, &QTimer::timeout, this, &ColumnWorkspace::onFrame);
+    connect(taskRunner(), &TaskRunner::started, this, [this] { compare_->setEnabled(false); });
+    connect(taskRunner(), &TaskRunner::finished, this, [this] { compare_->setEnabled(true); });
+    connect(taskRunner(), &TaskRunner::failed, this, [this](const QString& error) {
+        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
+        validation_->setText(tr("The comparison failed: %1").arg(error));
+    });
+}
+
+ColumnWorkspace::~ColumnWorkspace()
+{
+    stopLive();
+}
+
+verstak::Json ColumnWorkspace::newStudy() const
+{
+    const QStringList examples = exampleStudies();
+    if (!examples.isEmpty()) {
+        verstak::Json study = studyfile::read(examples.first());
+        study["name"] = tr("New column study").toStdString();
+        return study;
+    }
+    Study study;
+    study.name = tr("New column study").toStdString();
+    study.columns.resize(2);
+    study.fuzzy.rules = defaultFuzzyRules();
+    return toJson(study);
+}
+
+verstak::PlotView* ColumnWorkspace::currentPlot() const
+{
+    if (bottomTabs_->currentWidget() == results_)
+        return results_->currentPlot();
+    for (verstak::TrendView* trend : trends_)
+        if (trend->isVisible() && trend->hasFocus())
+            return trend;
+    for (verstak::TrendView* trend : trends_)
+        if (trend->isVisible())
+            return trend;
+    return faceplate_->trend();
+}
+
+// ---- study editor ------------------------------------------------------------------------
+
+bool ColumnWorkspace::currentStudy(Study& study, QString* error) const
+{
+    try {
+        study = parseStudy(this->study(), source().toStdString());
+        return true;
+    } catch (const std::exception& e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+bool ColumnWorkspace::commitEdited(const Study& edited, const QString& description)
+{
+    const verstak::Json json = toJson(edited);
+    try {
+        validateStudy(json, source());
+        parseStudy(json, source().toStdString());
+    } catch (const std::exception& e) {
+        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
+        validation_->setText(QString::fromStdString(e.what()));
+        showStudy(); // the editors go back to the valid study
+        validation_->setText(QString::fromStdString(e.what()));
+        return false;
+    }
+    validation_->setStyleSheet(QString());
+    validation_->setText(tr("Study valid."));
+    commitStudy(json, description);
+    return true;
+}
+
+QWidget* ColumnWorkspace::buildEditor()
+{
+    auto* panel = new QWidget;
+    auto* column = new QVBoxLayout(panel);
+    column->addWidget(createExamplesBox(panel));
+    column->addWidget(createStudyBox(panel, &name_, &description_));
+    validation_ = new QLabel(this);
+    validation_->setWordWrap(true);
+    validation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    // A number field bound to one member of the typed study.
+    auto numberField = [this](QFormLayout* form, const QString& label, int decimals, double low, double high,
+                              std::function<double&(Study&)> member, const QString& suffix = {}) {
+        auto* box = new QDoubleSpinBox(form->parentWidget());
+        box->setRange(low, high);
+        box->setDecimals(decimals);
+        box->setKeyboardTracking(false);
+        if (!suffix.isEmpty())
+            box->setSuffix(QLatin1Char(' ') + suffix);
+        form->addRow(label, box);
+        refreshers_.append([box, member](const Study& s) {
+            const QSignalBlocker block(box);
+            Study copy = s;
+            box->setValue(member(copy));
+        });
+        connect(box, &QDoubleSpinBox::valueChanged, this, [this, member, label](double value) {
+            Study edited;
+            if (updating_ || !currentStudy(edited, nullptr))
+                return;
+            if (member(edited) == value)
+                return;
+            member(edited) = value;
+            commitEdited(edited, tr("Set %1").arg(label));
+        });
+    };
+
+    auto* tabs = new QTabWidget(panel);
+    // Scenario.
+    auto* scenarioPage = new QWidget(tabs);
+    auto* scenarioLayout = new QVBoxLayout(scenarioPage);
+    auto* formHost = new QWidget(scenarioPage);
+    auto* scenarioForm = new QFormLayout(formHost);
+    scenarioForm->setContentsMargins(0, 0, 0, 0);
+    scenarioLayout->addWidget(formHost);
+    numberField(scenarioForm, tr("Duration"), 0, 60, 1e7, [](Study& s) -> double& { return s.scenario.duration_s; }, tr("s"));
+    numberField(scenarioForm, tr("Feed flow"), 3, 0.001, 1e4, [](Study& s) -> double& { return s.scenario.feed_kmol_h; }, tr("kmol/h"));
+    numberField(scenarioForm, tr("Feed MEA"), 4, 0, 1, [](Study& s) -> double& { return s.scenario.feedMEA; }, tr("mol/mol"));
+    numberField(scenarioForm, tr("Feed DEA"), 4, 0, 1, [](Study& s) -> double& { return s.scenario.feedDEA; }, tr("mol/mol"));
+    for (int stage = 0; stage < 2; ++stage) {
+        auto* targets = new QGroupBox(tr("Stage %1 targets").arg(stage + 1), scenarioPage);
+        auto* form = new QFormLayout(targets);
+        numberField(form, tr("Xd target (stage %1)").arg(stage + 1), 5, 0, 1,
+                    [stage](Study& s) -> double& { return s.columns[std::size_t(stage)].xdTarget; });
+        numberField(form, tr("Xw target (stage %1)").arg(stage + 1), 5, 0, 1,
+                    [stage](Study& s) -> double& { return s.columns[std::size_t(stage)].xwTarget; });
+        numberField(form, tr("Reflux ratio α (stage %1)").arg(stage + 1), 3, 0.01, 100,
+                    [stage](Study& s) -> double& { return s.columns[std::size_t(stage)].refluxRatio; });
+        scenarioLayout->addWidget(targets);
+    }
+    auto* disturbanceBox = new QGroupBox(tr("Disturbances of the stage 1 feed"), scenarioPage);
+    auto* disturbanceLayout = new QVBoxLayout(disturbanceBox);
+    disturbances_ = makeTable(disturbanceBox, {tr("Signal"), tr("Kind"), tr("Start, s"), tr("End, s"), tr("Amplitude"), tr("Period, s")});
+    disturbances_->setMinimumHeight(150);
+    disturbances_->setToolTip(tr("Signal: F, x_MEA or x_DEA; kind: step, ramp, sine, noise (scripted tables are kept as they are)"));
+    disturbanceLayout->addWidget(disturbances_);
+    auto* disturbanceButtons = new QHBoxLayout;
+    auto* addDisturbance = new QPushButton(tr("Add"), disturbanceBox);
+    auto* removeDisturbance = new QPushButton(tr("Remove"), disturbanceBox);
+    disturbanceButtons->addWidget(addDisturbance);
+    disturbanceButtons->addWidget(removeDisturbance);
+    disturbanceButtons->addStretch(1);
+    disturbanceLayout->addLayout(disturbanceButtons);
+    scenarioLayout->addWidget(disturbanceBox);
+    scenarioLayout->addStretch(1);
+    tabs->addTab(scenarioPage, tr("Scenario"));
+
+    auto readDisturbances = [this](Study& edited) {
+        std::vector<Disturbance> list;
+        for (int row = 0; row < disturbances_->rowCount(); ++row) {
+            const QString kind = cellText(disturbances_, row, 1).toLower();
+            if (kind == QLatin1String("table")) {
+                // Scripted tables are not edited here: keep the original by position.
+                const std::size_t original = std::size_t(disturbances_->item(row, 0)->data(Qt::UserRole).toInt());
+                Study current;
+                if (currentStudy(current, nullptr) && original < current.scenario.disturbances.size())
+                    list.push_back(current.scenario.disturbances[original]);
+                continue;
+            }
+            Disturbance d;
+            d.signal = cellText(disturbances_, row, 0).toStdString();
+            d.kind = kind == QLatin1String("ramp")    ? Disturbance::Kind::Ramp
+                     : kind == QLatin1String("sine")  ? Disturbance::Kind::Sine
+                     : kind == QLatin1String("noise") ? Disturbance::Kind::Noise
+                                                      : Disturbance::Kind::Step;
+            d.start_s = cellNumber(disturbances_, row, 2);
+            d.end_s = cellNumber(disturbances_, row, 3);
+            d.amplitude = cellNumber(disturbances_, row, 4);
+            const double period = cellNumber(disturbances_, row, 5);
+            if (std::isfinite(period))
+                d.period_s = period;
+            if (!std::isfinite(d.start_s))
+                d.start_s = 0;
+            if (!std::isfinite(d.amplitude))
+                d.amplitude = 0;
+            list.push_back(d);
+        }
+        edited.scenario.disturbances = list;
+    };
+    connect(disturbances_, &QTableWidget::itemChanged, this, [this, readDisturbances] {
+        Study edited;
+        if (updating_ || !currentStudy(edited, nullptr))
+            return;
+        readDisturbances(edited);
+        QMetaObject::invokeMethod(this, [this, edited] { commitEdited(edited, tr("Edit disturbance")); }, Qt::QueuedConnection);
+    });
+    connect(addDisturbance, &QPushButton::clicked, this, [this] {
+        Study edited;
+        if (!currentStudy(edited, nullptr))
+            return;
+        Disturbance d;
+        d.signal = "F";
+        d.kind = Disturbance::Kind::Step;
+        d.start_s = 3600;
+        d.amplitude = 0.1 * edited.scenario.feed_kmol_h;
+        edited.scenario.disturbances.push_back(d);
+        commitEdited(edited, tr("Add disturbance"));
+    });
+    connect(removeDisturbance, &QPushButton::clicked, this, [this] {
+        Study edited;
+        const int row = disturbances_->currentRow();
+        if (row < 0 || !currentStudy(edited, nullptr) || std::size_t(row) >= edited.scenario.disturbances.size())
+            return;
+        edited.scenario.disturbances.erase(edited.scenario.disturbances.begin() + row);
+        commitEdited(edited, tr("Remove disturbance"));
+    });
+
+    // Regulation limits.
+    auto* limitsPage = new QWidget(tabs);
+    auto* limitsLayout = new QVBoxLayout(limitsPage);
+    limitsLayout->addWidget(new QLabel(tr("Regulation band per tag (empty = open side); outside it is a violation and an alarm."), limitsPage));
+    limits_ = makeTable(limitsPage, {tr("Tag"), tr("Low"), tr("High")});
+    limitsLayout->addWidget(limits_, 1);
+    auto* limitButtons = new QHBoxLayout;
+    auto* addLimit = new QPushButton(tr("Add"), limitsPage);
+    auto* removeLimit = new QPushButton(tr("Remove"), limitsPage);
+    limitButtons->addWidget(addLimit);
+    limitButtons->addWidget(removeLimit);
+    limitButtons->addStretch(1);
+    limitsLayout->addLayout(limitButtons);
+    tabs->addTab(limitsPage, tr("Limits"));
+    auto readLimits = [this](Study& edited) {
+        edited.limits.clear();
+        for (int row = 0; row < limits_->rowCount(); ++row) {
+            const QString tag = cellText(limits_, row, 0);
+            if (!tag.isEmpty())
+                edited.limits[tag.toStdString()] = {cellNumber(limits_, row, 1), cellNumber(limits_, row, 2)};
+        }
+    };
+    connect(limits_, &QTableWidget::itemChanged, this, [this, readLimits] {
+        Study edited;
+        if (updating_ || !currentStudy(edited, nullptr))
+            return;
+        readLimits(edited);
+        QMetaObject::invokeMethod(this, [this, edited] { commitEdited(edited, tr("Edit limit")); }, Qt::QueuedConnection);
+    });
+    connect(addLimit, &QPushButton::clicked, this, [this] {
+        const QSignalBlocker block(limits_);
+        limits_->insertRow(limits_->rowCount());
+        limits_->setCurrentCell(limits_->rowCount() - 1, 0);
+        limits_->editItem(limits_->item(limits_->rowCount() - 1, 0));
+    });
+    connect(removeLimit, &QPushButton::clicked, this, [this, readLimits] {
+        Study edited;
+        if (limits_->currentRow() < 0 || !currentStudy(edited, nullptr))
+            return;
+        limits_->removeRow(limits_->currentRow());
+        readLimits(edited);
+        commitEdited(edited, tr("Remove limit"));
+    });
+
+    // Fuzzy regulator P4.
+    auto* fuzzyPage = new QWidget(tabs);
+    auto* fuzzyLayout = new QVBoxLayout(fuzzyPage);
+    fuzzyLayout->addWidget(new QLabel(tr("P4 rule base (fuzzylite syntax, one rule per line). Inputs Xd, Xw: low, ok, high; "
+                                         "output dD: decrease_much, decrease, hold, increase, increase_much."),
+                                      fuzzyPage));
+    fuzzyLayout->itemAt(0)->widget()->setProperty("wordWrap", true);
+    rules_ = new QPlainTextEdit(fuzzyPage);
+    rules_->setLineWrapMode(QPlainTextEdit::NoWrap);
+    QFont mono(QStringLiteral("DejaVu Sans Mono"));
+    mono.setPointSize(9);
+    rules_->setFont(mono);
+    fuzzyLayout->addWidget(rules_, 1);
+    auto* applyRules = new QPushButton(tr("Apply rules"), fuzzyPage);
+    connect(applyRules, &QPushButton::clicked, this, [this] {
+        Study edited;
+        if (!currentStudy(edited, nullptr))
+            return;
+        edited.fuzzy.rules.clear();
+        for (const QString& line : rules_->toPlainText().split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+            if (!line.trimmed().isEmpty())
+                edited.fuzzy.rules.push_back(line.trimmed().toStdString());
+        commitEdited(edited, tr("Edit fuzzy rules"));
+    });
+    fuzzyLayout->addWidget(applyRules);
+    auto* fuzzyFormHost = new QWidget(fuzzyPage);
+    auto* fuzzyForm = new QFormLayout(fuzzyFormHost);
+    numberField(fuzzyForm, tr("Gain"), 4, 0, 100, [](Study& s) -> double& { return s.fuzzy.gain; }, tr("kmol/h per min"));
+    numberField(fuzzyForm, tr("Xd scale"), 5, 1e-6, 1, [](Study& s) -> double& { return s.fuzzy.xdScale; });
+    numberField(fuzzyForm, tr("Xw scale"), 5, 1e-6, 1, [](Study& s) -> double& { return s.fuzzy.xwScale; });
+    numberField(fuzzyForm, tr("ΔD bound"), 3, 0, 1000, [](Study& s) -> double& { return s.fuzzy.deltaMax_kmol_h; }, tr("kmol/h"));
+    fuzzyLayout->addWidget(fuzzyFormHost);
+    tabs->addTab(fuzzyPage, tr("Fuzzy P4"));
+
+    // Loop tuning (study defaults; live changes go through the faceplate).
+    auto* tuningPage = new QWidget(tabs);
+    auto* tuningLayout = new QVBoxLayout(tuningPage);
+    tuningLayout->addWidget(new QLabel(tr("Loop tuning at the start of a run (live changes: the faceplate)."), tuningPage));
+    tuning_ = makeTable(tuningPage, {tr("Loop"), tr("Kp"), tr("Ti, s"), tr("Td, s"), tr("Mode")});
+    tuningLayout->addWidget(tuning_, 1);
+    tabs->addTab(tuningPage, tr("Tuning"));
+    connect(tuning_, &QTableWidget::itemChanged, this, [this] {
+        Study edited;
+        if (updating_ || !currentStudy(edited, nullptr))
+            return;
+        edited.loops.clear();
+        for (int row = 0; row < tuning_->rowCount(); ++row) {
+            LoopTuning t;
+            t.kp = cellNumber(tuning_, row, 1);
+            t.ti_s = cellNumber(tuning_, row, 2);
+            t.td_s = cellNumber(tuning_, row, 3);
+            t.mode = cellText(tuning_, row, 4).toStdString();
+            edited.loops[cellText(tuning_, row, 0).toStdString()] = t;
+        }
+        QMetaObject::invokeMethod(this, [this, edited] { commitEdited(edited, tr("Edit loop tuning")); }, Qt::QueuedConnection);
+    });
+    column->addWidget(tabs, 1);
+
+    connect(name_, &QLineEdit::editingFinished, this, [this] {
+        Study edited;
+        if (updating_ || !currentStudy(edited, nullptr) || edited.name == name_->text().toStdString())
+            return;
+        edited.name = name_->text().toStdString();
+        commitEdited(edited, tr("Rename study"));
+    });
+    connect(description_, &QPlainTextEdit::textChanged, this, [this] {
+        Study edited;
+        if (updating_ || !currentStudy(edited, nullptr))
+            return;
+        edited.description = description_->toPlainText().toStdString();
+        commitEdited(edited, tr("Edit description"));
+    });
+    return panel;
+}
+
+void ColumnWorkspace::showStudy()
+{
+    Study study;
+    QString error;
+    if (!currentStudy(study, &error)) {
+        validation_->setText(error);
+        return;
+    }
+    updating_ = true;
+    name_->setText(QString::fromStdString(study.name));
+    if (description_->toPlainText() != QString::fromStdString(study.description))
+        description_->setPlainText(QString::fromStdString(study.description));
+    for (const auto& refresh : refreshers_)
+        refresh(study);
+    {
+        const QSignalBlocker block(disturbances_);
+        disturbances_->setRowCount(int(study.scenario.disturbances.size()));
+        for (std::size_t i = 0; i < study.scenario.disturbances.size(); ++i) {
+            const Disturbance& d = study.scenario.disturbances[i];
+            const bool table = d.kind == Disturbance::Kind::Table;
+            setRow(disturbances_, int(i),
+                   {QString::fromStdString(d.signal), QString::fromLatin1(kindName(d.kind)), table ? QString() : number(d.start_s, 8),
+                    table ? QString() : number(d.end_s, 8), table ? tr("%n points", nullptr, int(d.table.size())) : number(d.amplitude, 6),
+                    table ? QString() : number(d.period_s, 8)},
+                   !table);
+            disturbances_->item(int(i), 0)->setData(Qt::UserRole, int(i));
+        }
+    }
+    {
+        const QSignalBlocker block(limits_);
+        limits_->setRowCount(int(study.limits.size()));
+        int row = 0;
+        for (const auto& [tag, band] : study.limits)
+            setRow(limits_, row++, {QString::fromStdString(tag), number(band.first, 8), number(band.second, 8)}, true);
+    }
+    {
+        const QSignalBlocker block(tuning_);
+        tuning_->setRowCount(int(study.loops.size()));
+        int row = 0;
+        for (const auto& [tag, t] : study.loops) {
+            setRow(tuning_, row, {QString::fromStdString(tag), number(t.kp, 8), number(t.ti_s, 8), number(t.td_s, 8), QString::fromStdString(t.mode)}, true);
+            tuning_->item(row++, 0)->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+        }
+    }
+    QStringList rules;
+    for (const std::string& rule : study.fuzzy.rules)
+        rules << QString::fromStdString(rule);
+    rules_->setPlainText(rules.join(QLatin1Char('\n')));
+    updating_ = false;
+    validation_->setStyleSheet(QString());
+    validation_->setText(tr("Study valid."));
+}
+
+// ---- live run ----------------------------------------------------------------------------
+
+QWidget* ColumnWorkspace::buildLiveControls()
+{
+    auto* box = new QGroupBox(tr("Live run"), this);
+    auto* grid = new QGridLayout(box);
+    scheme_ = new QComboBox(box);
+    scheme_->addItem(QString::fromStdString(schemeLabel(Scheme::Combined)), int(Scheme::Combined));
+    scheme_->addItem(QString::fromStdString(schemeLabel(Scheme::Feedback)), int(Scheme::Feedback));
+    speed_ = new QComboBox(box);
+    for (double factor : {1.0, 10.0, 100.0, 1000.0, 10000.0})
+        speed_->addItem(QStringLiteral("×%1").arg(factor), factor);
+    speed_->setCurrentIndex(2);
+    start_ = new QPushButton(tr("Start"), box);
+    start_->setToolTip(tr("Start the live simulation of the study (again from its design state)"));
+    pause_ = new QPushButton(tr("Pause"), box);
+    pause_->setCheckable(true);
+    step_ = new QPushButton(tr("Step"), box);
+    step_->setToolTip(tr("Advance one archive period while paused"));
+    archive_ = new QLineEdit(box);
+    archive_->setPlaceholderText(tr("next to the study, or the application data folder"));
+    auto* browse = new QPushButton(tr("…"), box);
+    browse->setMaximumWidth(30);
+    archivePeriod_ = new QDoubleSpinBox(box);
+    archivePeriod_->setRange(1, 600);
+    archivePeriod_->setValue(5);
+    archivePeriod_->setSuffix(tr(" s"));
+    archivePeriod_->setToolTip(tr("Simulated time between archived samples (the trends' resolution)"));
+    liveStatus_ = new QLabel(tr("Not running."), box);
+    liveStatus_->setWordWrap(true);
+    compare_ = new QPushButton(tr("Compare schemes (batch run)"), box);
+    compare_->setObjectName(QStringLiteral("runButton"));
+    compare_->setToolTip(tr("Run the scenario with the combined scheme and with plain feedback; results in the Scheme comparison tab"));
+    int row = 0;
+    grid->addWidget(new QLabel(tr("Scheme"), box), row, 0);
+    grid->addWidget(scheme_, row++, 1, 1, 3);
+    grid->addWidget(new QLabel(tr("Speed"), box), row, 0);
+    grid->addWidget(speed_, row, 1);
+    grid->addWidget(new QLabel(tr("Archive every"), box), row, 2);
+    grid->addWidget(archivePeriod_, row++, 3);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(start_);
+    buttons->addWidget(pause_);
+    buttons->addWidget(step_);
+    grid->addLayout(buttons, row++, 0, 1, 4);
+    grid->addWidget(new QLabel(tr("Archive"), box), row, 0);
+    auto* archiveRow = new QHBoxLayout;
+    archiveRow->addWidget(archive_, 1);
+    archiveRow->addWidget(browse);
+    grid->addLayout(archiveRow, row++, 1, 1, 3);
+    grid->addWidget(liveStatus_, row++, 0, 1, 4);
+    grid->addWidget(compare_, row++, 0, 1, 4);
+
+    connect(start_, &QPushButton::clicked, this, [this] { startLive(Scheme(scheme_->currentData().toInt())); });
+    connect(pause_, &QPushButton::toggled, this, &ColumnWorkspace::setPaused);
+    connect(step_, &QPushButton::clicked, this, &ColumnWorkspace::singleStep);
+    connect(speed_, &QComboBox::activated, this, [this] { setSpeed(speed_->currentData().toDouble()); });
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Archive database"), archivePath(), tr("SQLite archive (*.sqlite)"),
+                                                          nullptr, QFileDialog::DontConfirmOverwrite);
+        if (!path.isEmpty())
+            setArchivePath(path);
+    });
+    connect(compare_, &QPushButton::clicked, this, [this] {
+        bottomTabs_->setCurrentWidget(results_);
+        runStudy();
+    });
+    return box;
+}
+
+void ColumnWorkspace::setArchivePath(const QString& path) { archive_->setText(path); }
+
+QString ColumnWorkspace::archivePath() const
+{
+    if (!archive_->text().trimmed().isEmpty())
+        return archive_->text().trimmed();
+    const QFileInfo file(source());
+    if (!source().isEmpty() && !source().startsWith(QLatin1Char(':')) && file.dir().exists())
+        return file.dir().filePath(file.completeBaseName() + QStringLiteral(".archive.sqlite"));
+    Study study;
+    const QString name = currentStudy(study, nullptr) && !study.name.empty() ? QString::fromStdString(study.name) : QStringLiteral("column");
+    return verstak::defaultHistorianPath(name);
+}
+
+bool ColumnWorkspace::openHistorian(QString* error)
+{
+    const QString path = archivePath();
+    if (historian_->isOpen() && historian_->config().database == path)
+        return true;
+    historian_->close();
+    verstak::HistorianConfig config;
+    config.database = path;
+    return historian_->open(config, error);
+}
+
+void ColumnWorkspace::startLive(Scheme scheme)
+{
+    stopLive();
+    Study study;
+    QString error;
+    if (!currentStudy(study, &error) || !openHistorian(&error)) {
+        liveStatus_->setText(tr("Cannot start: %1").arg(error));
+        emit liveFailed(error);
+        return;
+    }
+    const double period = archivePeriod_->value();
+    const double last = historian_->lastTime();
+    // A new run continues the archive's time axis, so the journals and trends of earlier
+    // runs stay where they were.
+    const double offset = std::isfinite(last) ? last + period : 0.0;
+    run_ = new LiveRun(study, scheme, historian_, period, offset);
+    thread_ = new QThread(this);
+    thread_->setObjectName(QStringLiteral("column-simulation"));
+    run_->moveToThread(thread_);
+    connect(run_, &LiveRun::ready, this, &ColumnWorkspace::onLiveReady);
+    connect(run_, &LiveRun::failed, this, [this](const QString& message) {
+        liveStatus_->setText(tr("Simulation stopped: %1").arg(message));
+        emit liveFailed(message);
+    });
+    connect(run_, &LiveRun::commandApplied, this, [this](const QString& text) {
+        emit statusMessage(text);
+        emit commandResult(true, text);
+        refreshJournals();
+    });
+    connect(run_, &LiveRun::commandRejected, this, [this](const QString& text) {
+        QMessageBox::warning(this, tr("Faceplate"), text);
+        emit commandResult(false, text);
+    });
+    thread_->start();
+    liveStatus_->setText(tr("Settling the design steady state…"));
+    QMetaObject::invokeMethod(run_, &LiveRun::initialise, Qt::QueuedConnection);
+    start_->setText(tr("Restart"));
+}
+
+void ColumnWorkspace::onLiveReady()
+{
+    if (!run_)
+        return;
+    tags_ = run_->tags();
+    // Register every tag (idempotent) and let the worker archive with these ids.
+    QVector<int> ids;
+    for (const TagInfo& info : tags_)
+        ids.append(historian_->registerTag(QString::fromStdString(info.tag), QString::fromStdString(info.unit),
+                                           QString::fromStdString(info.description)));
+    LiveFrame initial;
+    std::vector<LiveSampleRow> rows;
+    run_->take(initial, rows);
+    frame_ = initial;
+    pidShows_ = buildColumnPid(*pid_, tags_, frame_.loops);
+    pidIndex_.clear();
+    for (auto it = pidShows_.cbegin(); it != pidShows_.cend(); ++it)
+        pidIndex_.insert(it.key(), tagIndex(it.value()));
+    buildTrends();
+    alarmEntries_.clear();
+    alarms_->setRowCount(0);
+    QMetaObject::invokeMethod(run_, [run = run_, ids] { run->setArchiveIds(ids); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(run_, [run = run_, f = speedFactor_] { run->setSpeed(f); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(run_, [run = run_, p = paused_] { run->setPaused(p); }, Qt::QueuedConnection);
+    frames_ = 0;
+    frameMsTotal_ = frameMsMax_ = 0.0;
+    frameTimer_->start();
+    emit liveStarted();
+}
+
+void ColumnWorkspace::stopLive()
+{
+    frameTimer_->stop();
+    if (!run_)
+        return;
+    QMetaObject::invokeMethod(run_, &LiveRun::stop, Qt::BlockingQueuedConnection);
+    thread_->quit();
+    thread_->wait();
+    delete run_;
+    run_ = nullptr;
+    delete thread_;
+    thread_ = nullptr;
+    historian_->flush();
+}
+
+void ColumnWorkspace::setSpeed(double factor)
+{
+    speedFactor_ = factor;
+    const int index = speed_->findData(factor);
+    if (index >= 0)
+        speed_->setCurrentIndex(index);
+    if (run_)
+        QMetaObject::invokeMethod(run_, [run = run_, factor] { run->setSpeed(factor); }, Qt::QueuedConnection);
+}
+
+void ColumnWorkspace::setPaused(bool paused)
+{
+    paused_ = paused;
+    {
+        const QSignalBlocker block(pause_);
+        pause_->setChecked(paused);
+    }
+    pause_->setText(paused ? tr("Resume") : tr("Pause"));
+    if (run_)
+        QMetaObject::invokeMethod(run_, [run = run_, paused] { run->setPaused(paused); }, Qt::QueuedConnection);
+}
+
+void ColumnWorkspace::singleStep()
+{
+    if (!paused_)
+        setPaused(true);
+    if (run_)
+        QMetaObject::invokeMethod(run_, &LiveRun::step, Qt::QueuedConnection);
+}
+
+void ColumnWorkspace::postCommand(const LoopCommand& command)
+{
+    if (!run_) {
+        emit commandResult(false, tr("Start the live run first."));
+        return;
+    }
+    QMetaObject::invokeMethod(run_, [run = run_, command] { run->apply(command); }, Qt::QueuedConnection);
+}
+
+int ColumnWorkspace::tagIndex(const QString& tag) const
+{
+    for (std::size_t i = 0; i < tags_.size(); ++i)
+        if (QString::fromStdString(tags_[i].tag) == tag)
+            return int(i);
+    return -1;
+}
+
+void ColumnWorkspace::buildTrends()
+{
+    for (verstak::TrendView* trend : trends_)
+        delete trend;
+    trends_.clear();
+    trendTagIndex_.clear();
+    auto historyProvider = [this](const QString& tag, double t0, double t1, int maxPoints) {
+        return historian_->isOpen() ? historian_->samples(tag, t0, t1, maxPoints) : QVector<QPointF>();
+    };
+    for (int stage = 1; stage <= 2; ++stage) {
+        auto* page = bottomTabs_->widget(stage - 1);
+        auto* grid = static_cast<QGridLayout*>(page->layout());
+        int slot = 0;
+        for (const TrendGroup& group : kTrendGroups) {
+            auto* trend = new verstak::TrendView(page);
+            trend->setLabels(QStringLiteral("trend_%1_%2").arg(stage).arg(slot), tr(group.title) + tr(", stage %1").arg(stage),
+                             QString::fromLatin1(group.unit));
+            trend->setTimeWindow(4 * 3600);
+            trend->setHistoryProvider(historyProvider);
+            QVector<int> indices;
+            for (const char* pattern : group.tags) {
+                const QString tag = QString::fromLatin1(pattern).arg(stage);
+                const int index = tagIndex(tag);
+                if (index < 0)
+                    continue;
+                const TagInfo& info = tags_[std::size_t(index)];
+                verstak::TrendPen pen;
+                pen.tag = tag;
+                pen.description = QString::fromStdString(info.description);
+                pen.unit = QString::fromStdString(info.unit);
+                pen.lowLimit = info.low_limit;
+                pen.highLimit = info.high_limit;
+                trend->addPen(pen);
+                indices.append(index);
+            }
+            if (indices.isEmpty()) {
+                delete trend;
+                continue;
+            }
+            grid->addWidget(trend, slot / 3, slot % 3);
+            ++slot;
+            trends_.append(trend);
+            trendTagIndex_.append(indices);
+        }
+    }
+}
+
+void ColumnWorkspace::onFrame()
+{
+    if (!run_)
+        return;
+    LiveFrame frame;
+    std::vector<LiveSampleRow> rows;
+    if (!run_->take(frame, rows))
+        return;
+    QElapsedTimer clock;
+    clock.start();
+    frame_ = std::move(frame);
+    // Trends: the rows archived since the last frame (the charts replot on their own timer).
+    for (int t = 0; t < trends_.size(); ++t) {
+        const QVector<int>& indices = trendTagIndex_[t];
+        for (const LiveSampleRow& row : rows)
+            for (int p = 0; p < indices.size(); ++p)
+                trends_[t]->append(p, row.time_s, row.values[std::size_t(indices[p])]);
+    }
+    faceplate_->appendRows(rows);
+    faceplate_->update(frame_, tags_);
+    // P&ID values; alarm colours from the alarm list (active violations + acknowledgements).
+    for (auto it = pidIndex_.cbegin(); it != pidIndex_.cend(); ++it)
+        if (it.value() >= 0 && std::size_t(it.value()) < frame_.values.size())
+            pid_->setValue(it.key(), frame_.values[std::size_t(it.value())]);
+    updateAlarms();
+    QHash<QString, const AlarmEntry*> alarmOf;
+    for (const AlarmEntry& entry : alarmEntries_) {
+        const QString tag = QString::fromStdString(entry.violation.tag);
+        // Several alarms on one tag: the unacknowledged one wins.
+        if (!alarmOf.contains(tag) || !entry.acknowledged)
+            alarmOf.insert(tag, &entry);
+    }
+    for (auto it = pidShows_.cbegin(); it != pidShows_.cend(); ++it) {
+        const AlarmEntry* entry = alarmOf.value(it.value());
+        if (!entry)
+            pid_->setAlarm(it.key(), verstak::PidScene::Alarm::Normal, true);
+        else
+            pid_->setAlarm(it.key(), entry->violation.side == "high" ? verstak::PidScene::Alarm::High : verstak::PidScene::Alarm::Low,
+                           entry->acknowledged);
+    }
+    if (frames_ % 10 == 0)
+        updateAccounting();
+    liveStatus_->setText(tr("Simulated %1 (archive %2), %3× real time%4")
+                             .arg(archiveClock(frame_.simTime_s), archiveClock(frame_.time_s))
+                             .arg(frame_.achievedSpeed > 0 ? QString::number(frame_.achievedSpeed, 'g', 3) : QStringLiteral("—"))
+                             .arg(frame_.paused ? tr(", paused") : QString()));
+    const double ms = double(clock.nsecsElapsed()) * 1e-6;
+    ++frames_;
+    frameMsTotal_ += ms;
+    frameMsMax_ = std::max(frameMsMax_, ms);
+}
+
+void ColumnWorkspace::updateAlarms()
+{
+    // Active violations are the alarms; a cleared one leaves the list.
+    QHash<QString, AlarmEntry> current;
+    for (const Violation& v : frame_.activeViolations) {
+        const QString key = QStringLiteral("%1|%2|%3").arg(QString::fromStdString(v.tag), QString::fromStdString(v.side)).arg(v.start_s);
+        AlarmEntry entry = alarmEntries_.value(key);
+        entry.violation = v;
+        current.insert(key, entry);
+    }
+    alarmEntries_ = current;
+    QStringList keys = alarmEntries_.keys();
+    std::sort(keys.begin(), keys.end(), [this](const QString& a, const QString& b) {
+        return alarmEntries_[a].violation.start_s < alarmEntries_[b].violation.start_s;
+    });
+    const int currentRow = alarms_->currentRow();
+    alarms_->setRowCount(int(keys.size()));
+    for (int row = 0; row < keys.size(); ++row) {
+        const AlarmEntry& entry = alarmEntries_[keys[row]];
+        const int index = tagIndex(QString::fromStdString(entry.violation.tag));
+        const QString value = index >= 0 ? number(frame_.values[std::size_t(index)]) : QString();
+        const QString description = index >= 0 ? QString::fromStdString(tags_[std::size_t(index)].description) : QString();
+        setRow(alarms_, row,
+               {QString::fromStdString(entry.violation.tag), description,
+                entry.violation.side == "high" ? tr("high") : tr("low"), value, number(entry.violation.limit),
+                archiveClock(entry.violation.start_s + frame_.time_s - frame_.simTime_s),
+                entry.acknowledged ? tr("acknowledged") : tr("UNACKNOWLEDGED")});
+        alarms_->item(row, 0)->setData(Qt::UserRole, keys[row]);
+        const QColor colour = entry.violation.side == "high" ? QColor(0xd0, 0x21, 0x21) : QColor(0xe0, 0x8a, 0x00);
+        for (int c = 0; c < alarms_->columnCount(); ++c)
+            alarms_->item(row, c)->setForeground(entry.acknowledged ? palette().text().color() : colour);
+    }
+    if (currentRow >= 0 && currentRow < alarms_->rowCount())
+        alarms_->setCurrentCell(currentRow, 0);
+    bottomTabs_->setTabText(bottomTabs_->indexOf(alarms_->parentWidget()),
+                            keys.isEmpty() ? tr("Alarms") : tr("Alarms (%1)").arg(keys.size()));
+}
+
+void ColumnWorkspace::acknowledgeAlarms(int row)
+{
+    for (int r = 0; r < alarms_->rowCount(); ++r) {
+        if (row >= 0 && r != row)
+            continue;
+        const QString key = alarms_->item(r, 0)->data(Qt::UserRole).toString();
+        auto it = alarmEntries_.find(key);
+        if (it == alarmEntries_.end() || it->acknowledged)
+            continue;
+        it->acknowledged = true;
+        verstak::HistorianDecision decision;
+        decision.time_s = frame_.time_s;
+        decision.user = qEnvironmentVariable("USER", tr("operator"));
+        decision.action = QStringLiteral("ack");
+        decision.tag = QString::fromStdString(it->violation.tag);
+        decision.oldValue = QString::fromStdString(it->violation.side);
+        decision.newValue = number(alarms_->item(r, 3) ? cellNumber(alarms_, r, 3) : std::nan(""));
+        decision.comment = tr("alarm acknowledged");
+        if (historian_->isOpen())
+            historian_->recordDecision(decision);
+    }
+    updateAlarms();
+    refreshJournals();
+}
+
+QWidget* ColumnWorkspace::buildJournals()
+{
+    auto* page = new QWidget(this);
+    auto* layout = new QHBoxLayout(page);
+    auto journal = [this, page](const QString& title, QTableWidget*& table, const QStringList& headers, const std::string& id) {
+        auto* box = new QGroupBox(title, page);
+        auto* v = new QVBoxLayout(box);
+        table = makeTable(box, headers);
+        v->addWidget(table);
+        auto* buttons = new QHBoxLayout;
+        auto* refresh = new QPushButton(tr("Refresh"), box);
+        auto* csv = new QPushButton(tr("Export CSV…"), box);
+        buttons->addWidget(refresh);
+        buttons->addWidget(csv);
+        buttons->addStretch(1);
+        v->addLayout(buttons);
+        connect(refresh, &QPushButton::clicked, this, &ColumnWorkspace::refreshJournals);
+        QTableWidget* view = table;
+        connect(csv, &QPushButton::clicked, this, [this, view, id, title] {
+            const QString path = QFileDialog::getSaveFileName(this, title, QDir::home().filePath(QString::fromStdString(id) + QStringLiteral(".csv")),
+                                                              tr("CSV files (*.csv)"));
+            QString error;
+            if (!path.isEmpty() && !verstak::writeTableCsv(tableOf(view, id, title.toStdString()), path, &error))
+                QMessageBox::warning(this, title, error);
+        });
+        return box;
+    };
+    layout->addWidget(journal(tr("Regulation violations"), violations_,
+                              {tr("Tag"), tr("Side"), tr("Start"), tr("End"), tr("Peak"), tr("Limit")}, "violations"));
+    layout->addWidget(journal(tr("Operator decisions"), decisions_,
+                              {tr("Time"), tr("User"), tr("Action"), tr("Tag"), tr("Old"), tr("New"), tr("Comment")}, "decisions"));
+    return page;
+}
+
+void ColumnWorkspace::refreshJournals()
+{
+    if (!historian_->isOpen())
+        return;
+    historian_->flush(); // include what the worker queued a moment ago
+    const double end = std::numeric_limits<double>::max();
+    const QList<verstak::HistorianViolation> violations = historian_->violations(-end, end);
+    violations_->setRowCount(int(violations.size()));
+    for (int i = 0; i < violations.size(); ++i) {
+        const auto& v = violations[i];
+        setRow(violations_, i, {v.tag, v.side, archiveClock(v.start_s), std::isnan(v.end_s) ? tr("active") : archiveClock(v.end_s), number(v.peak), number(v.limit)});
+    }
+    const QList<verstak::HistorianDecision> decisions = historian_->decisions(-end, end);
+    decisions_->setRowCount(int(decisions.size()));
+    for (int i = 0; i < decisions.size(); ++i) {
+        const auto& d = decisions[i];
+        setRow(decisions_, i, {archiveClock(d.time_s), d.user, d.action, d.tag, d.oldValue, d.newValue, d.comment});
+    }
+    decisions_->scrollToBottom();
+}
+
+void ColumnWorkspace::updateAccounting()
+{
+    const Accounting& a = frame_.accounting;
+    accounting_->setRowCount(int(a.products.size()));
+    for (std::size_t i = 0; i < a.products.size(); ++i) {
+        const ProductAccount& p = a.products[i];
+        setRow(accounting_, int(i),
+               {QString::fromStdString(p.product), number(p.produced_t, 4), number(p.purityMean, 6), number(p.purityNow, 6),
+                number(p.steam_t, 4), number(p.steamPerTonne, 4), number(p.timeOutOfSpec_s / 3600.0, 3)});
+    }
+    balance_->setText(tr("Feed %1 kmol, products %2 kmol, holdup change %3 kmol: balance closure %4")
+                          .arg(number(a.feed_kmol, 6), number(a.products_kmol, 6), number(a.holdupChange_kmol, 4),
+                               number(a.balanceClosure, 3)));
+}
+
+// ---- comparison and report ---------------------------------------------------------------
+
+void ColumnWorkspace::showOutput(const verstak::RunOutput& output)
+{
+    results_->setOutput(output);
+    validation_->setStyleSheet(QString());
+    validation_->setText(tr("Comparison finished."));
+}
+
+bool ColumnWorkspace::writeReport(const QString& path, QString* error)
+{
+    if (!hasOutput() && tags_.empty()) {
+        if (error)
+            *error = tr("Run the live simulation or the scheme comparison first: the report shows their results.");
+        return false;
+    }
+    verstak::ReportWriter report;
+    Study study;
+    currentStudy(study, nullptr);
+    report.setTitle(tr("Column: %1").arg(QString::fromStdString(study.name)));
+    if (hasOutput() && !lastOutput().parameters.empty())
+        report.addParameters(lastOutput().parameters);
+    if (!tags_.empty()) {
+        report.addSection(tr("Live run"));
+        report.addImage(pid_->renderImage(QSize(1600, 1100)), tr("Process diagram at %1 (archive time)").arg(archiveClock(frame_.time_s)));
+        for (verstak::TrendView* trend : trends_) {
+            verstak::Figure figure = trend->snapshot();
+            bool any = false;
+            for (const verstak::Series& s : figure.series)
+                any = any || !s.x.empty();
+            if (any)
+                report.addFigure(figure);
+        }
+        updateAccounting();
+        report.addTable(tableOf(accounting_, "accounting", tr("Production accounting").toStdString()));
+        refreshJournals();
+        report.addTable(tableOf(violations_, "violations", tr("Regulation violations").toStdString()));
+        report.addTable(tableOf(decisions_, "decisions", tr("Operator decisions").toStdString()));
+    }
+    if (hasOutput()) {
+        const verstak::RunOutput& run = lastOutput();
+        report.addSection(tr("Scheme comparison"));
+        for (const verstak::Figure& figure : run.figures)
+            report.addFigure(figure);
+        for (const verstak::Table& table : run.tables)
+            if (table.inReport)
+                report.addTable(table);
+    }
+    return report.write(path, error);
+}

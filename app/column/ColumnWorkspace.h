@@ -1,0 +1,170 @@
+// The Column tab: the two-stage ethanolamine rectification plant as a live workspace.
+//
+// Left: the study editor (scenario and disturbances, quality targets, regulation limits,
+// the fuzzy rule base, loop tuning), each edit an undoable commitStudy(); the live-run
+// controls (scheme, speed ×1…×10000, pause, single step, archive); "Compare schemes".
+// Centre: the live P&ID above; trends of both stages, the alarm list, the violation and
+// decision journals (from the Historian), production accounting and the comparison
+// results below. Right: the faceplate of the clicked instrument with its trend.
+//
+// Threads: a LiveRun worker in its own QThread owns the Simulation; the GUI takes its
+// published frame on a 50 ms timer and posts faceplate edits back as queued calls.
+#pragma once
+
+#include "column/LiveRun.h"
+#include "shell/Workspace.h"
+
+#include <QHash>
+#include <QPointer>
+
+#include <functional>
+
+namespace verstak {
+class Historian;
+class PidScene;
+class TrendView;
+} // namespace verstak
+class Faceplate;
+class QComboBox;
+class QDoubleSpinBox;
+class QLineEdit;
+class QPlainTextEdit;
+class QLabel;
+class QPushButton;
+class QTabWidget;
+class QTableWidget;
+class QThread;
+class QTimer;
+class ResultsView;
+
+class ColumnWorkspace : public Workspace
+{
+    Q_OBJECT
+public:
+    explicit ColumnWorkspace(QWidget* parent = nullptr);
+    ~ColumnWorkspace() override;
+
+    QString tabTitle() const override { return tr("Column"); }
+    verstak::Json newStudy() const override;
+    verstak::PlotView* currentPlot() const override;
+    bool writeReport(const QString& path, QString* error) override;
+
+    // ---- live run ----
+    /// Start (or restart) the live simulation of the current study with `scheme`.
+    void startLive(verstak::column::Scheme scheme);
+    void stopLive();
+    bool isLive() const { return run_ != nullptr; }
+    bool liveReady() const { return !tags_.empty(); }
+    void setSpeed(double factor);
+    void setPaused(bool paused);
+    void singleStep();
+    /// Archive database (SQLite file); empty = next to the study, or the app data folder.
+    void setArchivePath(const QString& path);
+    QString archivePath() const;
+    verstak::Historian* historian() const { return historian_; }
+    const LiveFrame& lastFrame() const { return frame_; }
+    const std::vector<verstak::column::TagInfo>& liveTags() const { return tags_; }
+    /// Post a faceplate command to the simulation (as the faceplate does).
+    void postCommand(const LoopCommand& command);
+    /// Acknowledge the alarm in row `row` of the alarm list (all when -1); logged.
+    void acknowledgeAlarms(int row = -1);
+    /// Query the journals from the archive again.
+    void refreshJournals();
+
+    // ---- views, for tests and screenshots ----
+    verstak::PidScene* pid() const { return pid_; }
+    const QHash<QString, QString>& pidValueTags() const { return pidShows_; }
+    QList<verstak::TrendView*> trends() const { return trends_; }
+    Faceplate* faceplate() const { return faceplate_; }
+    QTableWidget* alarmTable() const { return alarms_; }
+    QTableWidget* violationJournal() const { return violations_; }
+    QTableWidget* decisionJournal() const { return decisions_; }
+    ResultsView* results() const { return results_; }
+    QTabWidget* bottomTabs() const { return bottomTabs_; }
+    /// GUI time spent per frame taking the worker's data and updating every view (ms).
+    double meanFrameMilliseconds() const { return frames_ ? frameMsTotal_ / frames_ : 0.0; }
+    double maxFrameMilliseconds() const { return frameMsMax_; }
+    int frameCount() const { return frames_; }
+
+signals:
+    void liveStarted();
+    void liveFailed(const QString& message);
+    void commandResult(bool applied, const QString& text);
+
+protected:
+    void showStudy() override;
+    void showOutput(const verstak::RunOutput& output) override;
+
+private:
+    struct AlarmEntry
+    {
+        verstak::column::Violation violation;
+        bool acknowledged = false;
+    };
+
+    QWidget* buildEditor();
+    QWidget* buildLiveControls();
+    QWidget* buildJournals();
+    /// Parse the study (the editors edit the typed form); on failure the message.
+    bool currentStudy(verstak::column::Study& study, QString* error) const;
+    /// Validate and commit an edited study; false with the reason shown if invalid.
+    bool commitEdited(const verstak::column::Study& edited, const QString& description);
+    void onLiveReady();
+    void onFrame();
+    void updateAlarms();
+    void updateAccounting();
+    void buildTrends();
+    bool openHistorian(QString* error);
+    int tagIndex(const QString& tag) const;
+
+    // editor
+    QLineEdit* name_ = nullptr;
+    QPlainTextEdit* description_ = nullptr;
+    QList<std::function<void(const verstak::column::Study&)>> refreshers_;
+    QTableWidget* disturbances_ = nullptr;
+    QTableWidget* limits_ = nullptr;
+    QTableWidget* tuning_ = nullptr;
+    QPlainTextEdit* rules_ = nullptr;
+    QLabel* validation_ = nullptr;
+    bool updating_ = false;
+
+    // live controls
+    QComboBox* scheme_ = nullptr;
+    QComboBox* speed_ = nullptr;
+    QPushButton* start_ = nullptr;
+    QPushButton* pause_ = nullptr;
+    QPushButton* step_ = nullptr;
+    QLineEdit* archive_ = nullptr;
+    QDoubleSpinBox* archivePeriod_ = nullptr;
+    QLabel* liveStatus_ = nullptr;
+    QPushButton* compare_ = nullptr;
+
+    // views
+    verstak::PidScene* pid_ = nullptr;
+    QHash<QString, QString> pidShows_;
+    QHash<QString, int> pidIndex_;             ///< bubble → index into tags_
+    QTabWidget* bottomTabs_ = nullptr;
+    QList<verstak::TrendView*> trends_;
+    QList<QVector<int>> trendTagIndex_;        ///< per trend, per pen: index into tags_
+    Faceplate* faceplate_ = nullptr;
+    QTableWidget* alarms_ = nullptr;
+    QTableWidget* violations_ = nullptr;
+    QTableWidget* decisions_ = nullptr;
+    QTableWidget* accounting_ = nullptr;
+    QLabel* balance_ = nullptr;
+    ResultsView* results_ = nullptr;
+
+    // live state
+    verstak::Historian* historian_ = nullptr;
+    QThread* thread_ = nullptr;
+    LiveRun* run_ = nullptr;
+    QTimer* frameTimer_ = nullptr;
+    std::vector<verstak::column::TagInfo> tags_;
+    LiveFrame frame_;
+    QHash<QString, AlarmEntry> alarmEntries_;  ///< key "tag|side|start"
+    bool paused_ = false;
+    double speedFactor_ = 100.0;
+    int frames_ = 0;
+    double frameMsTotal_ = 0.0;
+    double frameMsMax_ = 0.0;
+};
