@@ -29,10 +29,10 @@ struct Placement
 // Field transmitters sit on their lines; controllers (panel, with the divider) beside the
 // valve they move; model blocks and the fuzzy regulator in the space right of the column.
 const Placement kPlacements[] = {
-    {"PT", 2, -60, 30, PidScene::Mounting::Field},    {"TT", 2, -60, 85, PidScene::Mounting::Field},
+    {"PT", 2, -120, 30, PidScene::Mounting::Field},   {"TT", 2, -120, 85, PidScene::Mounting::Field},
     {"FT", 1, -130, 185, PidScene::Mounting::Field},  {"AT", 1, -130, 280, PidScene::Mounting::Field},
-    {"TT", 1, -60, 390, PidScene::Mounting::Field},   {"PC", 1, -110, 455, PidScene::Mounting::Panel},
-    {"PT", 1, -60, 575, PidScene::Mounting::Field},   {"FT", 8, -160, 575, PidScene::Mounting::Field},
+    {"TT", 1, -120, 390, PidScene::Mounting::Field},   {"PC", 1, -110, 455, PidScene::Mounting::Panel},
+    {"PT", 1, -30, 605, PidScene::Mounting::Field},   {"FT", 8, -170, 575, PidScene::Mounting::Field},
     {"FC", 3, 150, 5, PidScene::Mounting::Panel},     {"FT", 3, 190, 105, PidScene::Mounting::Field},
     {"LT", 3, 420, -30, PidScene::Mounting::Field},   {"LC", 3, 420, 20, PidScene::Mounting::Panel},
     {"PC", 2, 380, -160, PidScene::Mounting::Panel},  {"FC", 4, 380, 100, PidScene::Mounting::Panel},
@@ -70,7 +70,7 @@ void drawStage(PidScene& scene, int stage, double ox)
     scene.addColumn(QRectF(ox, 0, 70, 440), QStringLiteral("K-%1").arg(k));
     // Overhead: vapour to the condenser, condensate to the drum, the drum to vacuum.
     scene.addPipe({at(35, 0), at(35, -70), at(160, -70)});
-    scene.addCondenser(at(200, -70), QStringLiteral("T-%11").arg(k));
+    scene.addCondenser(at(200, -70), QStringLiteral("T-%1").arg(stage * 10 + 1));
     scene.addPipe({at(240, -70), at(300, -70), at(300, -20)});
     scene.addDrum(QRectF(ox + 250, -20, 100, 36), QStringLiteral("E-%1").arg(k));
     scene.addPipe({at(340, -20), at(340, -100), at(460, -100)});
@@ -78,7 +78,7 @@ void drawStage(PidScene& scene, int stage, double ox)
     scene.addText(at(465, -108), tr("to vacuum"));
     // Reflux pump: reflux back to the top, distillate to product.
     scene.addPipe({at(300, 16), at(300, 47)});
-    scene.addPump(at(300, 60), QStringLiteral("H-%11").arg(k));
+    scene.addPump(at(300, 60), QStringLiteral("H-%1").arg(stage * 10 + 1));
     scene.addPipe({at(287, 60), at(70, 60)});
     scene.addValve(at(150, 60), QString());
     scene.addPipe({at(300, 73), at(300, 150), at(470, 150)});
@@ -91,14 +91,14 @@ void drawStage(PidScene& scene, int stage, double ox)
     }
     // Bottom: reboiler with its steam jacket, vapour back to the column, bottoms pump.
     scene.addPipe({at(35, 440), at(35, 500)});
-    scene.addReboiler(at(35, 520), QStringLiteral("T-%12").arg(k));
+    scene.addReboiler(at(35, 520), QStringLiteral("T-%1").arg(stage * 10 + 2));
     scene.addPipe({at(80, 510), at(110, 510), at(110, 400), at(70, 400)});
     scene.addPipe({at(-200, 513), at(-18, 513)});
     scene.addValve(at(-110, 513), QString());
     scene.addText(at(-205, 490), tr("steam"));
     scene.addPipe({at(-18, 527), at(-60, 527), at(-60, 545)});
     scene.addPipe({at(35, 540), at(35, 600), at(127, 600)});
-    scene.addPump(at(140, 600), QStringLiteral("H-%12").arg(k));
+    scene.addPump(at(140, 600), QStringLiteral("H-%1").arg(stage * 10 + 2));
     scene.addValve(at(220, 600), QString());
     if (stage == 1) {
         // Stage 1 bottoms are stage 2's feed.
@@ -144,7 +144,7 @@ QHash<QString, QString> buildColumnPid(PidScene& scene, const std::vector<TagInf
         for (const Placement& p : kPlacements) {
             // Stage 2's feed instruments sit on the line coming from stage 1.
             const bool feed2 = stage == 2 && (p.letters == std::string("FT") || p.letters == std::string("AT")) && p.number == 1;
-            const QPointF position(ox + (feed2 ? -90.0 : p.x), p.y);
+            const QPointF position(ox + (feed2 ? -115.0 : p.x), p.y);
             place(stageTag(p.letters, p.number, stage), position, p.mounting);
         }
         for (const SignalPath& s : kSignals) {

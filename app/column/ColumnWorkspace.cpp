@@ -317,6 +317,7 @@ QWidget* ColumnWorkspace::buildEditor()
         box->setRange(low, high);
         box->setDecimals(decimals);
         box->setKeyboardTracking(false);
+        box->setObjectName(label);
         if (!suffix.isEmpty())
             box->setSuffix(QLatin1Char(' ') + suffix);
         form->addRow(label, box);

@@ -1,2 +1,3 @@
 verstak_qt_test(test_sdre_workspace test_sdre_workspace.cpp)
 verstak_qt_test(test_lamps_workspace test_lamps_workspace.cpp)
+verstak_qt_test(test_column_workspace test_column_workspace.cpp)

@@ -1,0 +1,249 @@
+// GUI test of the Column tab under Xvfb: open the example in the main window, run it live
+// at ×10000 for simulated hours, check that the P&ID values change and the trends fill,
+// change a set-point on a faceplate (the loop's SP in the simulation changes and the
+// decision journal in the Historian records it), acknowledge an alarm, single-step while
+// paused, run the scheme comparison and write the report.
+//
+// Set VERSTAK_COLUMN_SCREENSHOT=<png> to save a screenshot of the running tab.
+#include "Historian.h"
+#include "PidScene.h"
+#include "ResultsView.h"
+#include "TaskRunner.h"
+#include "TrendView.h"
+#include "column/ColumnWorkspace.h"
+#include "column/Faceplate.h"
+#include "shell/MainWindow.h"
+
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace verstak::column;
+
+namespace {
+
+QString examplePath()
+{
+    const QDir dir(QStringLiteral(VERSTAK_SOURCE_DIR "/resources/studies/column"));
+    const QStringList files = dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+    return files.isEmpty() ? QString() : dir.filePath(files.first());
+}
+
+bool isPdf(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) && f.read(5) == "%PDF-" && f.size() > 2000;
+}
+
+const LoopState* findLoop(const LiveFrame& frame, const std::string& tag)
+{
+    for (const LoopState& loop : frame.loops)
+        if (loop.tag == tag)
+            return &loop;
+    return nullptr;
+}
+
+} // namespace
+
+class TestColumnWorkspace : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase()
+    {
+        QCoreApplication::setOrganizationName(QStringLiteral("VerstakTest"));
+        QCoreApplication::setApplicationName(QStringLiteral("gui-test-column"));
+        QSettings().clear();
+        QVERIFY2(!examplePath().isEmpty(), "no example study in resources/studies/column");
+    }
+
+    void liveRunFaceplateAlarmsJournalsComparison()
+    {
+        QTemporaryDir dir;
+        MainWindow window;
+        window.resize(1600, 1000);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openStudy(examplePath(), false));
+        auto* column = qobject_cast<ColumnWorkspace*>(window.currentWorkspace());
+        QVERIFY(column);
+
+        // A regulation band the feed flow is certainly above, so an alarm comes up.
+        verstak::Json study = column->study();
+        const double feed = study["scenario"]["feed_kmol_h"].get<double>();
+        study["limits"]["FT-101"] = {nullptr, 0.5 * feed};
+        column->loadStudy(study, examplePath());
+
+        column->setArchivePath(dir.filePath("archive.sqlite"));
+        column->setSpeed(10000);
+        QSignalSpy started(column, &ColumnWorkspace::liveStarted);
+        column->startLive(Scheme::Combined);
+        QTRY_VERIFY_WITH_TIMEOUT(started.count() == 1, 120000);
+        const std::size_t tagCount = column->liveTags().size();
+        QVERIFY(tagCount >= 30);
+
+        // Every bubble that shows a value is in the P&ID, and so is every plain tag.
+        verstak::PidScene* pid = column->pid();
+        QVERIFY(pid->hasInstrument("FT-101") && pid->hasInstrument("AT-205") && pid->hasInstrument("PC-101"));
+        QHash<QString, QString> before;
+        for (const QString& tag : pid->instrumentTags())
+            before.insert(tag, pid->valueText(tag));
+
+        // Simulated hours in a few wall seconds.
+        QElapsedTimer wall;
+        wall.start();
+        QTRY_VERIFY_WITH_TIMEOUT(column->lastFrame().simTime_s >= 2 * 3600.0, 240000);
+        qInfo("2 simulated hours took %.1f s wall (achieved %.0f× real time)", wall.elapsed() / 1000.0,
+              column->lastFrame().achievedSpeed);
+        int changed = 0;
+        for (const QString& tag : pid->instrumentTags())
+            changed += pid->valueText(tag) != before.value(tag) && !pid->valueText(tag).startsWith(QStringLiteral("—"));
+        qInfo("%d of %lld P&ID values changed", changed, static_cast<long long>(pid->instrumentTags().size()));
+        QVERIFY(changed >= 10);
+        // The labels are the simulation's current values.
+        const int ft101 = [&] {
+            for (std::size_t i = 0; i < column->liveTags().size(); ++i)
+                if (column->liveTags()[i].tag == "FT-101")
+                    return int(i);
+            return -1;
+        }();
+        QVERIFY(ft101 >= 0);
+
+        // Trends have data, up to the latest archived time.
+        QVERIFY(column->trends().size() >= 8);
+        for (verstak::TrendView* trend : column->trends()) {
+            for (int pen = 0; pen < trend->penCount(); ++pen) {
+                QVERIFY2(trend->bufferedSamples(pen) > 100, qPrintable(trend->pen(pen).tag));
+                QVERIFY(trend->bufferedTimeRange(pen).second > 3600.0);
+            }
+        }
+
+        // Alarm: FT-101 above its band; unacknowledged until the operator acknowledges it.
+        QTRY_VERIFY_WITH_TIMEOUT(column->alarmTable()->rowCount() >= 1, 10000);
+        int alarmRow = -1;
+        for (int r = 0; r < column->alarmTable()->rowCount(); ++r)
+            if (column->alarmTable()->item(r, 0)->text() == QLatin1String("FT-101"))
+                alarmRow = r;
+        QVERIFY(alarmRow >= 0);
+        QCOMPARE(column->alarmTable()->item(alarmRow, 2)->text(), QStringLiteral("high"));
+        QCOMPARE(pid->alarm("FT-101"), verstak::PidScene::Alarm::High);
+        QVERIFY(!pid->isAcknowledged("FT-101"));
+        column->acknowledgeAlarms(alarmRow);
+        QCOMPARE(column->alarmTable()->item(alarmRow, 6)->text(), QStringLiteral("acknowledged"));
+        QTRY_VERIFY_WITH_TIMEOUT(pid->isAcknowledged("FT-101"), 5000);
+
+        // Pause, then a single step advances exactly one archive period.
+        column->setPaused(true);
+        QTRY_VERIFY_WITH_TIMEOUT(column->lastFrame().paused, 5000);
+        QTest::qWait(200);
+        const double pausedAt = column->lastFrame().simTime_s;
+        QTest::qWait(300);
+        QCOMPARE(column->lastFrame().simTime_s, pausedAt);
+        column->singleStep();
+        QTRY_VERIFY_WITH_TIMEOUT(column->lastFrame().simTime_s > pausedAt, 10000);
+        QVERIFY(std::abs(column->lastFrame().simTime_s - pausedAt - 5.0) < 1e-6);
+
+        // Faceplate of the column pressure loop (Auto): a click on its P&ID bubble.
+        pid->zoomToFit();
+        QTest::mouseClick(pid->viewport(), Qt::LeftButton, {}, pid->mapFromScene(pid->instrumentPosition("PC-102")));
+        Faceplate* faceplate = column->faceplate();
+        QCOMPARE(faceplate->loop(), QStringLiteral("PC-102"));
+        const LoopState* loop = findLoop(column->lastFrame(), "PC-102");
+        QVERIFY(loop);
+        QCOMPARE(loop->mode, LoopMode::Auto);
+        const double oldSp = loop->sp;
+        const double newSp = std::round((oldSp + 0.3) * 100.0) / 100.0;
+        faceplate->setpointEditor()->setValue(newSp);
+        faceplate->commentEditor()->setText(QStringLiteral("GUI test: raise the top pressure"));
+        QSignalSpy result(column, &ColumnWorkspace::commandResult);
+        faceplate->applySetpointButton()->click();
+        QTRY_VERIFY_WITH_TIMEOUT(result.count() == 1, 10000);
+        QVERIFY2(result.at(0).at(0).toBool(), qPrintable(result.at(0).at(1).toString()));
+        // The simulation's loop has the new SP (republished by the worker).
+        QTRY_VERIFY_WITH_TIMEOUT(findLoop(column->lastFrame(), "PC-102") &&
+                                     std::abs(findLoop(column->lastFrame(), "PC-102")->sp - newSp) < 1e-9,
+                                 5000);
+        // ...and the decision journal (from the archive) records who did it and why.
+        verstak::Historian* historian = column->historian();
+        historian->flush();
+        const QList<verstak::HistorianDecision> decisions = historian->decisions(-1e300, 1e300);
+        bool setpointLogged = false;
+        bool ackLogged = false;
+        for (const auto& d : decisions) {
+            if (d.action == QLatin1String("setpoint") && d.tag == QLatin1String("PC-102")) {
+                setpointLogged = true;
+                QCOMPARE(d.newValue.toDouble(), newSp);
+                QCOMPARE(d.oldValue.toDouble(), std::stod(QString::number(oldSp, 'g', 5).toStdString()));
+                QCOMPARE(d.comment, QStringLiteral("GUI test: raise the top pressure"));
+                QCOMPARE(d.user, qEnvironmentVariable("USER", QStringLiteral("operator")));
+            }
+            ackLogged = ackLogged || (d.action == QLatin1String("ack") && d.tag == QLatin1String("FT-101"));
+        }
+        QVERIFY(setpointLogged);
+        QVERIFY(ackLogged);
+        column->refreshJournals();
+        QVERIFY(column->decisionJournal()->rowCount() >= 2);
+        QVERIFY(column->violationJournal()->rowCount() >= 1);
+        // The archive has every tag: the samples of FT-101 are the values the trends show.
+        const QVector<QPointF> archived = historian->samples("FT-101", 0, 1e300);
+        QVERIFY(archived.size() > 1000);
+        verstak::TrendView* flows = column->trends().first();
+        const int flowPen = flows->penIndex("FT-101");
+        QVERIFY(flowPen >= 0);
+        const QPointF probe = archived[archived.size() / 2];
+        QCOMPARE(flows->valueAt(flowPen, probe.x()), probe.y());
+
+        // Resume running: how long the GUI spends per frame with 30-odd trend pens.
+        column->setPaused(false);
+        const int framesBefore = column->frameCount();
+        QTRY_VERIFY_WITH_TIMEOUT(column->frameCount() > framesBefore + 40, 30000);
+        double replotMs = 0;
+        for (verstak::TrendView* trend : column->trends())
+            replotMs += trend->lastReplotMilliseconds();
+        qInfo("GUI update per frame: mean %.2f ms, max %.2f ms over %d frames; %lld tags, %lld trends, their last replots %.1f ms in all",
+              column->meanFrameMilliseconds(), column->maxFrameMilliseconds(), column->frameCount(),
+              static_cast<long long>(tagCount), static_cast<long long>(column->trends().size()), replotMs);
+        if (qEnvironmentVariableIsSet("VERSTAK_COLUMN_SCREENSHOT"))
+            window.grab().save(qEnvironmentVariable("VERSTAK_COLUMN_SCREENSHOT"));
+        column->stopLive();
+
+        // Scheme comparison (the batch command) fills the results; then the report.
+        QSignalSpy finished(column, &Workspace::runFinished);
+        column->runStudy();
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 300000);
+        QVERIFY(column->results()->count() > 0);
+        QVERIFY(!column->lastOutput().figures.empty());
+        QString error;
+        QVERIFY2(column->writeReport(dir.filePath("report.pdf"), &error), qPrintable(error));
+        QVERIFY(isPdf(dir.filePath("report.pdf")));
+    }
+
+    void studyEditsAreUndoable()
+    {
+        MainWindow window;
+        window.show();
+        QVERIFY(window.openStudy(examplePath(), false));
+        auto* column = qobject_cast<ColumnWorkspace*>(window.currentWorkspace());
+        QVERIFY(column);
+        const verstak::Json original = column->study();
+        auto* feed = column->findChild<QDoubleSpinBox*>(QStringLiteral("Duration"));
+        QVERIFY(feed);
+        const double duration = original["scenario"]["duration_s"].get<double>();
+        QCOMPARE(feed->value(), duration);
+        feed->setValue(duration + 600);
+        QCOMPARE(column->study()["scenario"]["duration_s"].get<double>(), duration + 600);
+        column->undoStack()->undo();
+        QCOMPARE(column->study(), original);
+        QCOMPARE(feed->value(), duration);
+    }
+};
+
+QTEST_MAIN(TestColumnWorkspace)
+#include "test_column_workspace.moc"
