@@ -394,7 +394,8 @@ void TrendView::fetchHistoryIfNeeded()
 void TrendView::frame()
 {
     moveAcross();
-    if (!dirty_)
+    // A hidden chart (another tab) keeps its data and redraws when it is shown again.
+    if (!dirty_ || !isVisible())
         return;
     dirty_ = false;
     if (following_)

@@ -9,8 +9,9 @@
 //
 // Data path: producers append under a mutex into a pending buffer; a 40 ms timer on the GUI
 // thread moves what is pending into the pens and replots once, however many samples came,
-// so a fast producer costs at most one replot per frame. Each pen keeps a bounded history
-// in memory (setCapacity); older samples are dropped from the front.
+// so a fast producer costs at most one replot per frame (none while the chart is hidden).
+// Each pen keeps a bounded history in memory (setCapacity); older samples are dropped from
+// the front.
 //
 // View: while "following" the time axis shows the last timeWindow() seconds and the value
 // axis fits the visible data and limits. Dragging or wheel-zooming stops following (the user
