@@ -219,6 +219,43 @@ private slots:
         QCOMPARE(trend.customPlot()->xAxis->range().upper, 999.0);
     }
 
+    void dragWhileStreamingStopsFollowing()
+    {
+        TrendView trend;
+        trend.resize(700, 400);
+        trend.setTimeWindow(100);
+        const int pen = trend.addPen(makePen("FT-104", "kmol/h"));
+        for (int i = 0; i <= 500; ++i)
+            trend.append(pen, i, std::sin(0.05 * i));
+        trend.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&trend));
+        trend.flushPending();
+        QCustomPlot* plot = trend.customPlot();
+        QCOMPARE(plot->xAxis->range().upper, 500.0);
+        // Drag the plot to the right: the view moves back in time and stops following.
+        const QPoint centre = plot->axisRect()->rect().center();
+        QTest::mousePress(plot, Qt::LeftButton, {}, centre);
+        for (int dx = 10; dx <= 200; dx += 10) {
+            QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(dx, 0)), plot->mapToGlobal(QPointF(centre + QPoint(dx, 0))),
+                             Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(plot, &move);
+        }
+        QTest::mouseRelease(plot, Qt::LeftButton, {}, centre + QPoint(200, 0));
+        QVERIFY(!trend.isFollowing());
+        const QCPRange panned = plot->xAxis->range();
+        QVERIFY(panned.upper < 480.0);
+        // New data keeps arriving but the view stays where the user put it.
+        for (int i = 501; i <= 600; ++i)
+            trend.append(pen, i, std::sin(0.05 * i));
+        trend.flushPending();
+        QCOMPARE(plot->xAxis->range().upper, panned.upper);
+        QCOMPARE(trend.bufferedTimeRange(pen).second, 600.0);
+        // Double-click: follow the latest data again.
+        QTest::mouseDClick(plot, Qt::LeftButton, {}, centre);
+        QVERIFY(trend.isFollowing());
+        QCOMPARE(plot->xAxis->range().upper, 600.0);
+    }
+
     void csvHasTheBufferedData()
     {
         TrendView trend;
