@@ -347,6 +347,9 @@ void PidScene::setValue(const QString& tag, double value, int digits)
     auto it = instruments_.find(tag);
     if (it == instruments_.end())
         return;
+    // Round-off around zero (1e-17 from a cancelled sum) reads as 0, not as a tiny number.
+    if (std::abs(value) < 1e-12)
+        value = 0.0;
     QString text = std::isfinite(value) ? QString::number(value, 'g', digits) : QStringLiteral("—");
     if (!it->unit.isEmpty())
         text += QLatin1Char(' ') + it->unit;

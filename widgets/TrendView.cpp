@@ -48,14 +48,21 @@ double interpolate(const QCPGraphDataContainer& data, double t)
     return span > 0 ? before->value + (after->value - before->value) * (t - before->key) / span : after->value;
 }
 
+// Hours and minutes of simulated time; few ticks, so narrow charts stay readable.
+void useTimeTicker(QCPAxis* axis)
+{
+    auto ticker = QSharedPointer<QCPAxisTickerTime>::create();
+    ticker->setTimeFormat(QStringLiteral("%h:%m"));
+    ticker->setTickCount(4);
+    axis->setTicker(ticker);
+}
+
 } // namespace
 
 TrendView::TrendView(QWidget* parent) : PlotView(parent)
 {
     QCustomPlot* plot = customPlot();
-    auto ticker = QSharedPointer<QCPAxisTickerTime>::create();
-    ticker->setTimeFormat(QStringLiteral("%h:%m:%s"));
-    plot->xAxis->setTicker(ticker);
+    useTimeTicker(plot->xAxis);
     plot->xAxis->setLabel(tr("simulated time"));
     // Streaming redraws the data often; cached tick labels and no antialiasing while the
     // user drags keep a frame cheap.
@@ -121,9 +128,7 @@ void TrendView::setLabels(const QString& id, const QString& title, const QString
     labels.xLabel = tr("simulated time").toStdString();
     labels.yLabel = valueLabel.toStdString();
     setFigure(labels);
-    auto ticker = QSharedPointer<QCPAxisTickerTime>::create();
-    ticker->setTimeFormat(QStringLiteral("%h:%m:%s"));
-    customPlot()->xAxis->setTicker(ticker);
+    useTimeTicker(customPlot()->xAxis);
     for (std::size_t i = 0; i < pens_.size(); ++i)
         createGraphs(pens_[i], data[i]);
     customPlot()->legend->setVisible(!pens_.empty());
@@ -140,9 +145,8 @@ void TrendView::createGraphs(Pen& pen, const QSharedPointer<QCPGraphDataContaine
     pen.graph->setPen(line);
     pen.graph->setAdaptiveSampling(true);
     pen.graph->setSelectable(QCP::stNone);
-    const QString name = pen.spec.description.isEmpty() ? pen.spec.tag
-                                                         : QStringLiteral("%1 %2").arg(pen.spec.tag, pen.spec.description);
-    pen.graph->setName(pen.spec.unit.isEmpty() ? name : QStringLiteral("%1, %2").arg(name, pen.spec.unit));
+    // The legend names the tag only (charts are small); the description is for reports.
+    pen.graph->setName(pen.spec.tag);
     pen.history = plot->addGraph();
     pen.history->setPen(line);
     pen.history->setAdaptiveSampling(true);
@@ -513,8 +517,12 @@ Figure TrendView::snapshot() const
     figure.xLabel = tr("time, s").toStdString();
     for (const Pen& pen : pens_) {
         Series series;
-        series.name = pen.spec.unit.isEmpty() ? pen.spec.tag.toStdString()
-                                              : QStringLiteral("%1, %2").arg(pen.spec.tag, pen.spec.unit).toStdString();
+        QString name = pen.spec.tag;
+        if (!pen.spec.description.isEmpty())
+            name += QLatin1Char(' ') + pen.spec.description;
+        if (!pen.spec.unit.isEmpty())
+            name += QStringLiteral(", ") + pen.spec.unit;
+        series.name = name.toStdString();
         for (auto it = pen.graph->data()->constBegin(); it != pen.graph->data()->constEnd(); ++it) {
             series.x.push_back(it->key);
             series.y.push_back(it->value);

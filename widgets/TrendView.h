@@ -50,7 +50,7 @@ namespace verstak {
 struct TrendPen
 {
     QString tag;         ///< key for the history provider, and the readout's name
-    QString description; ///< legend text after the tag (optional)
+    QString description; ///< what the tag is (CSV and report series names; optional)
     QString unit;
     QColor color;        ///< invalid = next palette colour
     double lowLimit = std::numeric_limits<double>::quiet_NaN();  ///< dashed line; NaN = none

@@ -120,7 +120,7 @@ const char* kindName(Disturbance::Kind kind)
     return "step";
 }
 
-// The trend charts of one stage: title and the tags of its pens ("%1" = stage number).
+// The trend charts of one stage: title and the tags of its pens ("#" = stage number).
 struct TrendGroup
 {
     const char* title;
@@ -128,11 +128,11 @@ struct TrendGroup
     std::vector<const char*> tags;
 };
 const TrendGroup kTrendGroups[] = {
-    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Flows"), "kmol/h", {"FT-%101", "FT-%103", "FT-%104", "FT-%107"}},
-    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Distillate light key Xd"), "mol/mol", {"AT-%105", "XI-%105"}},
-    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Bottoms light key Xw"), "mol/mol", {"AT-%106", "XI-%106"}},
-    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Reboiler steam pressure"), "MPa", {"PT-%101", "PC-%101.SP"}},
-    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Levels"), "%", {"LT-%101", "LT-%103"}},
+    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Flows"), "kmol/h", {"FT-#01", "FT-#03", "FT-#04", "FT-#07"}},
+    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Distillate Xd"), "mol/mol", {"AT-#05", "XI-#05"}},
+    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Bottoms Xw"), "mol/mol", {"AT-#06", "XI-#06"}},
+    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Steam pressure"), "MPa", {"PT-#01", "PC-#01.SP"}},
+    {QT_TRANSLATE_NOOP("ColumnWorkspace", "Levels"), "%", {"LT-#01", "LT-#03"}},
 };
 
 } // namespace
@@ -841,6 +841,7 @@ void ColumnWorkspace::buildTrends()
         delete trend;
     trends_.clear();
     trendTagIndex_.clear();
+    trendTitles_.clear();
     auto historyProvider = [this](const QString& tag, double t0, double t1, int maxPoints) {
         return historian_->isOpen() ? historian_->samples(tag, t0, t1, maxPoints) : QVector<QPointF>();
     };
@@ -850,13 +851,14 @@ void ColumnWorkspace::buildTrends()
         int slot = 0;
         for (const TrendGroup& group : kTrendGroups) {
             auto* trend = new verstak::TrendView(page);
-            trend->setLabels(QStringLiteral("trend_%1_%2").arg(stage).arg(slot), tr(group.title) + tr(", stage %1").arg(stage),
-                             QString::fromLatin1(group.unit));
+            // No title inside the small charts: the value axis says what they show.
+            trend->setLabels(QStringLiteral("trend_%1_%2").arg(stage).arg(slot), QString(),
+                             QStringLiteral("%1, %2").arg(tr(group.title), QString::fromLatin1(group.unit)));
             trend->setTimeWindow(4 * 3600);
             trend->setHistoryProvider(historyProvider);
             QVector<int> indices;
             for (const char* pattern : group.tags) {
-                const QString tag = QString::fromLatin1(pattern).arg(stage);
+                const QString tag = QString::fromLatin1(pattern).replace(QLatin1Char('#'), QString::number(stage));
                 const int index = tagIndex(tag);
                 if (index < 0)
                     continue;
@@ -878,6 +880,7 @@ void ColumnWorkspace::buildTrends()
             ++slot;
             trends_.append(trend);
             trendTagIndex_.append(indices);
+            trendTitles_.append(tr("%1, stage %2").arg(tr(group.title)).arg(stage));
         }
     }
 }
@@ -1092,8 +1095,9 @@ bool ColumnWorkspace::writeReport(const QString& path, QString* error)
     if (!tags_.empty()) {
         report.addSection(tr("Live run"));
         report.addImage(pid_->renderImage(QSize(1600, 1100)), tr("Process diagram at %1 (archive time)").arg(archiveClock(frame_.time_s)));
-        for (verstak::TrendView* trend : trends_) {
-            verstak::Figure figure = trend->snapshot();
+        for (int t = 0; t < trends_.size(); ++t) {
+            verstak::Figure figure = trends_[t]->snapshot();
+            figure.title = trendTitles_[t].toStdString();
             bool any = false;
             for (const verstak::Series& s : figure.series)
                 any = any || !s.x.empty();

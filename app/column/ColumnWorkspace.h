@@ -146,6 +146,7 @@ private:
     QTabWidget* bottomTabs_ = nullptr;
     QList<verstak::TrendView*> trends_;
     QList<QVector<int>> trendTagIndex_;        ///< per trend, per pen: index into tags_
+    QStringList trendTitles_;                  ///< per trend, for the report
     Faceplate* faceplate_ = nullptr;
     QTableWidget* alarms_ = nullptr;
     QTableWidget* violations_ = nullptr;

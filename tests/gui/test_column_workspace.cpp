@@ -16,6 +16,7 @@
 
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -215,6 +216,7 @@ private slots:
         column->stopLive();
 
         // Scheme comparison (the batch command) fills the results; then the report.
+        QVERIFY2(verstak::findCommand(column->domain(), "run"), "the column domain has no batch 'run' command");
         QSignalSpy finished(column, &Workspace::runFinished);
         column->runStudy();
         QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 300000);
