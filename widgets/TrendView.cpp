@@ -508,7 +508,7 @@ void TrendView::updateCursor()
 
 double TrendView::lastReplotMilliseconds() const { return customPlot()->replotTime(false); }
 
-Figure TrendView::snapshot() const
+Figure TrendView::snapshot(bool withLimits) const
 {
     Figure figure = this->figure();
     figure.series.clear();
@@ -528,6 +528,31 @@ Figure TrendView::snapshot() const
             series.y.push_back(it->value);
         }
         figure.series.push_back(std::move(series));
+    }
+    if (!withLimits)
+        return figure;
+    double t0 = std::numeric_limits<double>::infinity();
+    double t1 = -t0;
+    for (const Series& series : figure.series) {
+        if (!series.x.empty()) {
+            t0 = std::min(t0, series.x.front());
+            t1 = std::max(t1, series.x.back());
+        }
+    }
+    if (!(t1 > t0))
+        return figure;
+    for (const Pen& pen : pens_) {
+        for (const auto& [limit, side] : {std::pair{pen.spec.lowLimit, tr("low limit")}, std::pair{pen.spec.highLimit, tr("high limit")}}) {
+            if (!std::isfinite(limit))
+                continue;
+            Series line;
+            line.name = QStringLiteral("%1 %2").arg(pen.spec.tag, side).toStdString();
+            line.x = {t0, t1};
+            line.y = {limit, limit};
+            line.color = pen.spec.color.name().toStdString();
+            line.dashed = true;
+            figure.series.push_back(std::move(line));
+        }
     }
     return figure;
 }

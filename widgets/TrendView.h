@@ -126,8 +126,9 @@ public:
 
     void resetView() override;
     bool exportCsv(const QString& path, QString* error = nullptr) const override;
-    /// The pens' in-memory data as a Figure (what the CSV and a report show).
-    Figure snapshot() const;
+    /// The pens' in-memory data as a Figure (what the CSV shows); `withLimits` adds each
+    /// pen's limits as dashed two-point series over the data's time span (for reports).
+    Figure snapshot(bool withLimits = false) const;
 
 signals:
     void followingChanged(bool following);

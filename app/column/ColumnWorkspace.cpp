@@ -1096,7 +1096,7 @@ bool ColumnWorkspace::writeReport(const QString& path, QString* error)
         report.addSection(tr("Live run"));
         report.addImage(pid_->renderImage(QSize(1600, 1100)), tr("Process diagram at %1 (archive time)").arg(archiveClock(frame_.time_s)));
         for (int t = 0; t < trends_.size(); ++t) {
-            verstak::Figure figure = trends_[t]->snapshot();
+            verstak::Figure figure = trends_[t]->snapshot(true);
             figure.title = trendTitles_[t].toStdString();
             bool any = false;
             for (const verstak::Series& s : figure.series)

@@ -4,7 +4,8 @@
 // decision journal in the Historian records it), acknowledge an alarm, single-step while
 // paused, run the scheme comparison and write the report.
 //
-// Set VERSTAK_COLUMN_SCREENSHOT=<png> to save a screenshot of the running tab.
+// Set VERSTAK_COLUMN_SCREENSHOT=<png> to save a screenshot of the running tab, and
+// VERSTAK_COLUMN_REPORT=<pdf> to keep the report.
 #include "Historian.h"
 #include "PidScene.h"
 #include "ResultsView.h"
@@ -225,6 +226,8 @@ private slots:
         QString error;
         QVERIFY2(column->writeReport(dir.filePath("report.pdf"), &error), qPrintable(error));
         QVERIFY(isPdf(dir.filePath("report.pdf")));
+        if (qEnvironmentVariableIsSet("VERSTAK_COLUMN_REPORT"))
+            QFile::copy(dir.filePath("report.pdf"), qEnvironmentVariable("VERSTAK_COLUMN_REPORT"));
     }
 
     void studyEditsAreUndoable()

@@ -140,6 +140,13 @@ private slots:
             QVERIFY2(penPixels > width * 0.3 && penPixels < width * 0.85,
                      qPrintable(QStringLiteral("limit %1: %2 of %3").arg(limit).arg(penPixels).arg(width)));
         }
+        // A report's snapshot has the limits as dashed lines over the data's span.
+        const Figure withLimits = trend.snapshot(true);
+        QCOMPARE(withLimits.series.size(), std::size_t(3));
+        QVERIFY(withLimits.series[2].dashed);
+        QCOMPARE(withLimits.series[2].y, (std::vector<double>{8.0, 8.0}));
+        QCOMPARE(withLimits.series[2].x, (std::vector<double>{0.0, 100.0}));
+        QCOMPARE(trend.snapshot().series.size(), std::size_t(1));
         // Removing the limits removes the lines.
         trend.setLimits(index, NAN, NAN);
         trend.flushPending();
