@@ -59,14 +59,12 @@ const SignalPath kSignals[] = {
     {"LT", 1, "LC", 1, 220, 600},  {"PT", 2, "PC", 2, 380, -100},
 };
 
-QString tr(const char* text) { return QCoreApplication::translate("ColumnPid", text); }
-
 void drawStage(PidScene& scene, int stage, double ox)
 {
     auto at = [ox](double x, double y) { return QPointF(ox + x, y); };
     const QString k = QString::number(stage);
-    scene.addText(at(-180, -200), stage == 1 ? tr("Stage 1: MEA overhead, DEA + TEA to stage 2")
-                                             : tr("Stage 2: DEA overhead, TEA bottoms"), true);
+    scene.addText(at(-180, -200), stage == 1 ? QCoreApplication::translate("ColumnPid", "Stage 1: MEA overhead, DEA + TEA to stage 2")
+                                             : QCoreApplication::translate("ColumnPid", "Stage 2: DEA overhead, TEA bottoms"), true);
     scene.addColumn(QRectF(ox, 0, 70, 440), QStringLiteral("K-%1").arg(k));
     // Overhead: vapour to the condenser, condensate to the drum, the drum to vacuum.
     scene.addPipe({at(35, 0), at(35, -70), at(160, -70)});
@@ -75,7 +73,7 @@ void drawStage(PidScene& scene, int stage, double ox)
     scene.addDrum(QRectF(ox + 250, -20, 100, 36), QStringLiteral("E-%1").arg(k));
     scene.addPipe({at(340, -20), at(340, -100), at(460, -100)});
     scene.addValve(at(380, -100), QString());
-    scene.addText(at(465, -108), tr("to vacuum"));
+    scene.addText(at(465, -108), QCoreApplication::translate("ColumnPid", "to vacuum"));
     // Reflux pump: reflux back to the top, distillate to product.
     scene.addPipe({at(300, 16), at(300, 47)});
     scene.addPump(at(300, 60), QStringLiteral("H-%1").arg(stage * 10 + 1));
@@ -83,11 +81,11 @@ void drawStage(PidScene& scene, int stage, double ox)
     scene.addValve(at(150, 60), QString());
     scene.addPipe({at(300, 73), at(300, 150), at(470, 150)});
     scene.addValve(at(360, 150), QString());
-    scene.addText(at(475, 142), stage == 1 ? tr("MEA") : tr("DEA"), true);
+    scene.addText(at(475, 142), stage == 1 ? QCoreApplication::translate("ColumnPid", "MEA") : QCoreApplication::translate("ColumnPid", "DEA"), true);
     // Feed: from synthesis (stage 1) or stage 1's bottoms (stage 2, drawn by stage 1).
     if (stage == 1) {
         scene.addPipe({at(-180, 230), at(0, 230)});
-        scene.addText(at(-185, 205), tr("feed"));
+        scene.addText(at(-185, 205), QCoreApplication::translate("ColumnPid", "feed"));
     }
     // Bottom: reboiler with its steam jacket, vapour back to the column, bottoms pump.
     scene.addPipe({at(35, 440), at(35, 500)});
@@ -95,7 +93,7 @@ void drawStage(PidScene& scene, int stage, double ox)
     scene.addPipe({at(80, 510), at(110, 510), at(110, 400), at(70, 400)});
     scene.addPipe({at(-200, 513), at(-18, 513)});
     scene.addValve(at(-110, 513), QString());
-    scene.addText(at(-205, 490), tr("steam"));
+    scene.addText(at(-205, 490), QCoreApplication::translate("ColumnPid", "steam"));
     scene.addPipe({at(-18, 527), at(-60, 527), at(-60, 545)});
     scene.addPipe({at(35, 540), at(35, 600), at(127, 600)});
     scene.addPump(at(140, 600), QStringLiteral("H-%1").arg(stage * 10 + 2));
@@ -105,7 +103,7 @@ void drawStage(PidScene& scene, int stage, double ox)
         scene.addPipe({at(153, 600), at(560, 600), at(560, 230), at(kStageOffset, 230)});
     } else {
         scene.addPipe({at(153, 600), at(470, 600)});
-        scene.addText(at(475, 592), tr("TEA"), true);
+        scene.addText(at(475, 592), QCoreApplication::translate("ColumnPid", "TEA"), true);
     }
 }
 

@@ -28,6 +28,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSettings>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -186,7 +187,13 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
     ackRow->addStretch(1);
     alarmLayout->addLayout(ackRow);
     bottomTabs_->addTab(alarmPage, tr("Alarms"));
-    bottomTabs_->addTab(buildJournals(), tr("Journals"));
+    QWidget* journals = buildJournals();
+    bottomTabs_->addTab(journals, tr("Journals"));
+    // The journals are queries: run them when the user looks at them.
+    connect(bottomTabs_, &QTabWidget::currentChanged, this, [this, journals](int index) {
+        if (bottomTabs_->widget(index) == journals)
+            refreshJournals();
+    });
     auto* accountingPage = new QWidget(bottomTabs_);
     auto* accountingLayout = new QVBoxLayout(accountingPage);
     accounting_ = makeTable(accountingPage, {tr("Product"), tr("Produced, t"), tr("Mean purity"), tr("Purity now"),
@@ -695,12 +702,15 @@ QString ColumnWorkspace::archivePath() const
 
 bool ColumnWorkspace::openHistorian(QString* error)
 {
-    const QString path = archivePath();
-    if (historian_->isOpen() && historian_->config().database == path)
+    // A database server configured in the settings ("historian" group) is used as it is;
+    // otherwise the SQLite file this tab names.
+    QSettings settings;
+    verstak::HistorianConfig config = verstak::HistorianConfig::fromSettings(settings, verstak::HistorianConfig());
+    if (config.driver == QLatin1String("QSQLITE"))
+        config.database = archivePath();
+    if (historian_->isOpen() && historian_->config().driver == config.driver && historian_->config().database == config.database)
         return true;
     historian_->close();
-    verstak::HistorianConfig config;
-    config.database = path;
     return historian_->open(config, error);
 }
 
