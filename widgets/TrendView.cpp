@@ -67,7 +67,7 @@ TrendView::TrendView(QWidget* parent) : PlotView(parent)
     // Streaming redraws the data often; cached tick labels and no antialiasing while the
     // user drags keep a frame cheap.
     plot->setNoAntialiasingOnDrag(true);
-    plot->legend->setVisible(true);
+    plot->legend->setVisible(false); // shown with the first pen
 
     plot->addLayer(QStringLiteral("cursor"), plot->layer(QStringLiteral("legend")), QCustomPlot::limAbove);
     cursorLayer_ = plot->layer(QStringLiteral("cursor"));
@@ -185,6 +185,7 @@ void TrendView::clearPens()
             plot->removeItem(pen.highLine);
     }
     pens_.clear();
+    plot->legend->setVisible(false);
     nextColour_ = 0;
     hideCursor();
     dirty_ = true;
@@ -324,9 +325,16 @@ double TrendView::latestTime() const
 void TrendView::applyFollowRange()
 {
     QCustomPlot* plot = customPlot();
+    // The last window of data; while there is less than a window, all of it (the axis
+    // grows with the run instead of showing mostly empty time).
     const double latest = latestTime();
-    const double upper = std::isnan(latest) ? window_ : std::max(latest, window_);
-    const QCPRange x(upper - window_, upper);
+    double earliest = latest;
+    for (const Pen& pen : pens_)
+        if (!pen.graph->data()->isEmpty())
+            earliest = std::min(earliest, pen.graph->data()->constBegin()->key);
+    QCPRange x(0, window_);
+    if (!std::isnan(latest))
+        x = latest > earliest ? QCPRange(std::max(earliest, latest - window_), latest) : QCPRange(latest - window_, latest);
     bool found = false;
     QCPRange y;
     auto include = [&](double value) {

@@ -13,8 +13,8 @@
 // Each pen keeps a bounded history in memory (setCapacity); older samples are dropped from
 // the front.
 //
-// View: while "following" the time axis shows the last timeWindow() seconds and the value
-// axis fits the visible data and limits. Dragging or wheel-zooming stops following (the user
+// View: while "following" the time axis shows the last timeWindow() seconds (all the data
+// while there is less) and the value axis fits the visible data and limits. Dragging or wheel-zooming stops following (the user
 // looks at the past; zoom/pan keep working while data streams in); double-click or
 // followLatest() resumes. When the view reaches before the oldest sample in memory and a
 // history provider is set, the missing span is fetched from it (decimated to the plot's

@@ -163,6 +163,7 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
     // Centre: P&ID over the tabs of trends, alarms, journals, accounting, comparison.
     auto* centre = new QSplitter(Qt::Vertical, splitter);
     pid_ = new verstak::PidScene(centre);
+    pid_->addText(QPointF(0, 0), tr("Press Start (Live run) to simulate the plant: the P&ID of both columns appears here."));
     centre->addWidget(pid_);
     bottomTabs_ = new QTabWidget(centre);
     for (int stage = 0; stage < 2; ++stage) {
@@ -227,6 +228,15 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
     connect(pid_, &verstak::PidScene::clicked, this, [this](const QString& tag) {
         faceplate_->showInstrument(tag, tags_, frame_.loops);
         faceplate_->update(frame_, tags_);
+        // Its trend starts with the last hour from the archive.
+        verstak::TrendView* trend = faceplate_->trend();
+        if (historian_->isOpen() && trend->penCount() > 0) {
+            historian_->flush();
+            for (int pen = 0; pen < trend->penCount(); ++pen)
+                for (const QPointF& p : historian_->samples(trend->pen(pen).tag, frame_.time_s - trend->timeWindow(), frame_.time_s, 2000))
+                    trend->append(pen, p.x(), p.y());
+            trend->flushPending();
+        }
     });
     connect(faceplate_, &Faceplate::command, this, &ColumnWorkspace::postCommand);
     connect(historian_, &verstak::Historian::writeFailed, this,

@@ -157,6 +157,10 @@ private slots:
         QTest::mouseClick(pid->viewport(), Qt::LeftButton, {}, pid->mapFromScene(pid->instrumentPosition("PC-102")));
         Faceplate* faceplate = column->faceplate();
         QCOMPARE(faceplate->loop(), QStringLiteral("PC-102"));
+        // Its trend opens with the last hour from the archive (PV and SP pens).
+        QCOMPARE(faceplate->trend()->penCount(), 2);
+        QVERIFY(faceplate->trend()->bufferedSamples(0) > 100);
+        QVERIFY(faceplate->trend()->bufferedTimeRange(0).second - faceplate->trend()->bufferedTimeRange(0).first > 1800);
         const LoopState* loop = findLoop(column->lastFrame(), "PC-102");
         QVERIFY(loop);
         QCOMPARE(loop->mode, LoopMode::Auto);
