@@ -342,13 +342,8 @@ void Simulation::Impl::settle()
         const ColumnSpec& spec = study.columns[static_cast<std::size_t>(c)];
         const ColumnReading r = plant->read(c, 0.0, y);
         profiles[static_cast<std::size_t>(c)] = plant->profile(c, y);
-        Composition yB{};
-        double hvap = 0.0;
-        const double P = d.pressure_Pa;
-        for (int i = 0; i < kComponents; ++i) {
-            yB[static_cast<std::size_t>(i)] = r.xB[static_cast<std::size_t>(i)] * vapourPressure(i, r.tBottom) / P;
-            hvap += yB[static_cast<std::size_t>(i)] * heatOfVaporisation(i, r.tBottom);
-        }
+        const Composition yB = equilibriumVapour(r.xB, r.tBottom, d.pressure_Pa);
+        const double hvap = mixtureHeatOfVaporisation(yB, r.tBottom);
         control[static_cast<std::size_t>(c)].vapourForM3 = yB;
         const double duty = d.V / 3600.0 * hvap;
         const double tSteam = r.tBottom + duty / d.ua_W_per_K;
@@ -394,9 +389,7 @@ double Simulation::Impl::boilupFromPressure(int c, double p_MPa) const
     const ColumnDesign& d = design[static_cast<std::size_t>(c)];
     const ColumnControl& cc = control[static_cast<std::size_t>(c)];
     const double tB = cc.measured[BottomT];
-    double hvap = 0.0;
-    for (int i = 0; i < kComponents; ++i)
-        hvap += cc.vapourForM3[static_cast<std::size_t>(i)] * heatOfVaporisation(i, tB);
+    const double hvap = mixtureHeatOfVaporisation(cc.vapourForM3, tB);
     const double tSat = steamSaturationTemperature(std::max(p_MPa, 1e-3));
     return d.ua_W_per_K * std::max(tSat - tB, 0.0) / hvap * 3600.0;
 }
@@ -407,9 +400,7 @@ double Simulation::Impl::pressureForBoilup(int c, double G) const
     const ColumnDesign& d = design[static_cast<std::size_t>(c)];
     const ColumnControl& cc = control[static_cast<std::size_t>(c)];
     const double tB = cc.measured[BottomT];
-    double hvap = 0.0;
-    for (int i = 0; i < kComponents; ++i)
-        hvap += cc.vapourForM3[static_cast<std::size_t>(i)] * heatOfVaporisation(i, tB);
+    const double hvap = mixtureHeatOfVaporisation(cc.vapourForM3, tB);
     const double duty = std::max(G, 0.0) / 3600.0 * hvap;
     const double tSat = std::min(tB + duty / d.ua_W_per_K, 640.0);
     return std::clamp(steamSaturationPressure(std::max(tSat, 274.0)), 0.001, d.header_MPa);
@@ -513,13 +504,13 @@ void Simulation::Impl::initialiseControl()
             case LoopRole::Xd:
                 l.sp = spec.xdTarget;
                 if (combined) {
-                    t = {100.0, 1800.0, 0.0};
+                    t = {100.0, 1800.0, 0.0};  // coarse: α per unit Xd
                     lo = spec.alphaMin;
                     hi = spec.alphaMax;
                     l.op = spec.refluxRatio;
                     l.opUnit = "";
                 } else {
-                    t = {1000.0 * d.D / 10.0, 1200.0, 0.0};
+                    t = {50.0 * d.D, 2400.0, 0.0};
                     lo = spec.alphaMin * d.D;   // the same reflux floor as P5's α range
                     hi = std::min(spec.alphaMax * d.D, d.capacity[RefluxValve]);
                     l.op = d.L;
@@ -535,7 +526,7 @@ void Simulation::Impl::initialiseControl()
                 l.opUnit = "kmol/h";
                 break;
             case LoopRole::Xw:
-                t = {50.0, 1200.0, 0.0};
+                t = {10.0, 2400.0, 0.0};
                 direct = true;
                 lo = 0.01;
                 hi = d.header_MPa;
@@ -642,8 +633,11 @@ void Simulation::Impl::controlColumn(int c, double dt)
         if (fuzzy.mode != LoopMode::Manual) {                           // P4: ΔD, integrated
             const double u = cc.fuzzy->evaluate((pv[XdM] - xdSp) / study.fuzzy.xdScale,
                                                 (pv[XwM] - xwSp) / study.fuzzy.xwScale);
-            fuzzy.op = std::clamp(fuzzy.op + fuzzy.pid.tuning().kp * u * dt / 60.0, fuzzy.pid.opLow(),
-                                  fuzzy.pid.opHigh());
+            // Integrated correction; while no rule asks for a move it bleeds back to M4's D, so
+            // a correction made during one upset does not linger into the next.
+            const double bleed = study.fuzzy.bleed_s > 0.0 && std::abs(u) < 1e-9 ? dt / study.fuzzy.bleed_s : 0.0;
+            fuzzy.op = std::clamp(fuzzy.op * (1.0 - bleed) + fuzzy.pid.tuning().kp * u * dt / 60.0,
+                                  fuzzy.pid.opLow(), fuzzy.pid.opHigh());
         }
         runLoop(drumLevel, pv[DrumL], nan, dt);                         // G trim
         const double alpha = xd.op;

@@ -21,7 +21,7 @@
 //   AT-k06  bottoms LK fraction Xw, mol/mol                (PV of XY-k04, P4; of AC-k06 in Feedback)
 //   FT-k07  bottoms flow W, kmol/h
 //   FT-k08  heating steam flow, t/h
-//   LT-k01  reboiler (bottoms) level, %                    (PV of LC-k01, local)
+//   LT-k01  reboiler (bottoms) level, % = 50·holdup/design holdup, not clipped (flooding is not modelled)
 //   LT-k03  reflux drum level, %                           (PV of LC-k03, local)
 //   TT-k01  reboiler (bottom) temperature, K
 //   TT-k02  top stage temperature, K
@@ -45,6 +45,10 @@
 //   LC-k01  reboiler level → bottoms valve %; Auto
 //   LC-k03  drum level: Combined → G trim kmol/h (added in M2); Feedback → distillate SP kmol/h
 // The tag list is the same for both schemes; loops() lists only the loops of the scheme.
+// values() are refreshed at every controller sample (study.sample_s); advance() by a
+// fraction of a sample integrates the plant without a new sample. Violations are judged on
+// the tag values (transmitted, with noise; debounced by study.violationHold_s); the
+// accounting's time out of specification uses the true compositions against the AT bands.
 #pragma once
 
 #include "column/study.h"

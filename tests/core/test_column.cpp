@@ -70,24 +70,32 @@ TEST(ColumnSimulation, SteadyStateClosesTheBalancesAndSatisfiesRelationOne)
 
 TEST(ColumnSimulation, CombinedSchemeKeepsProductsInSpecLongerOnAFeedCompositionStep)
 {
-    Json s = studyJson("article.json");
-    s["scenario"]["duration_s"] = 4.0 * 3600.0;
-    // The synthesis shifts: 5 % more MEA in the feed, taken from DEA and TEA.
-    s["scenario"]["disturbances"] = Json::array({
-        {{"signal", "x_MEA"}, {"kind", "step"}, {"start_s", 1800}, {"amplitude", -0.05}},
-        {{"signal", "x_DEA"}, {"kind", "step"}, {"start_s", 1800}, {"amplitude", 0.035}},
-    });
-    const Study study = parseStudy(s, "composition step");
-    Progress progress;
-    const SchemeRun combined = runScheme(study, Scheme::Combined, progress, 0.0, 0.5);
-    const SchemeRun feedback = runScheme(study, Scheme::Feedback, progress, 0.5, 1.0);
-    const double combinedOut = total(combined.accounting, true) + total(combined.accounting, false);
-    const double feedbackOut = total(feedback.accounting, true) + total(feedback.accounting, false);
-    std::cout << "time out of spec: combined " << combinedOut << " s, feedback " << feedbackOut << " s\n";
-    EXPECT_GT(feedbackOut, 0.0);           // the step is a real upset for feedback alone
-    EXPECT_LT(combinedOut, 0.5 * feedbackOut);
-    EXPECT_LT(combined.accounting.balanceClosure, 1e-5);
-    EXPECT_LT(feedback.accounting.balanceClosure, 1e-5);
+    // The synthesis shifts: the feed MEA fraction rises or falls by 0.10 (DEA takes 70 % of
+    // the change, TEA the rest). Measured with the shipped tunings (README): steps of 0.05
+    // keep both schemes in spec; 0.10 in either direction puts feedback alone out of spec.
+    for (double step : {0.10, -0.10}) {
+        Json s = studyJson("article.json");
+        s["scenario"]["duration_s"] = 4.0 * 3600.0;
+        s["scenario"]["disturbances"] = Json::array({
+            {{"signal", "x_MEA"}, {"kind", "step"}, {"start_s", 1800}, {"amplitude", step}},
+            {{"signal", "x_DEA"}, {"kind", "step"}, {"start_s", 1800}, {"amplitude", -0.7 * step}},
+        });
+        const Study study = parseStudy(s, "composition step");
+        Progress progress;
+        const SchemeRun combined = runScheme(study, Scheme::Combined, progress, 0.0, 0.5);
+        const SchemeRun feedback = runScheme(study, Scheme::Feedback, progress, 0.5, 1.0);
+        const double combinedOut = total(combined.accounting, true) + total(combined.accounting, false);
+        const double feedbackOut = total(feedback.accounting, true) + total(feedback.accounting, false);
+        std::cout << "MEA step " << step << ": time out of spec combined " << combinedOut << " s, feedback "
+                  << feedbackOut << " s; steam per t MEA " << combined.accounting.products[0].steamPerTonne << " / "
+                  << feedback.accounting.products[0].steamPerTonne << "\n";
+        EXPECT_GT(feedbackOut, 0.0) << step;   // the step is a real upset for feedback alone
+        EXPECT_LT(combinedOut, 0.5 * feedbackOut) << step;
+        // Feed-forward also spends less steam per tonne of MEA on the way.
+        EXPECT_LT(combined.accounting.products[0].steamPerTonne, feedback.accounting.products[0].steamPerTonne);
+        EXPECT_LT(combined.accounting.balanceClosure, 1e-5);
+        EXPECT_LT(feedback.accounting.balanceClosure, 1e-5);
+    }
 }
 
 TEST(ColumnSimulation, LiveApiModesSetpointsAndErrors)
@@ -104,6 +112,10 @@ TEST(ColumnSimulation, LiveApiModesSetpointsAndErrors)
     EXPECT_EQ(loops, 16u);
     sim.advance(60.0);
     EXPECT_DOUBLE_EQ(sim.time(), 60.0);
+    // Fractions of a sample integrate the plant; the controllers run when a sample is crossed.
+    for (int k = 0; k < 4; ++k)
+        sim.advance(0.25);
+    EXPECT_NEAR(sim.time(), 61.0, 1e-9);
 
     // Manual: the output holds; back to auto without a bump.
     sim.setMode("PC-102", LoopMode::Manual);
