@@ -40,6 +40,7 @@ public:
     QComboBox* modeEditor() const { return mode_; }
     QLineEdit* commentEditor() const { return comment_; }
     QPushButton* applySetpointButton() const { return applySp_; }
+    QPushButton* applyOutputButton() const { return applyOp_; }
 
 signals:
     void command(const LoopCommand& command);

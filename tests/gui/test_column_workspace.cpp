@@ -15,6 +15,7 @@
 #include "column/Faceplate.h"
 #include "shell/MainWindow.h"
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLineEdit>
@@ -176,12 +177,29 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(findLoop(column->lastFrame(), "PC-102") &&
                                      std::abs(findLoop(column->lastFrame(), "PC-102")->sp - newSp) < 1e-9,
                                  5000);
+        // Manual mode (bumpless: OP stays), then a new OP that the loop holds.
+        QComboBox* mode = faceplate->modeEditor();
+        const int manual = mode->findData(int(LoopMode::Manual));
+        mode->setCurrentIndex(manual);
+        emit mode->activated(manual);
+        QTRY_VERIFY_WITH_TIMEOUT(result.count() == 2, 10000);
+        QVERIFY2(result.at(1).at(0).toBool(), qPrintable(result.at(1).at(1).toString()));
+        QTRY_VERIFY_WITH_TIMEOUT(findLoop(column->lastFrame(), "PC-102")->mode == LoopMode::Manual, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(faceplate->outputEditor()->isEnabled(), 5000);
+        const double newOp = std::round(findLoop(column->lastFrame(), "PC-102")->op) + 5.0;
+        faceplate->outputEditor()->setValue(newOp);
+        faceplate->applyOutputButton()->click();
+        QTRY_VERIFY_WITH_TIMEOUT(result.count() == 3, 10000);
+        QVERIFY2(result.at(2).at(0).toBool(), qPrintable(result.at(2).at(1).toString()));
+        QTRY_VERIFY_WITH_TIMEOUT(std::abs(findLoop(column->lastFrame(), "PC-102")->op - newOp) < 1e-9, 5000);
         // ...and the decision journal (from the archive) records who did it and why.
         verstak::Historian* historian = column->historian();
         historian->flush();
         const QList<verstak::HistorianDecision> decisions = historian->decisions(-1e300, 1e300);
         bool setpointLogged = false;
         bool ackLogged = false;
+        bool modeLogged = false;
+        bool outputLogged = false;
         for (const auto& d : decisions) {
             if (d.action == QLatin1String("setpoint") && d.tag == QLatin1String("PC-102")) {
                 setpointLogged = true;
@@ -191,11 +209,16 @@ private slots:
                 QCOMPARE(d.user, qEnvironmentVariable("USER", QStringLiteral("operator")));
             }
             ackLogged = ackLogged || (d.action == QLatin1String("ack") && d.tag == QLatin1String("FT-101"));
+            modeLogged = modeLogged || (d.action == QLatin1String("mode") && d.tag == QLatin1String("PC-102") &&
+                                        d.oldValue == QLatin1String("auto") && d.newValue == QLatin1String("manual"));
+            outputLogged = outputLogged || (d.action == QLatin1String("output") && d.newValue.toDouble() == newOp);
         }
         QVERIFY(setpointLogged);
         QVERIFY(ackLogged);
+        QVERIFY(modeLogged);
+        QVERIFY(outputLogged);
         column->refreshJournals();
-        QVERIFY(column->decisionJournal()->rowCount() >= 2);
+        QVERIFY(column->decisionJournal()->rowCount() >= 4);
         QVERIFY(column->violationJournal()->rowCount() >= 1);
         // The archive has every tag: the samples of FT-101 are the values the trends show.
         const QVector<QPointF> archived = historian->samples("FT-101", 0, 1e300);
