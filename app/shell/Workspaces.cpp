@@ -1,6 +1,7 @@
 #include "shell/Workspaces.h"
 
 #include "cluster/ClusterWorkspace.h"
+#include "column/ColumnWorkspace.h"
 #include "dock/DockWorkspace.h"
 #include "lamps/LampsWorkspace.h"
 #include "sdre/SdreWorkspace.h"
@@ -8,5 +9,5 @@
 QList<Workspace*> createWorkspaces(QWidget* parent)
 {
     return {new SdreWorkspace(parent), new LampsWorkspace(parent), new DockWorkspace(parent),
-            new ClusterWorkspace(parent)};
+            new ClusterWorkspace(parent), new ColumnWorkspace(parent)};
 }

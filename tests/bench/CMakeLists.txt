@@ -27,6 +27,7 @@ target_compile_definitions(bench_cluster PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOU
 # Historian: archive inserts per second (batched transactions vs autocommit, batch sizes).
 add_executable(bench_historian bench_historian.cpp)
 target_link_libraries(bench_historian PRIVATE verstak_widgets Qt6::Sql verstak_warnings)
+
 # Column: simulated seconds per wall second of the two-column plant (both schemes) and RSS
 # after 1 and 24 simulated hours.
 add_executable(bench_column bench_column.cpp)

@@ -14,6 +14,8 @@ endfunction()
 
 verstak_widget_test(test_plotview test_plotview.cpp)
 verstak_widget_test(test_report test_report.cpp)
+verstak_widget_test(test_trendview test_trendview.cpp)
+verstak_widget_test(test_pidscene test_pidscene.cpp)
 # Historian (no display needed): the kill test SIGKILLs historian_writer mid-run.
 add_executable(historian_writer historian_writer.cpp)
 target_link_libraries(historian_writer PRIVATE verstak_widgets verstak_warnings)
