@@ -2,6 +2,367 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ru" sourcelanguage="en">
 <context>
+    <name>ClusterWorkspace</name>
+    <message>
+        <source>Layout search</source>
+        <translation>Поиск компоновки</translation>
+    </message>
+    <message>
+        <source>Search layouts</source>
+        <translation>Искать компоновки</translation>
+    </message>
+    <message>
+        <source>Branch and bound over the permutations of layout_search.movable_modules (the core&apos;s search-layout command)</source>
+        <translation>Метод ветвей и границ по перестановкам layout_search.movable_modules (команда ядра search-layout)</translation>
+    </message>
+    <message>
+        <source>Not searched yet.</source>
+        <translation>Поиск ещё не выполнялся.</translation>
+    </message>
+    <message>
+        <source>Add the best layout to the study</source>
+        <translation>Добавить лучшую компоновку в исследование</translation>
+    </message>
+    <message>
+        <source>The run failed: %1</source>
+        <translation>Расчёт завершился ошибкой: %1</translation>
+    </message>
+    <message>
+        <source>Layout search finished</source>
+        <translation>Поиск компоновки завершён</translation>
+    </message>
+    <message>
+        <source>The layout search failed: %1</source>
+        <translation>Поиск компоновки завершился ошибкой: %1</translation>
+    </message>
+    <message>
+        <source>The layout search was cancelled.</source>
+        <translation>Поиск компоновки отменён.</translation>
+    </message>
+    <message>
+        <source>Layout (module positions)</source>
+        <translation>Компоновка (расположение модулей)</translation>
+    </message>
+    <message>
+        <source>The layout shown in the tool picture; drag a module there onto another port to move or swap it</source>
+        <translation>Компоновка, показанная на схеме установки; перетащите там модуль на другой порт, чтобы переместить его или поменять местами</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Дублировать</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Удалить</translation>
+    </message>
+    <message>
+        <source>Clusters and robots</source>
+        <translation>Кластеры и роботы</translation>
+    </message>
+    <message>
+        <source>cluster</source>
+        <translation>кластер</translation>
+    </message>
+    <message>
+        <source>ports</source>
+        <translation>порты</translation>
+    </message>
+    <message>
+        <source>arms</source>
+        <translation>руки</translation>
+    </message>
+    <message>
+        <source>ω, rad/s</source>
+        <translation>ω, рад/с</translation>
+    </message>
+    <message>
+        <source>pick, s</source>
+        <translation>захв., с</translation>
+    </message>
+    <message>
+        <source>place, s</source>
+        <translation>уклад., с</translation>
+    </message>
+    <message>
+        <source>rests at</source>
+        <translation>покой</translation>
+    </message>
+    <message>
+        <source>Ports are equally spaced; a move takes rotation angle / ω + pick + place</source>
+        <translation>Порты расположены равномерно; перенос длится угол поворота / ω + захват + укладка</translation>
+    </message>
+    <message>
+        <source>Lot (wafers per type)</source>
+        <translation>Партия (пластин каждого типа)</translation>
+    </message>
+    <message>
+        <source>Recipes (route and operation durations)</source>
+        <translation>Рецепты (маршрут и длительности операций)</translation>
+    </message>
+    <message>
+        <source>type</source>
+        <translation>тип</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>шаг</translation>
+    </message>
+    <message>
+        <source>module</source>
+        <translation>модуль</translation>
+    </message>
+    <message>
+        <source>duration, s</source>
+        <translation>время, с</translation>
+    </message>
+    <message>
+        <source>Add operation</source>
+        <translation>Добавить операцию</translation>
+    </message>
+    <message>
+        <source>Append an operation to the route of the selected row&apos;s wafer type</source>
+        <translation>Добавить операцию в конец маршрута типа пластин выбранной строки</translation>
+    </message>
+    <message>
+        <source>Remove operation</source>
+        <translation>Удалить операцию</translation>
+    </message>
+    <message>
+        <source>Add wafer type</source>
+        <translation>Добавить тип пластин</translation>
+    </message>
+    <message>
+        <source>A new wafer type with the route of the selected row&apos;s type</source>
+        <translation>Новый тип пластин с маршрутом типа выбранной строки</translation>
+    </message>
+    <message>
+        <source>Remove wafer type</source>
+        <translation>Удалить тип пластин</translation>
+    </message>
+    <message>
+        <source>Run: all launch orders of every layout  (F5)</source>
+        <translation>Запуск: все порядки запуска всех компоновок  (F5)</translation>
+    </message>
+    <message>
+        <source>Rename study</source>
+        <translation>переименование исследования</translation>
+    </message>
+    <message>
+        <source>Edit description</source>
+        <translation>изменение описания</translation>
+    </message>
+    <message>
+        <source>waiting (blocked in a module, held on an arm)</source>
+        <translation>ожидание (блокировка в модуле, удержание на руке)</translation>
+    </message>
+    <message>
+        <source>Gantt charts of layout</source>
+        <translation>Диаграммы Ганта компоновки</translation>
+    </message>
+    <message>
+        <source>wheel: zoom · drag: pan · double-click: all</source>
+        <translation>колесо: масштаб · перетаскивание: сдвиг · двойной щелчок: всё</translation>
+    </message>
+    <message>
+        <source>Export image…</source>
+        <translation>Экспорт изображения…</translation>
+    </message>
+    <message>
+        <source>Export events CSV…</source>
+        <translation>Экспорт событий в CSV…</translation>
+    </message>
+    <message>
+        <source>Press Run (F5) to search the launch orders of every layout.</source>
+        <translation>Нажмите «Запуск» (F5), чтобы перебрать порядки запуска всех компоновок.</translation>
+    </message>
+    <message>
+        <source>The Gantt charts of the best and the worst launch order appear here after a run.</source>
+        <translation>После расчёта здесь появятся диаграммы Ганта для лучшего и худшего порядков запуска.</translation>
+    </message>
+    <message>
+        <source>New cluster tool</source>
+        <translation>Новая кластерная установка</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Не применено: %1</translation>
+    </message>
+    <message>
+        <source>Move module %1 to port %2</source>
+        <translation>перемещение модуля %1 на порт %2</translation>
+    </message>
+    <message>
+        <source>Swap modules %1 and %2</source>
+        <translation>обмен модулей %1 и %2</translation>
+    </message>
+    <message>
+        <source>%1 wafers of type %2</source>
+        <translation>пластин типа %2: %1</translation>
+    </message>
+    <message>
+        <source>Type %1 step %2: module %3, %4 s</source>
+        <translation>тип %1, шаг %2: модуль %3, %4 с</translation>
+    </message>
+    <message>
+        <source>Add an operation to type %1</source>
+        <translation>добавление операции в тип %1</translation>
+    </message>
+    <message>
+        <source>Remove step %1 of type %2</source>
+        <translation>удаление шага %1 типа %2</translation>
+    </message>
+    <message>
+        <source>Add wafer type %1</source>
+        <translation>добавление типа пластин %1</translation>
+    </message>
+    <message>
+        <source>Remove wafer type %1</source>
+        <translation>удаление типа пластин %1</translation>
+    </message>
+    <message>
+        <source>%1 (copy)</source>
+        <translation>%1 (копия)</translation>
+    </message>
+    <message>
+        <source>Duplicate layout %1</source>
+        <translation>дублирование компоновки %1</translation>
+    </message>
+    <message>
+        <source>Remove layout %1</source>
+        <translation>удаление компоновки %1</translation>
+    </message>
+    <message>
+        <source>best of the layout search (%1 s)</source>
+        <translation>лучшая по поиску компоновки (%1 с)</translation>
+    </message>
+    <message>
+        <source>Add layout %1</source>
+        <translation>добавление компоновки %1</translation>
+    </message>
+    <message>
+        <source>Not applied: the duration of type %1 step %2 must be a number of seconds, not “%3”.</source>
+        <translation>Не применено: длительность шага %2 типа %1 должна быть числом секунд, а не «%3».</translation>
+    </message>
+    <message>
+        <source>Not applied: %1 of cluster %2 must be %3, not “%4”.</source>
+        <translation>Не применено: поле «%1» кластера %2 должно быть %3, а не «%4».</translation>
+    </message>
+    <message>
+        <source>a whole number</source>
+        <translation>целым числом</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>числом</translation>
+    </message>
+    <message>
+        <source>Cluster %1: %2 = %3</source>
+        <translation>кластер %1: %2 = %3</translation>
+    </message>
+    <message>
+        <source>The tool cannot be drawn:
+%1</source>
+        <translation>Установку невозможно нарисовать:
+%1</translation>
+    </message>
+    <message>
+        <source>The study has changed since the last run: press Run (F5) to update the results.</source>
+        <translation>Исследование изменилось после последнего расчёта: нажмите «Запуск» (F5), чтобы обновить результаты.</translation>
+    </message>
+    <message>
+        <source>ω = %1 rad/s = %2π rad/s</source>
+        <translation>ω = %1 рад/с = %2π рад/с</translation>
+    </message>
+    <message>
+        <source> wafers</source>
+        <translation> пласт.</translation>
+    </message>
+    <message>
+        <source>Type %1</source>
+        <translation>Тип %1</translation>
+    </message>
+    <message>
+        <source>✓ The study is valid.</source>
+        <translation>✓ Исследование корректно.</translation>
+    </message>
+    <message>
+        <source>%1 — min %2 s, max %3 s</source>
+        <translation>%1 — мин. %2 с, макс. %3 с</translation>
+    </message>
+    <message>
+        <source>type %1</source>
+        <translation>тип %1</translation>
+    </message>
+    <message>
+        <source>lot time %1 s</source>
+        <translation>время партии %1 с</translation>
+    </message>
+    <message>
+        <source>wafer %1 (type %2): %3</source>
+        <translation>пластина %1 (тип %2): %3</translation>
+    </message>
+    <message>
+        <source> at port %1</source>
+        <translation> у порта %1</translation>
+    </message>
+    <message>
+        <source>Layout %1, best launch order (%2): lot time %3 s</source>
+        <translation>Компоновка %1, лучший порядок запуска (%2): время партии %3 с</translation>
+    </message>
+    <message>
+        <source>Layout %1, worst launch order (%2): lot time %3 s</source>
+        <translation>Компоновка %1, худший порядок запуска (%2): время партии %3 с</translation>
+    </message>
+    <message>
+        <source>The Gantt chart cannot be shown: %1</source>
+        <translation>Диаграмму Ганта невозможно показать: %1</translation>
+    </message>
+    <message>
+        <source>Cannot search: %1</source>
+        <translation>Поиск невозможен: %1</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Поиск…</translation>
+    </message>
+    <message>
+        <source>Searching layouts…</source>
+        <translation>Поиск компоновок…</translation>
+    </message>
+    <message>
+        <source>None of the %1 layouts can finish the lot.</source>
+        <translation>Ни одна из компоновок (%1) не может завершить партию.</translation>
+    </message>
+    <message>
+        <source>Best layout: %1
+lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
+%6 layouts: %7 evaluated, %8 pruned by the bound, %9 deadlocked</source>
+        <translation>Лучшая компоновка: %1
+время партии %2 с при порядке %3; нижняя граница %4 с (разрыв %5 %)
+компоновок: %6; рассчитано %7, отсечено по границе %8, с взаимной блокировкой %9</translation>
+    </message>
+    <message>
+        <source>Run the study first: the report shows the results of the last run.</source>
+        <translation>Сначала запустите исследование: в отчёте приводятся результаты последнего расчёта.</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Результаты</translation>
+    </message>
+    <message>
+        <source>Routes of the wafer types per layout (module(ring))</source>
+        <translation>Маршруты типов пластин по компоновкам (модуль(кольцо))</translation>
+    </message>
+    <message>
+        <source>Gantt charts of layout %1: the best launch order above, the worst below. Rows: modules, link buffers, robot arms with their utilisation; bars: wafers by type (thin: waiting); highlighted: the bottleneck row.</source>
+        <translation>Диаграммы Ганта компоновки %1: сверху лучший порядок запуска, снизу худший. Строки: модули, буферы связи, руки роботов с их загрузкой; полосы: пластины по типам (тонкие — ожидание); выделена строка узкого места.</translation>
+    </message>
+    <message>
+        <source>Cluster</source>
+        <translation>Кластер</translation>
+    </message>
+</context>
+<context>
     <name>ColourPerceptionPanel</name>
     <message>
         <source>Run the study to see the test colours under each lamp.</source>
@@ -34,6 +395,485 @@
     <message>
         <source>&lt;br&gt;out of the sRGB gamut: %1</source>
         <translation>&lt;br&gt;вне охвата sRGB: %1</translation>
+    </message>
+</context>
+<context>
+    <name>DockWorkspace</name>
+    <message>
+        <source>The run failed: %1</source>
+        <translation>Расчёт завершился ошибкой: %1</translation>
+    </message>
+    <message>
+        <source>uniform on ±limit</source>
+        <translation>равномерное на ±пределе</translation>
+    </message>
+    <message>
+        <source>normal, σ = limit/3</source>
+        <translation>нормальное, σ = предел/3</translation>
+    </message>
+    <message>
+        <source>How the error is spread within its passport limit (Monte Carlo and first-order σ)</source>
+        <translation>Как ошибка распределена в пределах паспортного допуска (Монте-Карло и σ первого порядка)</translation>
+    </message>
+    <message>
+        <source>Dock and pre-dock area (dock frame: x along, y across, z up)</source>
+        <translation>Док и придоковая зона (оси: x вдоль, y поперёк, z вверх)</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> м</translation>
+    </message>
+    <message>
+        <source>length</source>
+        <translation>длина</translation>
+    </message>
+    <message>
+        <source>width</source>
+        <translation>ширина</translation>
+    </message>
+    <message>
+        <source>depth</source>
+        <translation>глубина</translation>
+    </message>
+    <message>
+        <source>pre-dock x from</source>
+        <translation>зона: x от</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>до</translation>
+    </message>
+    <message>
+        <source>y from</source>
+        <translation>y от</translation>
+    </message>
+    <message>
+        <source>ground z</source>
+        <translation>z земли</translation>
+    </message>
+    <message>
+        <source>The dock floor is at z = −depth; the pre-dock area is where stations may stand (and where the placement heat map is drawn)</source>
+        <translation>Дно дока на z = −глубина; в придоковой зоне могут стоять станции (там же строится тепловая карта расстановки)</translation>
+    </message>
+    <message>
+        <source>Ship pose: origin O1 = (a, b, c), turned ψ → ϑ → γ</source>
+        <translation>Положение судна: O1 = (a, b, c), повороты ψ → ϑ → γ</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>yaw about z</source>
+        <translation>рыскание вокруг z</translation>
+    </message>
+    <message>
+        <source>pitch about y (within ±89°)</source>
+        <translation>дифферент вокруг y (в пределах ±89°)</translation>
+    </message>
+    <message>
+        <source>roll about x</source>
+        <translation>крен вокруг x</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Добавить</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Удалить</translation>
+    </message>
+    <message>
+        <source>Add %1</source>
+        <translation>добавление строки (%1)</translation>
+    </message>
+    <message>
+        <source>Remove %1</source>
+        <translation>удаление строки (%1)</translation>
+    </message>
+    <message>
+        <source>Edit %1</source>
+        <translation>правка таблицы (%1)</translation>
+    </message>
+    <message>
+        <source>Stations (theodolites)</source>
+        <translation>Станции (теодолиты)</translation>
+    </message>
+    <message>
+        <source>geodetic network (stations on known points)</source>
+        <translation>геодезическая сеть (станции на известных пунктах)</translation>
+    </message>
+    <message>
+        <source>isolated bases tied by common points</source>
+        <translation>изолированные базы, связанные общими точками</translation>
+    </message>
+    <message>
+        <source>Approach</source>
+        <translation>Схема</translation>
+    </message>
+    <message>
+        <source>Station positions in the dock frame, m; isolated approach: the base of each (base 0 is tied to the dock)</source>
+        <translation>Положения станций в системе дока, м; для изолированных баз — база каждой (база 0 привязана к доку)</translation>
+    </message>
+    <message>
+        <source>station</source>
+        <translation>станция</translation>
+    </message>
+    <message>
+        <source>Blocks (boxes in drawing coordinates, m)</source>
+        <translation>Блоки (габариты по чертежу, м)</translation>
+    </message>
+    <message>
+        <source>block</source>
+        <translation>блок</translation>
+    </message>
+    <message>
+        <source>Characteristic points (drawing coordinates x1, y1, z1, m)</source>
+        <translation>Характерные точки (по чертежу x1, y1, z1, м)</translation>
+    </message>
+    <message>
+        <source>block: the block the point belongs to (a new name adds a block); stations: who sights it, comma-separated (empty = every station of its base)</source>
+        <translation>блок: блок, которому принадлежит точка (новое имя добавляет блок); станции: кто её визирует, через запятую (пусто — все станции её базы)</translation>
+    </message>
+    <message>
+        <source>block 1</source>
+        <translation>блок 1</translation>
+    </message>
+    <message>
+        <source>point</source>
+        <translation>точка</translation>
+    </message>
+    <message>
+        <source>Common points (dock frame, m): marks both bases sight</source>
+        <translation>Общие точки (док, м): марки, видимые с обеих баз</translation>
+    </message>
+    <message>
+        <source>common point</source>
+        <translation>общая точка</translation>
+    </message>
+    <message>
+        <source>Instrument passport and other error limits</source>
+        <translation>Паспорт прибора и прочие пределы ошибок</translation>
+    </message>
+    <message>
+        <source> ″</source>
+        <translation> ″</translation>
+    </message>
+    <message>
+        <source>δT: the theodolite&apos;s angle error limit (azimuth and elevation), arc-seconds</source>
+        <translation>δT: предельная ошибка угла теодолита (азимут и угол места), угловые секунды</translation>
+    </message>
+    <message>
+        <source>angle δT</source>
+        <translation>угол δT</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> мм</translation>
+    </message>
+    <message>
+        <source>Station (network point) errors Δx0, Δy0, Δz0</source>
+        <translation>Ошибки станций (пунктов сети) Δx0, Δy0, Δz0</translation>
+    </message>
+    <message>
+        <source>Pose errors Δa, Δb, Δc and Δψ, Δϑ, Δγ</source>
+        <translation>Ошибки положения Δa, Δb, Δc и Δψ, Δϑ, Δγ</translation>
+    </message>
+    <message>
+        <source>Drawing coordinate errors Δx1, Δy1, Δz1</source>
+        <translation>Ошибки координат чертежа Δx1, Δy1, Δz1</translation>
+    </message>
+    <message>
+        <source>Measured angles</source>
+        <translation>Измеренные углы</translation>
+    </message>
+    <message>
+        <source>A, °</source>
+        <translation>A, °</translation>
+    </message>
+    <message>
+        <source>φ, °</source>
+        <translation>φ, °</translation>
+    </message>
+    <message>
+        <source>Import CSV…</source>
+        <translation>Импорт CSV…</translation>
+    </message>
+    <message>
+        <source>Columns point, station, A_deg, phi_deg separated by &apos;,&apos;, &apos;;&apos; or tab (decimal comma with &apos;;&apos; or tab); a header line and # comments are allowed</source>
+        <translation>Столбцы point, station, A_deg, phi_deg через «,», «;» или табуляцию (десятичная запятая — при «;» или табуляции); допускаются строка заголовка и комментарии #</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Очистить</translation>
+    </message>
+    <message>
+        <source>Analysis</source>
+        <translation>Анализ</translation>
+    </message>
+    <message>
+        <source>The point of the error-vs-angle and error-vs-common-points figures</source>
+        <translation>Точка для графиков зависимости ошибки от угла и от числа общих точек</translation>
+    </message>
+    <message>
+        <source>Figures for point</source>
+        <translation>Графики для точки</translation>
+    </message>
+    <message>
+        <source>Placement heat map</source>
+        <translation>Тепловая карта расстановки</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>при переносе</translation>
+    </message>
+    <message>
+        <source>   error of point</source>
+        <translation>   ошибка точки</translation>
+    </message>
+    <message>
+        <source>   grid</source>
+        <translation>   сетка</translation>
+    </message>
+    <message>
+        <source>Monte Carlo seed</source>
+        <translation>Зерно Монте-Карло</translation>
+    </message>
+    <message>
+        <source>coverage probability</source>
+        <translation>вероятность охвата</translation>
+    </message>
+    <message>
+        <source>at most trials</source>
+        <translation>не более испытаний</translation>
+    </message>
+    <message>
+        <source>Run  (F5)</source>
+        <translation>Запуск  (F5)</translation>
+    </message>
+    <message>
+        <source>Rename study</source>
+        <translation>переименование исследования</translation>
+    </message>
+    <message>
+        <source>Edit description</source>
+        <translation>изменение описания</translation>
+    </message>
+    <message>
+        <source>Edit dock</source>
+        <translation>изменение дока</translation>
+    </message>
+    <message>
+        <source>Edit pre-dock area</source>
+        <translation>изменение придоковой зоны</translation>
+    </message>
+    <message>
+        <source>Edit ship pose</source>
+        <translation>изменение положения судна</translation>
+    </message>
+    <message>
+        <source>Edit δT</source>
+        <translation>изменение δT</translation>
+    </message>
+    <message>
+        <source>Edit station errors</source>
+        <translation>изменение ошибок станций</translation>
+    </message>
+    <message>
+        <source>Edit pose errors</source>
+        <translation>изменение ошибок положения</translation>
+    </message>
+    <message>
+        <source>Edit drawing errors</source>
+        <translation>изменение ошибок чертежа</translation>
+    </message>
+    <message>
+        <source>Edit coverage</source>
+        <translation>изменение вероятности охвата</translation>
+    </message>
+    <message>
+        <source>Change distribution</source>
+        <translation>смена распределения</translation>
+    </message>
+    <message>
+        <source>Change approach</source>
+        <translation>смена схемы</translation>
+    </message>
+    <message>
+        <source>Change analysis</source>
+        <translation>изменение анализа</translation>
+    </message>
+    <message>
+        <source>3D view</source>
+        <translation>3D-вид</translation>
+    </message>
+    <message>
+        <source>Working area</source>
+        <translation>Рабочая зона</translation>
+    </message>
+    <message>
+        <source>Frame the stations and the measured points instead of the whole dock</source>
+        <translation>Показать станции и измеряемые точки вместо всего дока</translation>
+    </message>
+    <message>
+        <source>Views</source>
+        <translation>Виды</translation>
+    </message>
+    <message>
+        <source>Isometric</source>
+        <translation>Изометрия</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Сверху</translation>
+    </message>
+    <message>
+        <source>Front</source>
+        <translation>Спереди</translation>
+    </message>
+    <message>
+        <source> Ellipsoids ×</source>
+        <translation> Эллипсоиды ×</translation>
+    </message>
+    <message>
+        <source>The 95 % error ellipsoids are drawn this many times larger than they are</source>
+        <translation>Эллипсоиды ошибок 95 % рисуются во столько раз крупнее истинных</translation>
+    </message>
+    <message>
+        <source>Copy table</source>
+        <translation>Копировать таблицу</translation>
+    </message>
+    <message>
+        <source>Copy the table shown below (tab-separated, with its header)</source>
+        <translation>Скопировать таблицу ниже (через табуляцию, с заголовком)</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Экспорт в CSV…</translation>
+    </message>
+    <message>
+        <source>Save the table shown below as CSV</source>
+        <translation>Сохранить таблицу ниже в CSV</translation>
+    </message>
+    <message>
+        <source>name</source>
+        <translation>имя</translation>
+    </message>
+    <message>
+        <source>x, m</source>
+        <translation>x, м</translation>
+    </message>
+    <message>
+        <source>y, m</source>
+        <translation>y, м</translation>
+    </message>
+    <message>
+        <source>z, m</source>
+        <translation>z, м</translation>
+    </message>
+    <message>
+        <source>base</source>
+        <translation>база</translation>
+    </message>
+    <message>
+        <source>corner x1</source>
+        <translation>угол x1</translation>
+    </message>
+    <message>
+        <source>y1</source>
+        <translation>y1</translation>
+    </message>
+    <message>
+        <source>z1</source>
+        <translation>z1</translation>
+    </message>
+    <message>
+        <source>size x1</source>
+        <translation>разм. x1</translation>
+    </message>
+    <message>
+        <source>x1</source>
+        <translation>x1</translation>
+    </message>
+    <message>
+        <source>stations</source>
+        <translation>станции</translation>
+    </message>
+    <message>
+        <source>(heat map point or the first)</source>
+        <translation>(точка тепловой карты или первая)</translation>
+    </message>
+    <message>
+        <source>Ellipsoids ×%1</source>
+        <translation>Эллипсоиды ×%1</translation>
+    </message>
+    <message>
+        <source>Import measured angles</source>
+        <translation>Импорт измеренных углов</translation>
+    </message>
+    <message>
+        <source>Measured angles (*.csv *.tsv *.txt);;All files (*)</source>
+        <translation>Измеренные углы (*.csv *.tsv *.txt);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>Not imported: %1</source>
+        <translation>Не импортировано: %1</translation>
+    </message>
+    <message>
+        <source>cannot read %1: %2</source>
+        <translation>не удаётся прочитать %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 has no measured angles</source>
+        <translation>в %1 нет измеренных углов</translation>
+    </message>
+    <message>
+        <source>Import measured angles from %1</source>
+        <translation>импорт измеренных углов из %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n measured angle(s) from %1.</source>
+        <translation>
+            <numerusform>Импортирован %n измеренный угол из %1.</numerusform>
+            <numerusform>Импортировано %n измеренных угла из %1.</numerusform>
+            <numerusform>Импортировано %n измеренных углов из %1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Clear measured angles</source>
+        <translation>очистка измеренных углов</translation>
+    </message>
+    <message>
+        <source>No measured angles: the intersections use the setting-out angles. Import a CSV file of the angles read on the instruments.</source>
+        <translation>Измеренных углов нет: засечки строятся по разбивочным углам. Импортируйте CSV-файл с отсчётами углов на приборах.</translation>
+    </message>
+    <message>
+        <source>The measured angles cannot be read until the study is valid (see below).</source>
+        <translation>Измеренные углы нельзя прочитать, пока исследование некорректно (см. ниже).</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n measured angle(s) from %1.</source>
+        <translation>
+            <numerusform>%n измеренный угол из %1.</numerusform>
+            <numerusform>%n измеренных угла из %1.</numerusform>
+            <numerusform>%n измеренных углов из %1.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n measured angle(s), kept in the study.</source>
+        <translation>
+            <numerusform>%n измеренный угол, хранится в исследовании.</numerusform>
+            <numerusform>%n измеренных угла, хранятся в исследовании.</numerusform>
+            <numerusform>%n измеренных углов, хранятся в исследовании.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>✓ The study is valid.</source>
+        <translation>✓ Исследование корректно.</translation>
+    </message>
+    <message>
+        <source>Dock</source>
+        <translation>Док</translation>
     </message>
 </context>
 <context>
@@ -451,6 +1291,133 @@
     </message>
 </context>
 <context>
+    <name>PointDetailsPanel</name>
+    <message>
+        <source>Click a point or a station in the 3D view, or choose:</source>
+        <translation>Щёлкните точку или станцию в 3D-виде либо выберите:</translation>
+    </message>
+    <message>
+        <source>Run the study to see the numbers of its points.</source>
+        <translation>Запустите исследование, чтобы увидеть числа по его точкам.</translation>
+    </message>
+    <message>
+        <source>Point %1</source>
+        <translation>Точка %1</translation>
+    </message>
+    <message>
+        <source>Station %1</source>
+        <translation>Станция %1</translation>
+    </message>
+    <message>
+        <source>block %1</source>
+        <translation>блок %1</translation>
+    </message>
+    <message>
+        <source>drawing x1, y1, z1, m</source>
+        <translation>чертёж x1, y1, z1, м</translation>
+    </message>
+    <message>
+        <source>nominal x, y, z (dock), m</source>
+        <translation>номинал x, y, z (док), м</translation>
+    </message>
+    <message>
+        <source>Setting-out angles</source>
+        <translation>Разбивочные углы</translation>
+    </message>
+    <message>
+        <source>%1: A, φ, °</source>
+        <translation>%1: A, φ, °</translation>
+    </message>
+    <message>
+        <source>Intersection of the measured lines of sight</source>
+        <translation>Засечка по измеренным визирным лучам</translation>
+    </message>
+    <message>
+        <source>Intersection (setting-out angles: not measured)</source>
+        <translation>Засечка (по разбивочным углам: не измерено)</translation>
+    </message>
+    <message>
+        <source>x, y, z, m</source>
+        <translation>x, y, z, м</translation>
+    </message>
+    <message>
+        <source>miss distance, mm</source>
+        <translation>расхождение лучей, мм</translation>
+    </message>
+    <message>
+        <source>intersection angle γ, °</source>
+        <translation>угол засечки γ, °</translation>
+    </message>
+    <message>
+        <source>Deviation from the drawing (ship frame)</source>
+        <translation>Отклонение от чертежа (система судна)</translation>
+    </message>
+    <message>
+        <source>dx1, dy1, dz1, mm</source>
+        <translation>dx1, dy1, dz1, мм</translation>
+    </message>
+    <message>
+        <source>|d|, mm</source>
+        <translation>|d|, мм</translation>
+    </message>
+    <message>
+        <source>Worst case of (7), all sign combinations (dock frame)</source>
+        <translation>Наихудший случай по (7), все сочетания знаков (система дока)</translation>
+    </message>
+    <message>
+        <source>%1: min … max, mm</source>
+        <translation>%1: мин … макс, мм</translation>
+    </message>
+    <message>
+        <source>First order (dock frame)</source>
+        <translation>Первый порядок (система дока)</translation>
+    </message>
+    <message>
+        <source>σ x, y, z, mm</source>
+        <translation>σ x, y, z, мм</translation>
+    </message>
+    <message>
+        <source>ellipsoid semi-axes 1σ, mm</source>
+        <translation>полуоси эллипсоида 1σ, мм</translation>
+    </message>
+    <message>
+        <source>Monte Carlo, JCGM 101 (dock frame)</source>
+        <translation>Монте-Карло, JCGM 101 (система дока)</translation>
+    </message>
+    <message>
+        <source>%1 % interval %2, mm</source>
+        <translation>интервал %1 % %2, мм</translation>
+    </message>
+    <message>
+        <source>trials</source>
+        <translation>испытаний</translation>
+    </message>
+    <message>
+        <source> (not converged)</source>
+        <translation> (не сошлось)</translation>
+    </message>
+    <message>
+        <source>Setting-out angles of its points</source>
+        <translation>Разбивочные углы её точек</translation>
+    </message>
+    <message>
+        <source>tie of base %1: rms residual, mm</source>
+        <translation>привязка базы %1: СКО невязки, мм</translation>
+    </message>
+    <message>
+        <source>measured ties</source>
+        <translation>измеренных связей</translation>
+    </message>
+    <message>
+        <source>none (no measured angles from both bases)</source>
+        <translation>нет (нет углов, измеренных с обеих баз)</translation>
+    </message>
+    <message>
+        <source>Common point %1</source>
+        <translation>Общая точка %1</translation>
+    </message>
+</context>
+<context>
     <name>ResultsView</name>
     <message>
         <source>Copy table</source>
@@ -467,6 +1434,10 @@
     <message>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>There is no table &quot;%1&quot;.</source>
+        <translation>Таблицы «%1» нет.</translation>
     </message>
 </context>
 <context>
@@ -726,6 +1697,61 @@
     </message>
 </context>
 <context>
+    <name>ToolEditor</name>
+    <message numerus="yes">
+        <source>%1
+%n arm(s)</source>
+        <translation>
+            <numerusform>%1
+%n рука</numerusform>
+            <numerusform>%1
+%n руки</numerusform>
+            <numerusform>%1
+%n рук</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Robot of %1: %2 arm(s), ω = %3 rad/s, pick %4 s, place %5 s</source>
+        <translation>Робот %1: рук — %2, ω = %3 рад/с, захват %4 с, укладка %5 с</translation>
+    </message>
+    <message>
+        <source>Port %1:%2 (free)</source>
+        <translation>Порт %1:%2 (свободен)</translation>
+    </message>
+    <message>
+        <source>IN</source>
+        <translation>ВХОД</translation>
+    </message>
+    <message>
+        <source>Input load lock (the whole lot, in launch order)</source>
+        <translation>Входной шлюз загрузки (вся партия в порядке запуска)</translation>
+    </message>
+    <message>
+        <source>OUT</source>
+        <translation>ВЫХОД</translation>
+    </message>
+    <message>
+        <source>Output load lock</source>
+        <translation>Выходной шлюз загрузки</translation>
+    </message>
+    <message>
+        <source>Link buffer %1: holds one wafer, dwell %2 s</source>
+        <translation>Буфер связи %1: вмещает одну пластину, выдержка %2 с</translation>
+    </message>
+    <message>
+        <source>type %1 step %2 (%3 s)</source>
+        <translation>тип %1, шаг %2 (%3 с)</translation>
+    </message>
+    <message>
+        <source>Module %1 at port %2:%3 — %4. Drag it onto another port to move or swap it.</source>
+        <translation>Модуль %1 у порта %2:%3 — %4. Перетащите его на другой порт, чтобы переместить или поменять местами.</translation>
+    </message>
+    <message>
+        <source>not used by any recipe</source>
+        <translation>не используется ни одним рецептом</translation>
+    </message>
+</context>
+<context>
     <name>VtkView</name>
     <message>
         <source>Reset camera</source>
@@ -883,6 +1909,53 @@
     <message>
         <source>Unknown figure format &apos;%1&apos; (expected png, svg, pdf or csv)</source>
         <translation>Неизвестный формат рисунка «%1» (ожидается png, svg, pdf или csv)</translation>
+    </message>
+</context>
+<context>
+    <name>verstak::GanttView</name>
+    <message>
+        <source>time, s</source>
+        <translation>время, с</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>ожидание</translation>
+    </message>
+    <message>
+        <source>Copy image to clipboard</source>
+        <translation>Копировать изображение в буфер обмена</translation>
+    </message>
+    <message>
+        <source>%1 … %2 s (%3 s)</source>
+        <translation>%1 … %2 с (%3 с)</translation>
+    </message>
+    <message>
+        <source>bottleneck (highest utilisation)</source>
+        <translation>узкое место (наибольшая загрузка)</translation>
+    </message>
+    <message>
+        <source> — bottleneck: %1 (%2)</source>
+        <translation> — узкое место: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Reset view</source>
+        <translation>Сбросить вид</translation>
+    </message>
+    <message>
+        <source>Export image…</source>
+        <translation>Экспорт изображения…</translation>
+    </message>
+    <message>
+        <source>Export bars as CSV…</source>
+        <translation>Экспорт полос в CSV…</translation>
+    </message>
+    <message>
+        <source>Cannot render a %1×%2 image</source>
+        <translation>Не удалось отрисовать изображение %1×%2</translation>
+    </message>
+    <message>
+        <source>Export bars as CSV</source>
+        <translation>Экспорт полос в CSV</translation>
     </message>
 </context>
 <context>
