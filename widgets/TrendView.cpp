@@ -53,7 +53,7 @@ void useTimeTicker(QCPAxis* axis)
 {
     auto ticker = QSharedPointer<QCPAxisTickerTime>::create();
     ticker->setTimeFormat(QStringLiteral("%h:%m"));
-    ticker->setTickCount(4);
+    ticker->setTickCount(3);
     axis->setTicker(ticker);
 }
 
