@@ -37,7 +37,7 @@
 
 class QCPGraph;
 class QCPGraphData;
-template <class T>
+template <typename T> // "typename": lupdate misreads "class T" and files the strings under ::TrendView
 class QCPDataContainer;
 using QCPGraphDataContainer = QCPDataContainer<QCPGraphData>;
 class QCPItemStraightLine;

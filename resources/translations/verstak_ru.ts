@@ -2460,25 +2460,6 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
     </message>
 </context>
 <context>
-    <name>TrendView</name>
-    <message>
-        <source>simulated time</source>
-        <translation>модельное время</translation>
-    </message>
-    <message>
-        <source>time, s</source>
-        <translation>время, с</translation>
-    </message>
-    <message>
-        <source>low limit</source>
-        <translation>нижняя граница</translation>
-    </message>
-    <message>
-        <source>high limit</source>
-        <translation>верхняя граница</translation>
-    </message>
-</context>
-<context>
     <name>VtkView</name>
     <message>
         <source>Reset camera</source>
@@ -2936,6 +2917,25 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
     <message>
         <source>Results</source>
         <translation>Результаты</translation>
+    </message>
+</context>
+<context>
+    <name>verstak::TrendView</name>
+    <message>
+        <source>simulated time</source>
+        <translation type="unfinished">модельное время</translation>
+    </message>
+    <message>
+        <source>time, s</source>
+        <translation type="unfinished">время, с</translation>
+    </message>
+    <message>
+        <source>low limit</source>
+        <translation type="unfinished">нижняя граница</translation>
+    </message>
+    <message>
+        <source>high limit</source>
+        <translation type="unfinished">верхняя граница</translation>
     </message>
 </context>
 </TS>
