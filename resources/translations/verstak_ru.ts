@@ -2923,19 +2923,19 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
     <name>verstak::TrendView</name>
     <message>
         <source>simulated time</source>
-        <translation type="unfinished">модельное время</translation>
+        <translation>модельное время</translation>
     </message>
     <message>
         <source>time, s</source>
-        <translation type="unfinished">время, с</translation>
+        <translation>время, с</translation>
     </message>
     <message>
         <source>low limit</source>
-        <translation type="unfinished">нижняя граница</translation>
+        <translation>нижняя граница</translation>
     </message>
     <message>
         <source>high limit</source>
-        <translation type="unfinished">верхняя граница</translation>
+        <translation>верхняя граница</translation>
     </message>
 </context>
 </TS>
