@@ -16,11 +16,8 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLineEdit>
 #include <QMessageBox>
-#include <QPlainTextEdit>
 #include <QPushButton>
-#include <QScrollArea>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
@@ -79,21 +76,9 @@ ClusterWorkspace::ClusterWorkspace(QWidget* parent)
     : Workspace("cluster", parent), searchRunner_(new TaskRunner(this)), results_(new ResultsView(this))
 {
     setObjectName(QStringLiteral("ClusterWorkspace"));
-    auto* splitter = new QSplitter(Qt::Horizontal, this);
+    QWidget* editor = buildEditor();
 
-    auto* left = new QWidget(splitter);
-    auto* leftLayout = new QVBoxLayout(left);
-    leftLayout->setContentsMargins(0, 0, 0, 0);
-    auto* scroll = new QScrollArea(left);
-    scroll->setWidgetResizable(true);
-    scroll->setWidget(buildEditor());
-    scroll->setMinimumWidth(380);
-    leftLayout->addWidget(scroll, 1);
-    leftLayout->addWidget(validation_);
-    leftLayout->addWidget(runButton_);
-    leftLayout->addWidget(new TaskProgressPanel(taskRunner(), left));
-
-    auto* searchBox = new QGroupBox(tr("Layout search"), left);
+    auto* searchBox = new QGroupBox(tr("Layout search"), this);
     auto* searchLayout = new QVBoxLayout(searchBox);
     searchButton_ = new QPushButton(tr("Search layouts"), searchBox);
     searchButton_->setObjectName(QStringLiteral("searchLayoutsButton"));
@@ -110,22 +95,8 @@ ClusterWorkspace::ClusterWorkspace(QWidget* parent)
     searchLayout->addWidget(new TaskProgressPanel(searchRunner_, searchBox));
     searchLayout->addWidget(searchSummary_);
     searchLayout->addWidget(addBestLayout_);
-    leftLayout->addWidget(searchBox);
-    splitter->addWidget(left);
-    splitter->addWidget(buildResults());
-    splitter->setStretchFactor(0, 0);
-    splitter->setStretchFactor(1, 1);
-    splitter->setSizes({400, 1000});
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(splitter);
-
-    connect(taskRunner(), &TaskRunner::started, this, [this] { runButton_->setEnabled(false); });
-    connect(taskRunner(), &TaskRunner::finished, this, [this] { runButton_->setEnabled(true); });
-    connect(taskRunner(), &TaskRunner::failed, this, [this](const QString& error) {
-        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        validation_->setText(tr("The run failed: %1").arg(error));
-    });
+    setupLayout(editor, 380, buildResults(), {400, 1000}, tr("Run: all launch orders of every layout  (F5)"), searchBox);
+    showRunFailures();
     connect(searchRunner_, &TaskRunner::started, this, [this] { searchButton_->setEnabled(false); });
     connect(searchRunner_, &TaskRunner::finished, this, [this] { searchButton_->setEnabled(true); });
     connect(searchRunner_, &TaskRunner::succeeded, this, [this](const verstak::RunOutput& output) {
@@ -145,7 +116,7 @@ QWidget* ClusterWorkspace::buildEditor()
     auto* panel = new QWidget;
     auto* column = new QVBoxLayout(panel);
     column->addWidget(createExamplesBox(panel));
-    column->addWidget(createStudyBox(panel, &name_, &description_));
+    column->addWidget(createStudyBox(panel));
 
     // Layouts: which one the tool picture shows and edits.
     auto* layoutBox = new QGroupBox(tr("Layout (module positions)"), panel);
@@ -240,27 +211,6 @@ QWidget* ClusterWorkspace::buildEditor()
     column->addWidget(recipeBox);
     column->addStretch(1);
 
-    validation_ = new QLabel(this);
-    validation_->setWordWrap(true);
-    validation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    runButton_ = new QPushButton(tr("Run: all launch orders of every layout  (F5)"), this);
-    runButton_->setObjectName(QStringLiteral("runButton"));
-    connect(runButton_, &QPushButton::clicked, this, &Workspace::runStudy);
-
-    connect(name_, &QLineEdit::editingFinished, this, [this] {
-        if (updating_)
-            return;
-        Json edited = study();
-        edited["name"] = name_->text().toStdString();
-        commitIfValid(edited, tr("Rename study"));
-    });
-    connect(description_, &QPlainTextEdit::textChanged, this, [this] {
-        if (updating_)
-            return;
-        Json edited = study();
-        edited["description"] = description_->toPlainText().toStdString();
-        commitIfValid(edited, tr("Edit description"));
-    });
     return panel;
 }
 
@@ -331,31 +281,9 @@ verstak::PlotView* ClusterWorkspace::currentPlot() const
 
 // ---- edits -------------------------------------------------------------------------------
 
-bool ClusterWorkspace::commitIfValid(const Json& edited, const QString& description)
+void ClusterWorkspace::commitEdit(const Json& edited, const QString& description)
 {
-    try
-    {
-        validateStudy(edited, source());
-    }
-    catch (const std::exception& e)
-    {
-        reject(tr("Not applied: %1").arg(text(e.what())));
-        return false;
-    }
-    commitStudy(edited, description);
-    return true;
-}
-
-void ClusterWorkspace::reject(const QString& why)
-{
-    showStudy(); // bring the editors back to the study as it is
-    validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-    validation_->setText(why);
-}
-
-QString ClusterWorkspace::validationMessage() const
-{
-    return validation_->text();
+    commitIfValid(edited, description);
 }
 
 int ClusterWorkspace::editedLayout() const
@@ -554,7 +482,7 @@ void ClusterWorkspace::onRecipeCellChanged(int row, int column)
     const std::optional<double> duration = parseNumber(typed);
     if (!duration)
     {
-        reject(tr("Not applied: the duration of type %1 step %2 must be a number of seconds, not “%3”.")
+        rejectEdit(tr("Not applied: the duration of type %1 step %2 must be a number of seconds, not “%3”.")
                    .arg(key->text())
                    .arg(step + 1)
                    .arg(typed));
@@ -577,7 +505,7 @@ void ClusterWorkspace::onRobotCellChanged(int row, int column)
                                                 : parseNumber(typed);
     if (!value || std::isnan(*value))
     {
-        reject(tr("Not applied: %1 of cluster %2 must be %3, not “%4”.")
+        rejectEdit(tr("Not applied: %1 of cluster %2 must be %3, not “%4”.")
                    .arg(header, text(cluster.value("id", std::string())),
                         integer ? tr("a whole number") : tr("a number"), typed));
         return;
@@ -600,11 +528,8 @@ void ClusterWorkspace::onRobotCellChanged(int row, int column)
 void ClusterWorkspace::showStudy()
 {
     const Json& s = study();
+    showStudyHeader();
     updating_ = true;
-    name_->setText(text(s.value("name", std::string())));
-    name_->setCursorPosition(0);
-    if (description_->toPlainText() != text(s.value("description", std::string())))
-        description_->setPlainText(text(s.value("description", std::string())));
 
     const Json layouts = s.value("layouts", Json::array());
     editedLayout_ = std::clamp(editedLayout_, 0, std::max(static_cast<int>(layouts.size()) - 1, 0));
@@ -722,21 +647,6 @@ void ClusterWorkspace::fillRecipeTable()
     }
     if (selected >= 0 && selected < rows)
         recipes_->setCurrentCell(selected, 0);
-}
-
-void ClusterWorkspace::updateValidation()
-{
-    try
-    {
-        validateStudy(study(), source());
-        validation_->setStyleSheet(QStringLiteral("color: #1b5e20;"));
-        validation_->setText(tr("✓ The study is valid."));
-    }
-    catch (const std::exception& e)
-    {
-        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        validation_->setText(text(e.what()));
-    }
 }
 
 // ---- results -----------------------------------------------------------------------------

@@ -14,8 +14,6 @@ struct GanttChart;
 }
 class QComboBox;
 class QLabel;
-class QLineEdit;
-class QPlainTextEdit;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
@@ -42,8 +40,6 @@ public:
     QTableWidget* recipeTable() const { return recipes_; }
     QTableWidget* robotTable() const { return robots_; }
     TaskRunner* layoutSearchRunner() const { return searchRunner_; }
-    /// The validation line: "✓ The study is valid." or why the last edit was not applied.
-    QString validationMessage() const;
     /// The layout shown in the tool editor (index into the study's layouts).
     int editedLayout() const;
     void setEditedLayout(int layout);
@@ -79,13 +75,11 @@ public slots:
 protected:
     void showStudy() override;
     void showOutput(const verstak::RunOutput& output) override;
+    void commitEdit(const verstak::Json& edited, const QString& description) override;
 
 private:
     QWidget* buildEditor();
     QWidget* buildResults();
-    bool commitIfValid(const verstak::Json& edited, const QString& description);
-    void reject(const QString& why);
-    void updateValidation();
     void fillRecipeTable();
     void fillRobotTable();
     void fillLotSizes();
@@ -95,8 +89,6 @@ private:
     void showLayoutSearch();
     static QString waitingText();
 
-    QLineEdit* name_;
-    QPlainTextEdit* description_;
     QComboBox* layouts_;
     QPushButton* duplicateLayout_;
     QPushButton* removeLayout_;
@@ -109,8 +101,6 @@ private:
     QTableWidget* recipes_;
     QPushButton* addOperation_;
     QPushButton* removeOperation_;
-    QLabel* validation_;
-    QPushButton* runButton_;
     QPushButton* searchButton_;
     QPushButton* addBestLayout_;
     QLabel* searchSummary_;

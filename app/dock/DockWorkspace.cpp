@@ -3,7 +3,6 @@
 #include "MatrixEditor.h"
 #include "ResultsView.h"
 #include "SceneRenderer.h"
-#include "TaskRunner.h"
 #include "VtkView.h"
 #include "common/error.h"
 #include "dock/PointDetailsPanel.h"
@@ -23,12 +22,9 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLineEdit>
 #include <QMenu>
-#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QRegularExpression>
-#include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
 #include <QSplitter>
@@ -93,39 +89,11 @@ DockWorkspace::DockWorkspace(QWidget* parent)
       results_(new ResultsView(this))
 {
     setObjectName(QStringLiteral("DockWorkspace"));
-    auto* splitter = new QSplitter(Qt::Horizontal, this);
-    auto* left = new QWidget(splitter);
-    auto* leftLayout = new QVBoxLayout(left);
-    leftLayout->setContentsMargins(0, 0, 0, 0);
-    auto* scroll = new QScrollArea(left);
-    scroll->setWidgetResizable(true);
-    scroll->setWidget(buildEditor());
-    scroll->setMinimumWidth(470);
-    leftLayout->addWidget(scroll, 1);
-    leftLayout->addWidget(validation_);
-    leftLayout->addWidget(runButton_);
-    leftLayout->addWidget(new TaskProgressPanel(taskRunner(), left));
-    splitter->addWidget(left);
-    splitter->addWidget(buildResults());
-    splitter->setStretchFactor(0, 0);
-    splitter->setStretchFactor(1, 1);
-    splitter->setSizes({480, 1000});
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(splitter);
-
-    connect(taskRunner(), &TaskRunner::started, this, [this] { runButton_->setEnabled(false); });
-    connect(taskRunner(), &TaskRunner::finished, this, [this] { runButton_->setEnabled(true); });
-    connect(taskRunner(), &TaskRunner::failed, this, [this](const QString& error) {
-        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        validation_->setText(tr("The run failed: %1").arg(error));
-    });
-    // A run takes about a second: every valid edit, undo and redo shows its results. A
-    // freshly loaded study (empty history) is run by runsOnLoad().
-    connect(undoStack(), &QUndoStack::indexChanged, this, [this] {
-        if (undoStack()->count() > 0 && validation_->property("valid").toBool())
-            runStudy();
-    });
+    QWidget* editor = buildEditor(); // first, as always (argument order is unspecified)
+    setupLayout(editor, 470, buildResults(), {480, 1000});
+    showRunFailures();
+    // A run takes about a second: every valid edit, undo and redo shows its results.
+    runAfterEveryValidEdit();
     connect(view_, &VtkView::pointPicked, details_, [this](const QString& label) { details_->showItem(label); });
 }
 
@@ -154,7 +122,7 @@ QWidget* DockWorkspace::buildEditor()
     auto* panel = new QWidget;
     auto* column = new QVBoxLayout(panel);
     column->addWidget(createExamplesBox(panel));
-    column->addWidget(createStudyBox(panel, &name_, &description_));
+    column->addWidget(createStudyBox(panel));
 
     // ---- dock ----
     auto* dockBox = new QGroupBox(tr("Dock and pre-dock area (dock frame: x along, y across, z up)"), panel);
@@ -398,15 +366,6 @@ QWidget* DockWorkspace::buildEditor()
     column->addWidget(analysisBox);
     column->addStretch(1);
 
-    validation_ = new QLabel(this);
-    validation_->setWordWrap(true);
-    validation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    runButton_ = new QPushButton(tr("Run  (F5)"), this);
-    runButton_->setObjectName(QStringLiteral("runButton"));
-    connect(runButton_, &QPushButton::clicked, this, &Workspace::runStudy);
-
-    connect(name_, &QLineEdit::editingFinished, this, [this] { editorsChanged(tr("Rename study")); });
-    connect(description_, &QPlainTextEdit::textChanged, this, [this] { editorsChanged(tr("Edit description")); });
     auto onValue = [this](QDoubleSpinBox* box, const QString& what) {
         connect(box, &QDoubleSpinBox::valueChanged, this, [this, what] { editorsChanged(what); });
     };
@@ -555,11 +514,8 @@ void DockWorkspace::showStudy()
     const Json& s = study();
     if (undoStack()->count() == 0)
         keepCamera_ = false; // a study was loaded: frame it afresh on its first run
+    showStudyHeader();
     updating_ = true;
-    name_->setText(QString::fromStdString(s.value("name", std::string())));
-    name_->setCursorPosition(0);
-    if (description_->toPlainText() != QString::fromStdString(s.value("description", std::string())))
-        description_->setPlainText(QString::fromStdString(s.value("description", std::string())));
 
     const Json dock = s.value("dock", Json::object());
     dockLength_->setValue(numberAt(dock, "length_m", 200));
@@ -688,9 +644,7 @@ void DockWorkspace::updateApproach()
 
 Json DockWorkspace::studyFromEditors() const
 {
-    Json s = study(); // keep the fields this editor does not show
-    s["name"] = name_->text().toStdString();
-    s["description"] = description_->toPlainText().toStdString();
+    Json s = study(); // keep the fields this editor does not show (and the Study group's)
     s["dock"]["length_m"] = dockLength_->value();
     s["dock"]["width_m"] = dockWidth_->value();
     s["dock"]["depth_m"] = dockDepth_->value();
@@ -906,23 +860,6 @@ void DockWorkspace::showMeasuredAngles()
                                  ? tr("%n measured angle(s) from %1.", nullptr, static_cast<int>(rows.size()))
                                        .arg(QString::fromStdString(measured["csv_file"].get<std::string>()))
                                  : tr("%n measured angle(s), kept in the study.", nullptr, static_cast<int>(rows.size())));
-}
-
-void DockWorkspace::updateValidation()
-{
-    try
-    {
-        validateStudy(study(), source());
-        validation_->setProperty("valid", true);
-        validation_->setStyleSheet(QStringLiteral("color: #1b5e20;"));
-        validation_->setText(tr("✓ The study is valid."));
-    }
-    catch (const std::exception& e)
-    {
-        validation_->setProperty("valid", false);
-        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        validation_->setText(QString::fromStdString(e.what()));
-    }
 }
 
 void DockWorkspace::frameWorkingArea()

@@ -14,8 +14,6 @@ class QComboBox;
 class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
-class QLineEdit;
-class QPlainTextEdit;
 class QPushButton;
 class QCheckBox;
 class QSpinBox;
@@ -65,14 +63,10 @@ private:
     void editorsChanged(const QString& description);
     verstak::Json studyFromEditors() const;
     void showMeasuredAngles();
-    void updateValidation();
     void updateApproach();
     void updateNameLists();
     void importDialog();
 
-    // Study
-    QLineEdit* name_;
-    QPlainTextEdit* description_;
     // Dock and pre-dock area
     QDoubleSpinBox* dockLength_;
     QDoubleSpinBox* dockWidth_;
@@ -113,8 +107,6 @@ private:
     QDoubleSpinBox* coverage_;
     QSpinBox* maxTrials_;
 
-    QLabel* validation_;
-    QPushButton* runButton_;
     QToolBar* toolBar_;
     QDoubleSpinBox* magnification_;
     VtkView* view_;

@@ -1,7 +1,6 @@
 #include "lamps/LampsWorkspace.h"
 
 #include "ResultsView.h"
-#include "TaskRunner.h"
 #include "lamps/ColourPerceptionPanel.h"
 #include "shell/StudyFile.h"
 
@@ -16,11 +15,9 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
 #include <QMimeData>
-#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -68,22 +65,9 @@ LampsWorkspace::LampsWorkspace(QWidget* parent)
     : Workspace("lamps", parent), results_(new ResultsView(this)), colourPanel_(new ColourPerceptionPanel(this))
 {
     setObjectName(QStringLiteral("LampsWorkspace"));
-    auto* splitter = new QSplitter(Qt::Horizontal, this);
-    auto* left = new QWidget(splitter);
-    auto* leftLayout = new QVBoxLayout(left);
-    leftLayout->setContentsMargins(0, 0, 0, 0);
-    auto* scroll = new QScrollArea(left);
-    scroll->setWidgetResizable(true);
-    scroll->setWidget(buildEditor());
-    scroll->setMinimumWidth(360);
-    leftLayout->addWidget(scroll, 1);
-    leftLayout->addWidget(validation_);
-    leftLayout->addWidget(runButton_);
-    leftLayout->addWidget(new TaskProgressPanel(taskRunner(), left));
-    splitter->addWidget(left);
-
+    QWidget* editor = buildEditor();
     // Right: the core's figures and tables above, the colour perception panel below.
-    auto* right = new QSplitter(Qt::Vertical, splitter);
+    auto* right = new QSplitter(Qt::Vertical, this);
     right->addWidget(results_);
     auto* colourBox = new QGroupBox(tr("Colour perception — the eight test colours (reflectance models)"), right);
     auto* colourLayout = new QVBoxLayout(colourBox);
@@ -97,28 +81,10 @@ LampsWorkspace::LampsWorkspace(QWidget* parent)
     right->setStretchFactor(0, 3);
     right->setStretchFactor(1, 2);
     right->setSizes({500, 420});
-    splitter->addWidget(right);
-    splitter->setStretchFactor(0, 0);
-    splitter->setStretchFactor(1, 1);
-    splitter->setSizes({390, 1010});
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(splitter);
-
-    connect(taskRunner(), &TaskRunner::started, this, [this] { runButton_->setEnabled(false); });
-    connect(taskRunner(), &TaskRunner::finished, this, [this] { runButton_->setEnabled(true); });
-    connect(taskRunner(), &TaskRunner::failed, this, [this](const QString& error) {
-        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        validation_->setText(tr("The run failed: %1").arg(error));
-    });
-    // Runs take well under a second: every valid edit, undo and redo shows its results
-    // right away. The index moves after a push has been applied (studyChanged comes too
-    // early: during the first push the stack is still empty). A freshly loaded study
-    // (cleared, empty history) is run by runsOnLoad() instead.
-    connect(undoStack(), &QUndoStack::indexChanged, this, [this] {
-        if (undoStack()->count() > 0 && validation_->property("valid").toBool())
-            runStudy();
-    });
+    setupLayout(editor, 360, right, {390, 1010});
+    showRunFailures();
+    // Runs take well under a second: every valid edit, undo and redo shows its results right away.
+    runAfterEveryValidEdit();
 }
 
 QWidget* LampsWorkspace::buildEditor()
@@ -127,7 +93,7 @@ QWidget* LampsWorkspace::buildEditor()
     auto* column = new QVBoxLayout(panel);
 
     column->addWidget(createExamplesBox(panel));
-    column->addWidget(createStudyBox(panel, &name_, &description_));
+    column->addWidget(createStudyBox(panel));
 
     auto* lampBox = new QGroupBox(tr("Lamps"), panel);
     auto* lampLayout = new QVBoxLayout(lampBox);
@@ -194,27 +160,6 @@ QWidget* LampsWorkspace::buildEditor()
     column->addWidget(optionsBox);
     column->addStretch(1);
 
-    validation_ = new QLabel(this);
-    validation_->setWordWrap(true);
-    validation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    runButton_ = new QPushButton(tr("Run  (F5)"), this);
-    runButton_->setObjectName(QStringLiteral("runButton"));
-    connect(runButton_, &QPushButton::clicked, this, &Workspace::runStudy);
-
-    connect(name_, &QLineEdit::editingFinished, this, [this] {
-        if (updating_)
-            return;
-        verstak::Json edited = study();
-        edited["name"] = name_->text().toStdString();
-        commitIfValid(edited, tr("Rename study"));
-    });
-    connect(description_, &QPlainTextEdit::textChanged, this, [this] {
-        if (updating_)
-            return;
-        verstak::Json edited = study();
-        edited["description"] = description_->toPlainText().toStdString();
-        commitIfValid(edited, tr("Edit description"));
-    });
     connect(lamps_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
         if (updating_)
             return;
@@ -272,21 +217,9 @@ QString LampsWorkspace::storedSpectrumPath(const QString& path) const
     return studyFile.absoluteDir().relativeFilePath(absolute);
 }
 
-bool LampsWorkspace::commitIfValid(const verstak::Json& edited, const QString& description)
+void LampsWorkspace::commitEdit(const verstak::Json& edited, const QString& description)
 {
-    try
-    {
-        validateStudy(edited, source());
-    }
-    catch (const std::exception& e)
-    {
-        showStudy(); // bring the editors back to the study as it is
-        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        validation_->setText(tr("Not applied: %1").arg(QString::fromStdString(e.what())));
-        return false;
-    }
-    commitStudy(edited, description);
-    return true;
+    commitIfValid(edited, description);
 }
 
 bool LampsWorkspace::addCieLamp(const QString& illuminant)
@@ -413,11 +346,8 @@ bool LampsWorkspace::eventFilter(QObject* watched, QEvent* event)
 void LampsWorkspace::showStudy()
 {
     const verstak::Json& s = study();
+    showStudyHeader();
     updating_ = true;
-    name_->setText(QString::fromStdString(s.value("name", std::string())));
-    name_->setCursorPosition(0); // show the start of a long name
-    if (description_->toPlainText() != QString::fromStdString(s.value("description", std::string())))
-        description_->setPlainText(QString::fromStdString(s.value("description", std::string())));
     const int selected = lamps_->currentRow();
     lamps_->clear();
     for (const auto& lamp : s.value("lamps", verstak::Json::array()))
@@ -477,23 +407,6 @@ void LampsWorkspace::showSelectedSource()
     else if (spectrum.contains("daylight_K"))
         text = tr("Spectrum: CIE daylight at %1 K").arg(spectrum["daylight_K"].get<double>());
     sourceDetails_->setText(text);
-}
-
-void LampsWorkspace::updateValidation()
-{
-    try
-    {
-        validateStudy(study(), source());
-        validation_->setProperty("valid", true);
-        validation_->setStyleSheet(QStringLiteral("color: #1b5e20;"));
-        validation_->setText(tr("✓ The study is valid."));
-    }
-    catch (const std::exception& e)
-    {
-        validation_->setProperty("valid", false);
-        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        validation_->setText(QString::fromStdString(e.what()));
-    }
 }
 
 void LampsWorkspace::showOutput(const verstak::RunOutput& output)

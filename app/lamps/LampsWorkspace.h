@@ -10,10 +10,8 @@ class ColourPerceptionPanel;
 class QCheckBox;
 class QComboBox;
 class QLabel;
-class QLineEdit;
 class QListWidget;
 class QListWidgetItem;
-class QPlainTextEdit;
 class QPushButton;
 class QToolButton;
 class ResultsView;
@@ -45,13 +43,11 @@ protected:
     void showStudy() override;
     void showOutput(const verstak::RunOutput& output) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
+    void commitEdit(const verstak::Json& edited, const QString& description) override;
 
 private:
     QWidget* buildEditor();
-    /// Validate `edited` and record it; on failure show why and keep the study as it is.
-    bool commitIfValid(const verstak::Json& edited, const QString& description);
     void importDialog();
-    void updateValidation();
     void updateButtons();
     void showSelectedSource();
     /// `wanted`, or "wanted (2)", "wanted (3)"… if another lamp already has that name.
@@ -60,8 +56,6 @@ private:
     /// study is a file on disk (the core resolves it there), absolute otherwise.
     QString storedSpectrumPath(const QString& path) const;
 
-    QLineEdit* name_;
-    QPlainTextEdit* description_;
     QListWidget* lamps_;
     QToolButton* addCie_;
     QPushButton* import_;
@@ -71,8 +65,6 @@ private:
     QLabel* sourceDetails_;
     QComboBox* whitePoint_;
     QCheckBox* renderColours_;
-    QLabel* validation_;
-    QPushButton* runButton_;
     ResultsView* results_;
     ColourPerceptionPanel* colourPanel_;
     bool updating_ = false;

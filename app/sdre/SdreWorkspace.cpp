@@ -2,7 +2,6 @@
 
 #include "MatrixEditor.h"
 #include "ResultsView.h"
-#include "TaskRunner.h"
 #include "shell/StudyFile.h"
 
 #include <QCheckBox>
@@ -11,13 +10,7 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
-#include <QLabel>
-#include <QLineEdit>
-#include <QPlainTextEdit>
-#include <QPushButton>
-#include <QScrollArea>
 #include <QSpinBox>
-#include <QSplitter>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -43,30 +36,7 @@ QString controllerKey(int which)
 SdreWorkspace::SdreWorkspace(QWidget* parent) : Workspace("sdre", parent), results_(new ResultsView(this))
 {
     setObjectName(QStringLiteral("SdreWorkspace"));
-    auto* splitter = new QSplitter(Qt::Horizontal, this);
-    // Left: the editors scroll; validation, Run and progress stay in view below them.
-    auto* left = new QWidget(splitter);
-    auto* leftLayout = new QVBoxLayout(left);
-    leftLayout->setContentsMargins(0, 0, 0, 0);
-    auto* scroll = new QScrollArea(left);
-    scroll->setWidgetResizable(true);
-    scroll->setWidget(buildEditor());
-    scroll->setMinimumWidth(400);
-    leftLayout->addWidget(scroll, 1);
-    leftLayout->addWidget(validation_);
-    leftLayout->addWidget(runButton_);
-    leftLayout->addWidget(new TaskProgressPanel(taskRunner(), left));
-    splitter->addWidget(left);
-    splitter->addWidget(results_);
-    splitter->setStretchFactor(0, 0);
-    splitter->setStretchFactor(1, 1);
-    splitter->setSizes({430, 970});
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(splitter);
-
-    connect(taskRunner(), &TaskRunner::started, this, [this] { runButton_->setEnabled(false); });
-    connect(taskRunner(), &TaskRunner::finished, this, [this] { runButton_->setEnabled(true); });
+    setupLayout(buildEditor(), 400, results_, {430, 970});
 }
 
 QWidget* SdreWorkspace::buildEditor()
@@ -75,7 +45,7 @@ QWidget* SdreWorkspace::buildEditor()
     auto* column = new QVBoxLayout(panel);
 
     column->addWidget(createExamplesBox(panel));
-    column->addWidget(createStudyBox(panel, &name_, &description_));
+    column->addWidget(createStudyBox(panel));
 
     auto* plantBox = new QGroupBox(tr("Plant  dx/dt = f(x) + B(x)·u,  f(x) = A(x)·x"), panel);
     auto* plantForm = new QFormLayout(plantBox);
@@ -145,17 +115,9 @@ QWidget* SdreWorkspace::buildEditor()
     ctrlForm->addRow(useLqr_);
     column->addWidget(ctrlBox);
 
-    validation_ = new QLabel(this);
-    validation_->setWordWrap(true);
-    validation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    runButton_ = new QPushButton(tr("Run  (F5)"), this);
-    runButton_->setObjectName(QStringLiteral("runButton"));
-    connect(runButton_, &QPushButton::clicked, this, &Workspace::runStudy);
     column->addStretch(1);
 
     // Every editor change becomes one undoable study edit.
-    connect(name_, &QLineEdit::editingFinished, this, [this] { editorsChanged(tr("Rename study")); });
-    connect(description_, &QPlainTextEdit::textChanged, this, [this] { editorsChanged(tr("Edit description")); });
     connect(states_, &QSpinBox::valueChanged, this, [this] { dimensionsChanged(); });
     connect(inputs_, &QSpinBox::valueChanged, this, [this] { dimensionsChanged(); });
     for (auto [editor, what] : {std::pair{f_, tr("Edit f(x)")}, {A_, tr("Edit A(x)")}, {B_, tr("Edit B(x)")},
@@ -195,9 +157,8 @@ QList<QImage> SdreWorkspace::sceneImages() const
 void SdreWorkspace::showStudy()
 {
     const verstak::Json& s = study();
+    showStudyHeader();
     updating_ = true;
-    name_->setText(QString::fromStdString(s.value("name", std::string())));
-    description_->setPlainText(QString::fromStdString(s.value("description", std::string())));
     const verstak::Json plant = s.value("plant", verstak::Json::object());
     states_->setValue(plant.value("states", 1));
     inputs_->setValue(plant.value("inputs", 1));
@@ -240,9 +201,7 @@ void SdreWorkspace::showStudy()
 
 verstak::Json SdreWorkspace::studyFromEditors() const
 {
-    verstak::Json s = study(); // keep fields this editor does not show
-    s["name"] = name_->text().toStdString();
-    s["description"] = description_->toPlainText().toStdString();
+    verstak::Json s = study(); // keep fields this editor does not show (and the Study group's)
     s["plant"]["states"] = states_->value();
     s["plant"]["inputs"] = inputs_->value();
     s["plant"]["f"] = f_->value();
@@ -296,21 +255,6 @@ void SdreWorkspace::dimensionsChanged()
             R_->item(i, i)->setText(QStringLiteral("1"));
     updating_ = false;
     commitStudy(studyFromEditors(), tr("Change dimensions"));
-}
-
-void SdreWorkspace::updateValidation()
-{
-    try
-    {
-        validateStudy(study(), source());
-        validation_->setStyleSheet(QStringLiteral("color: #1b5e20;"));
-        validation_->setText(tr("✓ The study is valid."));
-    }
-    catch (const std::exception& e)
-    {
-        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        validation_->setText(QString::fromStdString(e.what()));
-    }
 }
 
 void SdreWorkspace::showOutput(const verstak::RunOutput& output)

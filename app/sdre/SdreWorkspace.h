@@ -9,10 +9,6 @@ class MatrixEditor;
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
-class QLabel;
-class QLineEdit;
-class QPlainTextEdit;
-class QPushButton;
 class QSpinBox;
 class ResultsView;
 
@@ -38,11 +34,8 @@ private:
     /// Compose the study from the editors and record it as one undoable edit.
     void editorsChanged(const QString& description);
     void dimensionsChanged();
-    void updateValidation();
     verstak::Json studyFromEditors() const;
 
-    QLineEdit* name_;
-    QPlainTextEdit* description_;
     QSpinBox* states_;
     QSpinBox* inputs_;
     MatrixEditor* f_;
@@ -59,8 +52,6 @@ private:
     QCheckBox* useSuboptimal_;
     QCheckBox* useLqr_;
     QDoubleSpinBox* gamma_;
-    QLabel* validation_;
-    QPushButton* runButton_;
     ResultsView* results_;
     bool updating_ = false;
 };

@@ -9,9 +9,14 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QMetaObject>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QVBoxLayout>
 
 #include <utility>
 #include <QUndoCommand>
@@ -123,6 +128,148 @@ QGroupBox* Workspace::createStudyBox(QWidget* parent, QLineEdit** name, QPlainTe
     form->addRow(tr("Name"), *name);
     form->addRow(tr("Description"), *description);
     return box;
+}
+
+QGroupBox* Workspace::createStudyBox(QWidget* parent)
+{
+    QGroupBox* box = createStudyBox(parent, &studyName_, &studyDescription_);
+    connect(studyName_, &QLineEdit::editingFinished, this, [this] {
+        if (showingHeader_)
+            return;
+        verstak::Json edited = study_;
+        edited["name"] = studyName_->text().toStdString();
+        commitEdit(edited, tr("Rename study"));
+    });
+    connect(studyDescription_, &QPlainTextEdit::textChanged, this, [this] {
+        if (showingHeader_)
+            return;
+        verstak::Json edited = study_;
+        edited["description"] = studyDescription_->toPlainText().toStdString();
+        commitEdit(edited, tr("Edit description"));
+    });
+    return box;
+}
+
+void Workspace::showStudyHeader()
+{
+    showingHeader_ = true;
+    studyName_->setText(QString::fromStdString(study_.value("name", std::string())));
+    studyName_->setCursorPosition(0); // show the start of a long name
+    // Only on a change: setPlainText moves the cursor of someone typing in the box.
+    const QString description = QString::fromStdString(study_.value("description", std::string()));
+    if (studyDescription_->toPlainText() != description)
+        studyDescription_->setPlainText(description);
+    showingHeader_ = false;
+}
+
+void Workspace::commitEdit(const verstak::Json& edited, const QString& description)
+{
+    commitStudy(edited, description);
+}
+
+void Workspace::setupLayout(QWidget* editor, int editorMinimumWidth, QWidget* results, const QList<int>& widths,
+                            const QString& runText, QWidget* belowRun)
+{
+    validationLine_ = new QLabel(this);
+    validationLine_->setWordWrap(true);
+    validationLine_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    runButton_ = new QPushButton(runText.isEmpty() ? tr("Run  (F5)") : runText, this);
+    runButton_->setObjectName(QStringLiteral("runButton"));
+    connect(runButton_, &QPushButton::clicked, this, &Workspace::runStudy);
+    connect(runner_, &TaskRunner::started, runButton_, [this] { runButton_->setEnabled(false); });
+    connect(runner_, &TaskRunner::finished, runButton_, [this] { runButton_->setEnabled(true); });
+
+    auto* splitter = new QSplitter(Qt::Horizontal, this);
+    // Left: the editors scroll; validation, Run and progress stay in view below them.
+    auto* left = new QWidget(splitter);
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(left);
+    scroll->setWidgetResizable(true);
+    scroll->setWidget(editor);
+    scroll->setMinimumWidth(editorMinimumWidth);
+    leftLayout->addWidget(scroll, 1);
+    leftLayout->addWidget(validationLine_);
+    leftLayout->addWidget(runButton_);
+    leftLayout->addWidget(new TaskProgressPanel(runner_, left));
+    if (belowRun)
+        leftLayout->addWidget(belowRun);
+    splitter->addWidget(left);
+    splitter->addWidget(results);
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+    splitter->setSizes(widths);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(splitter);
+}
+
+void Workspace::updateValidation()
+{
+    try
+    {
+        validateStudy(study_, source_);
+        validationLine_->setProperty("valid", true);
+        validationLine_->setStyleSheet(QStringLiteral("color: #1b5e20;"));
+        validationLine_->setText(tr("✓ The study is valid."));
+    }
+    catch (const std::exception& e)
+    {
+        validationLine_->setProperty("valid", false);
+        validationLine_->setStyleSheet(QStringLiteral("color: #b00020;"));
+        validationLine_->setText(QString::fromStdString(e.what()));
+    }
+}
+
+bool Workspace::studyIsValid() const
+{
+    return validationLine_->property("valid").toBool();
+}
+
+QString Workspace::validationMessage() const
+{
+    return validationLine_ ? validationLine_->text() : QString();
+}
+
+bool Workspace::commitIfValid(const verstak::Json& edited, const QString& description)
+{
+    try
+    {
+        validateStudy(edited, source_);
+    }
+    catch (const std::exception& e)
+    {
+        rejectEdit(tr("Not applied: %1").arg(QString::fromStdString(e.what())));
+        return false;
+    }
+    commitStudy(edited, description);
+    return true;
+}
+
+void Workspace::rejectEdit(const QString& why)
+{
+    showStudy(); // bring the editors back to the study as it is
+    validationLine_->setStyleSheet(QStringLiteral("color: #b00020;"));
+    validationLine_->setText(why);
+}
+
+void Workspace::showRunFailures()
+{
+    connect(runner_, &TaskRunner::failed, validationLine_, [this](const QString& error) {
+        validationLine_->setStyleSheet(QStringLiteral("color: #b00020;"));
+        validationLine_->setText(tr("The run failed: %1").arg(error));
+    });
+}
+
+void Workspace::runAfterEveryValidEdit()
+{
+    // The index moves after a push has been applied (studyChanged comes too early: during
+    // the first push the stack is still empty). A freshly loaded study (cleared, empty
+    // history) is run by runsOnLoad() instead.
+    connect(&undoStack_, &QUndoStack::indexChanged, this, [this] {
+        if (undoStack_.count() > 0 && studyIsValid())
+            runStudy();
+    });
 }
 
 void Workspace::commitStudy(const verstak::Json& edited, const QString& description)

@@ -16,8 +16,10 @@ class PlotView;
 }
 class QComboBox;
 class QGroupBox;
+class QLabel;
 class QLineEdit;
 class QPlainTextEdit;
+class QPushButton;
 class TaskRunner;
 
 class Workspace : public QWidget
@@ -50,6 +52,8 @@ public:
     bool hasOutput() const { return hasOutput_; }
     /// Write the PDF report of the last run. Returns false with `error` set.
     virtual bool writeReport(const QString& path, QString* error);
+    /// The validation line: "✓ The study is valid." or why the last edit was not applied.
+    QString validationMessage() const;
 
 public slots:
     /// Validate the study and run the domain's "run" command off the GUI thread.
@@ -75,6 +79,33 @@ protected:
     QComboBox* createExamplesBox(QWidget* parent);
     /// The "Study" group with the name and description editors every domain has.
     QGroupBox* createStudyBox(QWidget* parent, QLineEdit** name, QPlainTextEdit** description);
+    /// The same group with editors the workspace keeps: an edit goes through commitEdit(),
+    /// showStudyHeader() shows study()'s name and description in them.
+    QGroupBox* createStudyBox(QWidget* parent);
+    void showStudyHeader();
+    /// How an edit of the Study group is recorded: commitStudy(), or commitIfValid() in tabs
+    /// whose every edit is validated first.
+    virtual void commitEdit(const verstak::Json& edited, const QString& description);
+
+    /// The layout of a tab, set up once from the constructor: on the left `editor` in a scroll
+    /// area, under it (always in view) the validation line, the Run button (`runText`, or
+    /// "Run  (F5)"), the run's progress and `belowRun`; on the right `results`. Only the
+    /// results grow with the window; `widths` are the two sides' starting widths.
+    void setupLayout(QWidget* editor, int editorMinimumWidth, QWidget* results, const QList<int>& widths,
+                     const QString& runText = {}, QWidget* belowRun = nullptr);
+    QLabel* validationLine() const { return validationLine_; }
+    QPushButton* runButton() const { return runButton_; }
+    /// Validate study() and show "✓ The study is valid." or why not in the validation line.
+    void updateValidation();
+    bool studyIsValid() const;
+    /// Validate `edited` and record it; on failure show why and keep the study as it is.
+    bool commitIfValid(const verstak::Json& edited, const QString& description);
+    /// Bring the editors back to the study as it is and show `why` in the validation line.
+    void rejectEdit(const QString& why);
+    /// Show a failed run's error in the validation line too.
+    void showRunFailures();
+    /// For quick domains: every valid edit, undo and redo runs the study.
+    void runAfterEveryValidEdit();
     /// Record an edit (undoable). Editors call this with the edited study.
     void commitStudy(const verstak::Json& edited, const QString& description);
     QString source() const { return source_; }
@@ -91,4 +122,9 @@ private:
     verstak::RunOutput output_;
     bool hasOutput_ = false;
     bool rerunPending_ = false;
+    QLabel* validationLine_ = nullptr;
+    QPushButton* runButton_ = nullptr;
+    QLineEdit* studyName_ = nullptr;
+    QPlainTextEdit* studyDescription_ = nullptr;
+    bool showingHeader_ = false;
 };
