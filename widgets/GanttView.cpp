@@ -702,28 +702,30 @@ bool GanttView::exportPng(const QString& path, QSize layoutSize, double scale, Q
     return writePngFile(std::move(image), scale, path, error);
 }
 
+QString GanttView::exportTitle() const
+{
+    return charts_.empty() ? QString() : charts_.front().title;
+}
+
+bool GanttView::paintOn(QPaintDevice* device, QSize layoutSize) const
+{
+    QPainter painter;
+    if (!painter.begin(device))
+        return false;
+    paint(painter, layoutSize, false);
+    return painter.end();
+}
+
 bool GanttView::exportSvg(const QString& path, QSize layoutSize, QString* error) const
 {
-    const QString title = charts_.empty() ? QString() : charts_.front().title;
-    return writeSvgFile(path, layoutSize, title, [&](QPaintDevice* device) {
-        QPainter painter;
-        if (!painter.begin(device))
-            return false;
-        paint(painter, layoutSize, false);
-        return painter.end();
-    }, error);
+    return writeSvgFile(path, layoutSize, exportTitle(),
+                        [&](QPaintDevice* device) { return paintOn(device, layoutSize); }, error);
 }
 
 bool GanttView::exportPdf(const QString& path, QSizeF size, PageUnit unit, QString* error) const
 {
-    const QString title = charts_.empty() ? QString() : charts_.front().title;
-    return writePdfFile(path, pageSizeMm(size, unit), title, [&](QPaintDevice* device, QSize layoutSize) {
-        QPainter painter;
-        if (!painter.begin(device))
-            return false;
-        paint(painter, layoutSize, false);
-        return painter.end();
-    }, error);
+    return writePdfFile(path, pageSizeMm(size, unit), exportTitle(),
+                        [this](QPaintDevice* device, QSize layoutSize) { return paintOn(device, layoutSize); }, error);
 }
 
 bool GanttView::exportCsv(const QString& path, QString* error) const
