@@ -67,6 +67,12 @@ QString orderText(const Json& order)
     return types.join(QLatin1Char(' '));
 }
 
+/// Whether `index` names an element of the JSON array `array`.
+bool hasIndex(const Json& array, int index)
+{
+    return index >= 0 && index < static_cast<int>(array.size());
+}
+
 // Robot table columns and the study fields they edit.
 enum RobotColumn { kRobotCluster, kRobotPorts, kRobotArms, kRobotOmega, kRobotPick, kRobotPlace, kRobotHome, kRobotColumns };
 
@@ -303,8 +309,7 @@ bool ClusterWorkspace::moveModule(int module, int cluster, int port)
     Json edited = study();
     const Json& modules = edited.value("modules", Json::array());
     const Json& clusters = edited["tool"].value("clusters", Json::array());
-    if (module < 0 || module >= static_cast<int>(modules.size()) || cluster < 0 ||
-        cluster >= static_cast<int>(clusters.size()) || editedLayout_ >= static_cast<int>(edited["layouts"].size()))
+    if (!hasIndex(modules, module) || !hasIndex(clusters, cluster) || !hasIndex(edited["layouts"], editedLayout_))
         return false;
     Json& assignment = edited["layouts"][static_cast<std::size_t>(editedLayout_)]["assignment"];
     const std::string name = modules[static_cast<std::size_t>(module)].get<std::string>();
@@ -325,7 +330,7 @@ bool ClusterWorkspace::moveModule(int module, int cluster, int port)
 bool ClusterWorkspace::setLotSize(int recipe, int count)
 {
     Json edited = study();
-    if (recipe < 0 || recipe >= static_cast<int>(edited.value("recipes", Json::array()).size()))
+    if (!hasIndex(edited.value("recipes", Json::array()), recipe))
         return false;
     Json& entry = edited["recipes"][static_cast<std::size_t>(recipe)];
     entry["count"] = count;
@@ -335,10 +340,10 @@ bool ClusterWorkspace::setLotSize(int recipe, int count)
 bool ClusterWorkspace::setOperation(int recipe, int step, const QString& module, double duration)
 {
     Json edited = study();
-    if (recipe < 0 || recipe >= static_cast<int>(edited.value("recipes", Json::array()).size()))
+    if (!hasIndex(edited.value("recipes", Json::array()), recipe))
         return false;
     Json& route = edited["recipes"][static_cast<std::size_t>(recipe)]["route"];
-    if (step < 0 || step >= static_cast<int>(route.size()))
+    if (!hasIndex(route, step))
         return false;
     route[static_cast<std::size_t>(step)] = {{"module", module.trimmed().toStdString()}, {"duration_s", duration}};
     return commitIfValid(edited, tr("Type %1 step %2: module %3, %4 s")
@@ -350,7 +355,7 @@ bool ClusterWorkspace::setOperation(int recipe, int step, const QString& module,
 bool ClusterWorkspace::addOperation(int recipe)
 {
     Json edited = study();
-    if (recipe < 0 || recipe >= static_cast<int>(edited.value("recipes", Json::array()).size()))
+    if (!hasIndex(edited.value("recipes", Json::array()), recipe))
         return false;
     Json& route = edited["recipes"][static_cast<std::size_t>(recipe)]["route"];
     // The first module that is not the route's last one (no module twice in a row).
@@ -370,10 +375,10 @@ bool ClusterWorkspace::addOperation(int recipe)
 bool ClusterWorkspace::removeOperation(int recipe, int step)
 {
     Json edited = study();
-    if (recipe < 0 || recipe >= static_cast<int>(edited.value("recipes", Json::array()).size()))
+    if (!hasIndex(edited.value("recipes", Json::array()), recipe))
         return false;
     Json& route = edited["recipes"][static_cast<std::size_t>(recipe)]["route"];
-    if (step < 0 || step >= static_cast<int>(route.size()))
+    if (!hasIndex(route, step))
         return false;
     route.erase(static_cast<std::size_t>(step));
     return commitIfValid(edited, tr("Remove step %1 of type %2")
@@ -385,7 +390,7 @@ bool ClusterWorkspace::addWaferType(int recipe)
 {
     Json edited = study();
     Json& recipes = edited["recipes"];
-    if (recipe < 0 || recipe >= static_cast<int>(recipes.size()))
+    if (!hasIndex(recipes, recipe))
         return false;
     // The next free number as the type id ("3" after "1" and "2").
     QStringList taken;
@@ -405,7 +410,7 @@ bool ClusterWorkspace::removeWaferType(int recipe)
 {
     Json edited = study();
     Json& recipes = edited["recipes"];
-    if (recipe < 0 || recipe >= static_cast<int>(recipes.size()))
+    if (!hasIndex(recipes, recipe))
         return false;
     const QString type = text(recipes[static_cast<std::size_t>(recipe)].value("type", std::string()));
     recipes.erase(static_cast<std::size_t>(recipe));
@@ -416,7 +421,7 @@ bool ClusterWorkspace::duplicateLayout(int layout)
 {
     Json edited = study();
     Json& layouts = edited["layouts"];
-    if (layout < 0 || layout >= static_cast<int>(layouts.size()))
+    if (!hasIndex(layouts, layout))
         return false;
     Json copy = layouts[static_cast<std::size_t>(layout)];
     copy["name"] = tr("%1 (copy)").arg(text(copy.value("name", std::string()))).toStdString();
@@ -434,7 +439,7 @@ bool ClusterWorkspace::removeLayout(int layout)
 {
     Json edited = study();
     Json& layouts = edited["layouts"];
-    if (layout < 0 || layout >= static_cast<int>(layouts.size()))
+    if (!hasIndex(layouts, layout))
         return false;
     const QString name = text(layouts[static_cast<std::size_t>(layout)].value("name", std::string()));
     layouts.erase(static_cast<std::size_t>(layout));
@@ -495,7 +500,7 @@ void ClusterWorkspace::onRobotCellChanged(int row, int column)
 {
     Json edited = study();
     Json& clusters = edited["tool"]["clusters"];
-    if (row < 0 || row >= static_cast<int>(clusters.size()) || column == kRobotCluster || !robots_->item(row, column))
+    if (!hasIndex(clusters, row) || column == kRobotCluster || !robots_->item(row, column))
         return;
     Json& cluster = clusters[static_cast<std::size_t>(row)];
     const QString typed = robots_->item(row, column)->text();
@@ -712,7 +717,7 @@ std::vector<verstak::GanttChart> ClusterWorkspace::ganttCharts(int layout) const
 {
     const Json& result = lastOutput().result;
     const Json layouts = result.value("layouts", Json::array());
-    if (!hasOutput() || layout < 0 || layout >= static_cast<int>(layouts.size()))
+    if (!hasOutput() || !hasIndex(layouts, layout))
         return {};
     const Json& entry = layouts[static_cast<std::size_t>(layout)];
     const QStringList types = resultTypes(result);
