@@ -133,20 +133,17 @@ QGroupBox* Workspace::createStudyBox(QWidget* parent, QLineEdit** name, QPlainTe
 QGroupBox* Workspace::createStudyBox(QWidget* parent)
 {
     QGroupBox* box = createStudyBox(parent, &studyName_, &studyDescription_);
-    connect(studyName_, &QLineEdit::editingFinished, this, [this] {
+    auto edit = [this](const char* field, const QString& value, const QString& description) {
         if (showingHeader_)
             return;
         verstak::Json edited = study_;
-        edited["name"] = studyName_->text().toStdString();
-        commitEdit(edited, tr("Rename study"));
-    });
-    connect(studyDescription_, &QPlainTextEdit::textChanged, this, [this] {
-        if (showingHeader_)
-            return;
-        verstak::Json edited = study_;
-        edited["description"] = studyDescription_->toPlainText().toStdString();
-        commitEdit(edited, tr("Edit description"));
-    });
+        edited[field] = value.toStdString();
+        commitEdit(edited, description);
+    };
+    connect(studyName_, &QLineEdit::editingFinished, this,
+            [this, edit] { edit("name", studyName_->text(), tr("Rename study")); });
+    connect(studyDescription_, &QPlainTextEdit::textChanged, this,
+            [this, edit] { edit("description", studyDescription_->toPlainText(), tr("Edit description")); });
     return box;
 }
 
