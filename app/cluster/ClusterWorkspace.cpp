@@ -16,11 +16,8 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLineEdit>
 #include <QMessageBox>
-#include <QPlainTextEdit>
 #include <QPushButton>
-#include <QScrollArea>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
@@ -70,6 +67,12 @@ QString orderText(const Json& order)
     return types.join(QLatin1Char(' '));
 }
 
+/// Whether `index` names an element of the JSON array `array`.
+bool hasIndex(const Json& array, int index)
+{
+    return index >= 0 && index < static_cast<int>(array.size());
+}
+
 // Robot table columns and the study fields they edit.
 enum RobotColumn { kRobotCluster, kRobotPorts, kRobotArms, kRobotOmega, kRobotPick, kRobotPlace, kRobotHome, kRobotColumns };
 
@@ -79,21 +82,9 @@ ClusterWorkspace::ClusterWorkspace(QWidget* parent)
     : Workspace("cluster", parent), searchRunner_(new TaskRunner(this)), results_(new ResultsView(this))
 {
     setObjectName(QStringLiteral("ClusterWorkspace"));
-    auto* splitter = new QSplitter(Qt::Horizontal, this);
+    QWidget* editor = buildEditor();
 
-    auto* left = new QWidget(splitter);
-    auto* leftLayout = new QVBoxLayout(left);
-    leftLayout->setContentsMargins(0, 0, 0, 0);
-    auto* scroll = new QScrollArea(left);
-    scroll->setWidgetResizable(true);
-    scroll->setWidget(buildEditor());
-    scroll->setMinimumWidth(380);
-    leftLayout->addWidget(scroll, 1);
-    leftLayout->addWidget(validation_);
-    leftLayout->addWidget(runButton_);
-    leftLayout->addWidget(new TaskProgressPanel(taskRunner(), left));
-
-    auto* searchBox = new QGroupBox(tr("Layout search"), left);
+    auto* searchBox = new QGroupBox(tr("Layout search"), this);
     auto* searchLayout = new QVBoxLayout(searchBox);
     searchButton_ = new QPushButton(tr("Search layouts"), searchBox);
     searchButton_->setObjectName(QStringLiteral("searchLayoutsButton"));
@@ -110,22 +101,8 @@ ClusterWorkspace::ClusterWorkspace(QWidget* parent)
     searchLayout->addWidget(new TaskProgressPanel(searchRunner_, searchBox));
     searchLayout->addWidget(searchSummary_);
     searchLayout->addWidget(addBestLayout_);
-    leftLayout->addWidget(searchBox);
-    splitter->addWidget(left);
-    splitter->addWidget(buildResults());
-    splitter->setStretchFactor(0, 0);
-    splitter->setStretchFactor(1, 1);
-    splitter->setSizes({400, 1000});
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(splitter);
-
-    connect(taskRunner(), &TaskRunner::started, this, [this] { runButton_->setEnabled(false); });
-    connect(taskRunner(), &TaskRunner::finished, this, [this] { runButton_->setEnabled(true); });
-    connect(taskRunner(), &TaskRunner::failed, this, [this](const QString& error) {
-        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        validation_->setText(tr("The run failed: %1").arg(error));
-    });
+    setupLayout(editor, 380, buildResults(), {400, 1000}, tr("Run: all launch orders of every layout  (F5)"), searchBox);
+    showRunFailures();
     connect(searchRunner_, &TaskRunner::started, this, [this] { searchButton_->setEnabled(false); });
     connect(searchRunner_, &TaskRunner::finished, this, [this] { searchButton_->setEnabled(true); });
     connect(searchRunner_, &TaskRunner::succeeded, this, [this](const verstak::RunOutput& output) {
@@ -145,7 +122,7 @@ QWidget* ClusterWorkspace::buildEditor()
     auto* panel = new QWidget;
     auto* column = new QVBoxLayout(panel);
     column->addWidget(createExamplesBox(panel));
-    column->addWidget(createStudyBox(panel, &name_, &description_));
+    column->addWidget(createStudyBox(panel));
 
     // Layouts: which one the tool picture shows and edits.
     auto* layoutBox = new QGroupBox(tr("Layout (module positions)"), panel);
@@ -240,27 +217,6 @@ QWidget* ClusterWorkspace::buildEditor()
     column->addWidget(recipeBox);
     column->addStretch(1);
 
-    validation_ = new QLabel(this);
-    validation_->setWordWrap(true);
-    validation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    runButton_ = new QPushButton(tr("Run: all launch orders of every layout  (F5)"), this);
-    runButton_->setObjectName(QStringLiteral("runButton"));
-    connect(runButton_, &QPushButton::clicked, this, &Workspace::runStudy);
-
-    connect(name_, &QLineEdit::editingFinished, this, [this] {
-        if (updating_)
-            return;
-        Json edited = study();
-        edited["name"] = name_->text().toStdString();
-        commitIfValid(edited, tr("Rename study"));
-    });
-    connect(description_, &QPlainTextEdit::textChanged, this, [this] {
-        if (updating_)
-            return;
-        Json edited = study();
-        edited["description"] = description_->toPlainText().toStdString();
-        commitIfValid(edited, tr("Edit description"));
-    });
     return panel;
 }
 
@@ -331,31 +287,9 @@ verstak::PlotView* ClusterWorkspace::currentPlot() const
 
 // ---- edits -------------------------------------------------------------------------------
 
-bool ClusterWorkspace::commitIfValid(const Json& edited, const QString& description)
+void ClusterWorkspace::commitEdit(const Json& edited, const QString& description)
 {
-    try
-    {
-        validateStudy(edited, source());
-    }
-    catch (const std::exception& e)
-    {
-        reject(tr("Not applied: %1").arg(text(e.what())));
-        return false;
-    }
-    commitStudy(edited, description);
-    return true;
-}
-
-void ClusterWorkspace::reject(const QString& why)
-{
-    showStudy(); // bring the editors back to the study as it is
-    validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-    validation_->setText(why);
-}
-
-QString ClusterWorkspace::validationMessage() const
-{
-    return validation_->text();
+    commitIfValid(edited, description);
 }
 
 int ClusterWorkspace::editedLayout() const
@@ -375,8 +309,7 @@ bool ClusterWorkspace::moveModule(int module, int cluster, int port)
     Json edited = study();
     const Json& modules = edited.value("modules", Json::array());
     const Json& clusters = edited["tool"].value("clusters", Json::array());
-    if (module < 0 || module >= static_cast<int>(modules.size()) || cluster < 0 ||
-        cluster >= static_cast<int>(clusters.size()) || editedLayout_ >= static_cast<int>(edited["layouts"].size()))
+    if (!hasIndex(modules, module) || !hasIndex(clusters, cluster) || !hasIndex(edited["layouts"], editedLayout_))
         return false;
     Json& assignment = edited["layouts"][static_cast<std::size_t>(editedLayout_)]["assignment"];
     const std::string name = modules[static_cast<std::size_t>(module)].get<std::string>();
@@ -397,7 +330,7 @@ bool ClusterWorkspace::moveModule(int module, int cluster, int port)
 bool ClusterWorkspace::setLotSize(int recipe, int count)
 {
     Json edited = study();
-    if (recipe < 0 || recipe >= static_cast<int>(edited.value("recipes", Json::array()).size()))
+    if (!hasIndex(edited.value("recipes", Json::array()), recipe))
         return false;
     Json& entry = edited["recipes"][static_cast<std::size_t>(recipe)];
     entry["count"] = count;
@@ -407,10 +340,10 @@ bool ClusterWorkspace::setLotSize(int recipe, int count)
 bool ClusterWorkspace::setOperation(int recipe, int step, const QString& module, double duration)
 {
     Json edited = study();
-    if (recipe < 0 || recipe >= static_cast<int>(edited.value("recipes", Json::array()).size()))
+    if (!hasIndex(edited.value("recipes", Json::array()), recipe))
         return false;
     Json& route = edited["recipes"][static_cast<std::size_t>(recipe)]["route"];
-    if (step < 0 || step >= static_cast<int>(route.size()))
+    if (!hasIndex(route, step))
         return false;
     route[static_cast<std::size_t>(step)] = {{"module", module.trimmed().toStdString()}, {"duration_s", duration}};
     return commitIfValid(edited, tr("Type %1 step %2: module %3, %4 s")
@@ -422,7 +355,7 @@ bool ClusterWorkspace::setOperation(int recipe, int step, const QString& module,
 bool ClusterWorkspace::addOperation(int recipe)
 {
     Json edited = study();
-    if (recipe < 0 || recipe >= static_cast<int>(edited.value("recipes", Json::array()).size()))
+    if (!hasIndex(edited.value("recipes", Json::array()), recipe))
         return false;
     Json& route = edited["recipes"][static_cast<std::size_t>(recipe)]["route"];
     // The first module that is not the route's last one (no module twice in a row).
@@ -442,10 +375,10 @@ bool ClusterWorkspace::addOperation(int recipe)
 bool ClusterWorkspace::removeOperation(int recipe, int step)
 {
     Json edited = study();
-    if (recipe < 0 || recipe >= static_cast<int>(edited.value("recipes", Json::array()).size()))
+    if (!hasIndex(edited.value("recipes", Json::array()), recipe))
         return false;
     Json& route = edited["recipes"][static_cast<std::size_t>(recipe)]["route"];
-    if (step < 0 || step >= static_cast<int>(route.size()))
+    if (!hasIndex(route, step))
         return false;
     route.erase(static_cast<std::size_t>(step));
     return commitIfValid(edited, tr("Remove step %1 of type %2")
@@ -457,7 +390,7 @@ bool ClusterWorkspace::addWaferType(int recipe)
 {
     Json edited = study();
     Json& recipes = edited["recipes"];
-    if (recipe < 0 || recipe >= static_cast<int>(recipes.size()))
+    if (!hasIndex(recipes, recipe))
         return false;
     // The next free number as the type id ("3" after "1" and "2").
     QStringList taken;
@@ -477,7 +410,7 @@ bool ClusterWorkspace::removeWaferType(int recipe)
 {
     Json edited = study();
     Json& recipes = edited["recipes"];
-    if (recipe < 0 || recipe >= static_cast<int>(recipes.size()))
+    if (!hasIndex(recipes, recipe))
         return false;
     const QString type = text(recipes[static_cast<std::size_t>(recipe)].value("type", std::string()));
     recipes.erase(static_cast<std::size_t>(recipe));
@@ -488,7 +421,7 @@ bool ClusterWorkspace::duplicateLayout(int layout)
 {
     Json edited = study();
     Json& layouts = edited["layouts"];
-    if (layout < 0 || layout >= static_cast<int>(layouts.size()))
+    if (!hasIndex(layouts, layout))
         return false;
     Json copy = layouts[static_cast<std::size_t>(layout)];
     copy["name"] = tr("%1 (copy)").arg(text(copy.value("name", std::string()))).toStdString();
@@ -506,7 +439,7 @@ bool ClusterWorkspace::removeLayout(int layout)
 {
     Json edited = study();
     Json& layouts = edited["layouts"];
-    if (layout < 0 || layout >= static_cast<int>(layouts.size()))
+    if (!hasIndex(layouts, layout))
         return false;
     const QString name = text(layouts[static_cast<std::size_t>(layout)].value("name", std::string()));
     layouts.erase(static_cast<std::size_t>(layout));
@@ -554,7 +487,7 @@ void ClusterWorkspace::onRecipeCellChanged(int row, int column)
     const std::optional<double> duration = parseNumber(typed);
     if (!duration)
     {
-        reject(tr("Not applied: the duration of type %1 step %2 must be a number of seconds, not “%3”.")
+        rejectEdit(tr("Not applied: the duration of type %1 step %2 must be a number of seconds, not “%3”.")
                    .arg(key->text())
                    .arg(step + 1)
                    .arg(typed));
@@ -567,7 +500,7 @@ void ClusterWorkspace::onRobotCellChanged(int row, int column)
 {
     Json edited = study();
     Json& clusters = edited["tool"]["clusters"];
-    if (row < 0 || row >= static_cast<int>(clusters.size()) || column == kRobotCluster || !robots_->item(row, column))
+    if (!hasIndex(clusters, row) || column == kRobotCluster || !robots_->item(row, column))
         return;
     Json& cluster = clusters[static_cast<std::size_t>(row)];
     const QString typed = robots_->item(row, column)->text();
@@ -577,7 +510,7 @@ void ClusterWorkspace::onRobotCellChanged(int row, int column)
                                                 : parseNumber(typed);
     if (!value || std::isnan(*value))
     {
-        reject(tr("Not applied: %1 of cluster %2 must be %3, not “%4”.")
+        rejectEdit(tr("Not applied: %1 of cluster %2 must be %3, not “%4”.")
                    .arg(header, text(cluster.value("id", std::string())),
                         integer ? tr("a whole number") : tr("a number"), typed));
         return;
@@ -600,11 +533,8 @@ void ClusterWorkspace::onRobotCellChanged(int row, int column)
 void ClusterWorkspace::showStudy()
 {
     const Json& s = study();
+    showStudyHeader();
     updating_ = true;
-    name_->setText(text(s.value("name", std::string())));
-    name_->setCursorPosition(0);
-    if (description_->toPlainText() != text(s.value("description", std::string())))
-        description_->setPlainText(text(s.value("description", std::string())));
 
     const Json layouts = s.value("layouts", Json::array());
     editedLayout_ = std::clamp(editedLayout_, 0, std::max(static_cast<int>(layouts.size()) - 1, 0));
@@ -724,21 +654,6 @@ void ClusterWorkspace::fillRecipeTable()
         recipes_->setCurrentCell(selected, 0);
 }
 
-void ClusterWorkspace::updateValidation()
-{
-    try
-    {
-        validateStudy(study(), source());
-        validation_->setStyleSheet(QStringLiteral("color: #1b5e20;"));
-        validation_->setText(tr("✓ The study is valid."));
-    }
-    catch (const std::exception& e)
-    {
-        validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        validation_->setText(text(e.what()));
-    }
-}
-
 // ---- results -----------------------------------------------------------------------------
 
 void ClusterWorkspace::showOutput(const verstak::RunOutput& output)
@@ -802,7 +717,7 @@ std::vector<verstak::GanttChart> ClusterWorkspace::ganttCharts(int layout) const
 {
     const Json& result = lastOutput().result;
     const Json layouts = result.value("layouts", Json::array());
-    if (!hasOutput() || layout < 0 || layout >= static_cast<int>(layouts.size()))
+    if (!hasOutput() || !hasIndex(layouts, layout))
         return {};
     const Json& entry = layouts[static_cast<std::size_t>(layout)];
     const QStringList types = resultTypes(result);
