@@ -24,10 +24,6 @@
         <translation>Добавить лучшую компоновку в исследование</translation>
     </message>
     <message>
-        <source>The run failed: %1</source>
-        <translation>Расчёт завершился ошибкой: %1</translation>
-    </message>
-    <message>
         <source>Layout search finished</source>
         <translation>Поиск компоновки завершён</translation>
     </message>
@@ -144,14 +140,6 @@
         <translation>Запуск: все порядки запуска всех компоновок  (F5)</translation>
     </message>
     <message>
-        <source>Rename study</source>
-        <translation>переименование исследования</translation>
-    </message>
-    <message>
-        <source>Edit description</source>
-        <translation>изменение описания</translation>
-    </message>
-    <message>
         <source>waiting (blocked in a module, held on an arm)</source>
         <translation>ожидание (блокировка в модуле, удержание на руке)</translation>
     </message>
@@ -182,10 +170,6 @@
     <message>
         <source>New cluster tool</source>
         <translation>Новая кластерная установка</translation>
-    </message>
-    <message>
-        <source>Not applied: %1</source>
-        <translation>Не применено: %1</translation>
     </message>
     <message>
         <source>Move module %1 to port %2</source>
@@ -280,10 +264,6 @@
     <message>
         <source>Type %1</source>
         <translation>Тип %1</translation>
-    </message>
-    <message>
-        <source>✓ The study is valid.</source>
-        <translation>✓ Исследование корректно.</translation>
     </message>
     <message>
         <source>%1 — min %2 s, max %3 s</source>
@@ -1002,10 +982,6 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
 <context>
     <name>DockWorkspace</name>
     <message>
-        <source>The run failed: %1</source>
-        <translation>Расчёт завершился ошибкой: %1</translation>
-    </message>
-    <message>
         <source>uniform on ±limit</source>
         <translation>равномерное на ±пределе</translation>
     </message>
@@ -1250,18 +1226,6 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
         <translation>не более испытаний</translation>
     </message>
     <message>
-        <source>Run  (F5)</source>
-        <translation>Запуск  (F5)</translation>
-    </message>
-    <message>
-        <source>Rename study</source>
-        <translation>переименование исследования</translation>
-    </message>
-    <message>
-        <source>Edit description</source>
-        <translation>изменение описания</translation>
-    </message>
-    <message>
         <source>Edit dock</source>
         <translation>изменение дока</translation>
     </message>
@@ -1470,10 +1434,6 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
         </translation>
     </message>
     <message>
-        <source>✓ The study is valid.</source>
-        <translation>✓ Исследование корректно.</translation>
-    </message>
-    <message>
         <source>Dock</source>
         <translation>Док</translation>
     </message>
@@ -1636,10 +1596,6 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
         <translation>Восприятие цвета — восемь образцов цвета (модели спектрального коэффициента отражения)</translation>
     </message>
     <message>
-        <source>The run failed: %1</source>
-        <translation>Расчёт завершился ошибкой: %1</translation>
-    </message>
-    <message>
         <source>Lamps</source>
         <translation>Лампы</translation>
     </message>
@@ -1696,28 +1652,12 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
         <translation>Точка белого</translation>
     </message>
     <message>
-        <source>Run  (F5)</source>
-        <translation>Запуск  (F5)</translation>
-    </message>
-    <message>
-        <source>Rename study</source>
-        <translation>переименование исследования</translation>
-    </message>
-    <message>
-        <source>Edit description</source>
-        <translation>изменение описания</translation>
-    </message>
-    <message>
         <source>Render test colours</source>
         <translation>включение образцов цвета</translation>
     </message>
     <message>
         <source>Do not render test colours</source>
         <translation>отключение образцов цвета</translation>
-    </message>
-    <message>
-        <source>Not applied: %1</source>
-        <translation>Не применено: %1</translation>
     </message>
     <message>
         <source>CIE %1</source>
@@ -1790,10 +1730,6 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
     <message>
         <source>Spectrum: CIE daylight at %1 K</source>
         <translation>Спектр: дневной свет CIE, %1 K</translation>
-    </message>
-    <message>
-        <source>✓ The study is valid.</source>
-        <translation>✓ Исследование корректно.</translation>
     </message>
     <message>
         <source>Test colours are not rendered: switch on “Render the eight test colours” in Options.</source>
@@ -2274,18 +2210,6 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
         <translation>   градиентный коэффициент γ</translation>
     </message>
     <message>
-        <source>Run  (F5)</source>
-        <translation>Запуск  (F5)</translation>
-    </message>
-    <message>
-        <source>Rename study</source>
-        <translation>переименование исследования</translation>
-    </message>
-    <message>
-        <source>Edit description</source>
-        <translation>изменение описания</translation>
-    </message>
-    <message>
         <source>Edit f(x)</source>
         <translation>изменение f(x)</translation>
     </message>
@@ -2344,10 +2268,6 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
     <message>
         <source>Change dimensions</source>
         <translation>изменение размерностей</translation>
-    </message>
-    <message>
-        <source>✓ The study is valid.</source>
-        <translation>✓ Исследование корректно.</translation>
     </message>
     <message>
         <source>SDRE</source>
@@ -2567,6 +2487,30 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
     <message>
         <source>Description</source>
         <translation>Описание</translation>
+    </message>
+    <message>
+        <source>Rename study</source>
+        <translation>переименование исследования</translation>
+    </message>
+    <message>
+        <source>Edit description</source>
+        <translation>изменение описания</translation>
+    </message>
+    <message>
+        <source>Run  (F5)</source>
+        <translation>Запуск  (F5)</translation>
+    </message>
+    <message>
+        <source>✓ The study is valid.</source>
+        <translation>✓ Исследование корректно.</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Не применено: %1</translation>
+    </message>
+    <message>
+        <source>The run failed: %1</source>
+        <translation>Расчёт завершился ошибкой: %1</translation>
     </message>
 </context>
 <context>
