@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PlotView.h"
 
+#include "CoreText.h"
 #include "FigureExport.h"
 #include "PaintExport.h"
 
@@ -263,13 +264,13 @@ protected:
 
 QString seriesDisplayName(const Series& series, std::size_t index)
 {
-    return series.name.empty() ? PlotView::tr("series %1").arg(index + 1) : QString::fromStdString(series.name);
+    return series.name.empty() ? PlotView::tr("series %1").arg(index + 1) : coreText(series.name);
 }
 
 // "t = 1.25" when the axis label is short enough to read as a name, else "x = 1.25".
 QString readoutLine(const std::string& axisLabel, const QString& fallback, double value)
 {
-    const QString name = !axisLabel.empty() && axisLabel.size() <= 24 ? QString::fromStdString(axisLabel) : fallback;
+    const QString name = !axisLabel.empty() && axisLabel.size() <= 24 ? coreText(axisLabel) : fallback;
     return QStringLiteral("%1 = %2").arg(name, QString::fromStdString(formatNumber(value, 6)));
 }
 
@@ -524,7 +525,7 @@ void PlotView::buildPlot()
     series_.clear();
 
     // Title: a text element in its own layout row, present only when there is a title.
-    const QString title = QString::fromStdString(figure_.title);
+    const QString title = coreText(figure_.title);
     if (!title.isEmpty() && !canvas_->title) {
         canvas_->plotLayout()->insertRow(0);
         canvas_->title = new QCPTextElement(canvas_, title, plotFont(15, QFont::DemiBold));
@@ -539,8 +540,8 @@ void PlotView::buildPlot()
         canvas_->title->setText(title);
     }
 
-    canvas_->xAxis->setLabel(QString::fromStdString(figure_.xLabel));
-    canvas_->yAxis->setLabel(QString::fromStdString(figure_.yLabel));
+    canvas_->xAxis->setLabel(coreText(figure_.xLabel));
+    canvas_->yAxis->setLabel(coreText(figure_.yLabel));
     for (QCPAxis* axis : {canvas_->yAxis, canvas_->yAxis2}) {
         if (figure_.logY) {
             axis->setScaleType(QCPAxis::stLogarithmic);

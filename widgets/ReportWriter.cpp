@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ReportWriter.h"
 
+#include "CoreText.h"
 #include "PlotView.h"
 
 #include <QAbstractTextDocumentLayout>
@@ -97,7 +98,7 @@ QString htmlTable(const std::vector<std::string>& columns, const std::vector<std
                        .arg(width, px(1.3), QLatin1String(kRule), px(2.0));
     html += QStringLiteral("<thead><tr bgcolor=\"%1\">").arg(QLatin1String(kHeaderFill));
     for (const std::string& column : columns)
-        html += QStringLiteral("<th align=\"left\">%1</th>").arg(escaped(column));
+        html += QStringLiteral("<th align=\"left\">%1</th>").arg(coreText(column).toHtmlEscaped());
     html += QStringLiteral("</tr></thead>");
     for (std::size_t r = 0; r < rows.size(); ++r) {
         html += QStringLiteral("<tr bgcolor=\"%1\">").arg(r % 2 ? QLatin1String(kStripeFill) : QLatin1String("#ffffff"));
@@ -285,14 +286,14 @@ bool ReportWriter::write(const QString& path, QString* error) const
             std::vector<std::vector<std::string>> rows;
             rows.reserve(parameters->parameters.size());
             for (const auto& [name, value] : parameters->parameters)
-                rows.push_back({name, value});
+                rows.push_back({coreText(name).toStdString(), value});
             html += htmlTable({tr("Parameter").toStdString(), tr("Value").toStdString()}, rows, QStringLiteral("70%"),
                               false);
         } else if (const auto* figureBlock = std::get_if<FigureBlock>(&block)) {
             // The caption carries the title, so the plot itself is drawn without one.
             Figure figure = figureBlock->figure;
             const QString captionText = !figureBlock->caption.isEmpty() ? figureBlock->caption
-                                        : !figure.title.empty()         ? QString::fromStdString(figure.title)
+                                        : !figure.title.empty()         ? coreText(figure.title)
                                                                         : QString::fromStdString(figure.id);
             figure.title.clear();
             if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
@@ -322,7 +323,7 @@ bool ReportWriter::write(const QString& path, QString* error) const
             html += QStringLiteral("<h4 style=\"font-size:8.5pt; font-weight:normal; color:#2f3740; margin-top:%1px; "
                                    "margin-bottom:%2px;\"><b>%3</b> %4</h4>")
                         .arg(px(3.0), px(1.2), tr("Table %1.").arg(tableNumber).toHtmlEscaped(),
-                             escaped(tableBlock->table.title));
+                             coreText(tableBlock->table.title).toHtmlEscaped());
             html += htmlTable(tableBlock->table.columns, tableBlock->table.rows, QStringLiteral("100%"), true);
         } else if (const auto* text = std::get_if<TextBlock>(&block)) {
             if (!text->heading.isEmpty())
@@ -400,7 +401,7 @@ bool writeRunReport(const RunOutput& run, const QList<QImage>& sceneImages, cons
     for (qsizetype i = 0; i < sceneImages.size(); ++i) {
         const auto index = static_cast<std::size_t>(i);
         const QString caption = index < run.scenes.size() && !run.scenes[index].title.empty()
-                                    ? QString::fromStdString(run.scenes[index].title)
+                                    ? coreText(run.scenes[index].title)
                                     : ReportWriter::tr("3D view %1").arg(i + 1);
         report.addImage(sceneImages[i], caption);
     }

@@ -1,5 +1,6 @@
 #include "ResultsView.h"
 
+#include "CoreText.h"
 #include "FigureExport.h"
 #include "PlotView.h"
 #include "SceneRenderer.h"
@@ -13,7 +14,13 @@
 #include <QMessageBox>
 #include <QTableWidget>
 
+using verstak::coreText;
 using verstak::PlotView;
+
+namespace {
+// A table header item's English column name, kept next to its translated text.
+constexpr int kEnglishColumnRole = Qt::UserRole + 1;
+} // namespace
 
 ResultsView::ResultsView(QWidget* parent) : QTabWidget(parent)
 {
@@ -69,7 +76,7 @@ void ResultsView::setOutput(const verstak::RunOutput& output)
         if (!view)
             plots_.insert(id, view = new PlotView(this));
         view->setFigure(figure);
-        place(view, QString::fromStdString(figure.title));
+        place(view, coreText(figure.title));
     }
     sceneOrder_.clear();
     for (const auto& scene : output.scenes)
@@ -82,7 +89,7 @@ void ResultsView::setOutput(const verstak::RunOutput& output)
         view->resetCamera();
         view->update();
         sceneOrder_ << id;
-        place(view, QString::fromStdString(scene.title));
+        place(view, coreText(scene.title));
     }
     for (const auto& table : output.tables)
     {
@@ -106,7 +113,7 @@ void ResultsView::setOutput(const verstak::RunOutput& output)
         }
         view->setObjectName(id);
         fillTable(view, table);
-        place(view, QString::fromStdString(table.title));
+        place(view, coreText(table.title));
     }
 
     // Views of figures/scenes/tables that this output no longer has.
@@ -146,10 +153,12 @@ void ResultsView::fillTable(QTableWidget* view, const verstak::Table& table)
     view->clear();
     view->setColumnCount(static_cast<int>(table.columns.size()));
     view->setRowCount(static_cast<int>(table.rows.size()));
-    QStringList header;
-    for (const auto& c : table.columns)
-        header << QString::fromStdString(c);
-    view->setHorizontalHeaderLabels(header);
+    // Shown translated; the English stays in the header item for CSV export (machine-readable).
+    for (std::size_t k = 0; k < table.columns.size(); ++k) {
+        auto* header = new QTableWidgetItem(coreText(table.columns[k]));
+        header->setData(kEnglishColumnRole, QString::fromStdString(table.columns[k]));
+        view->setHorizontalHeaderItem(static_cast<int>(k), header);
+    }
     for (std::size_t i = 0; i < table.rows.size(); ++i)
         for (std::size_t k = 0; k < table.rows[i].size() && k < table.columns.size(); ++k)
         {
@@ -189,7 +198,9 @@ verstak::Table ResultsView::tableContents(const QString& tableId) const
         return t;
     t.id = tableId.toStdString();
     for (int k = 0; k < view->columnCount(); ++k)
-        t.columns.push_back(view->horizontalHeaderItem(k) ? view->horizontalHeaderItem(k)->text().toStdString() : std::string());
+        t.columns.push_back(view->horizontalHeaderItem(k)
+                                ? view->horizontalHeaderItem(k)->data(kEnglishColumnRole).toString().toStdString()
+                                : std::string());
     for (int i = 0; i < view->rowCount(); ++i)
     {
         std::vector<std::string> row;

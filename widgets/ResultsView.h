@@ -34,7 +34,7 @@ public:
 
     /// Id of the table in the current tab, or empty.
     QString currentTableId() const;
-    /// A shown table as it is displayed (header and cells).
+    /// A shown table: its cells as displayed, its header in the core's English (CSV stays machine-readable).
     verstak::Table tableContents(const QString& tableId) const;
     /// Put the table on the clipboard, tab-separated with its header (pastes into spreadsheets).
     void copyTable(const QString& tableId) const;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SceneRenderer.h"
 
+#include "CoreText.h"
+
 #include <QByteArray>
 #include <QColor>
 #include <QCoreApplication>
@@ -545,7 +547,7 @@ void addColorBar(vtkRenderer* renderer, vtkLookupTable* table, const std::string
     renderer->AddActor2D(bar);
 
     vtkNew<vtkTextActor> caption;
-    caption->SetInput(title.c_str());
+    caption->SetInput(verstak::coreText(title).toStdString().c_str());
     vtkTextProperty* text = caption->GetTextProperty();
     styleText(text, 11, true);
     text->SetJustificationToLeft();
@@ -842,7 +844,7 @@ void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene, std:
         if (auto actor = polylineActor(line, color, diagonal, dpiScale)) {
             renderer->AddActor(actor);
             if (!line.name.empty())
-                legendEntries.emplace_back(line.name, color);
+                legendEntries.emplace_back(verstak::coreText(line.name).toStdString(), color);
         }
     }
     for (const auto& [label, position] : scene.markers)
@@ -857,7 +859,7 @@ void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene, std:
         const Rgb color = colorOf(ellipsoid.color, &nextPaletteColor);
         addEllipsoid(renderer, ellipsoid, color);
         if (!ellipsoid.name.empty())
-            legendEntries.emplace_back(ellipsoid.name, color);
+            legendEntries.emplace_back(verstak::coreText(ellipsoid.name).toStdString(), color);
     }
     for (const auto& glyph : scene.glyphs)
         if (isFinite(glyph.position)) {
@@ -873,7 +875,7 @@ void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene, std:
     if (bounds.valid)
         addCubeAxes(renderer, scene, bounds, dpiScale);
     addLegend(renderer, legendEntries, dpiScale);
-    addTitle(renderer, scene.title);
+    addTitle(renderer, verstak::coreText(scene.title).toStdString());
 
     orientCamera(renderer, kIsometricViewDirection, kSceneViewUp);
 }
