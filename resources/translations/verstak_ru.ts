@@ -2514,6 +2514,681 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
     </message>
 </context>
 <context>
+    <name>core</name>
+    <message>
+        <source>Best layout found</source>
+        <translation>Лучшая найденная компоновка</translation>
+    </message>
+    <message>
+        <source>Cluster — multicluster tool layout and launch schedule</source>
+        <translation>Кластер — компоновка многокластерной установки и порядок запуска</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Описание</translation>
+    </message>
+    <message>
+        <source>Dispatching rule</source>
+        <translation>Правило диспетчеризации</translation>
+    </message>
+    <message>
+        <source>Layout search</source>
+        <translation>Поиск компоновки</translation>
+    </message>
+    <message>
+        <source>Layout search: lower bound and best lot time per layout index</source>
+        <translation>Поиск компоновки: нижняя граница и лучшее время партии по номеру компоновки</translation>
+    </message>
+    <message>
+        <source>Layouts of the search</source>
+        <translation>Компоновки поиска</translation>
+    </message>
+    <message>
+        <source>Load locks</source>
+        <translation>Шлюзы загрузки</translation>
+    </message>
+    <message>
+        <source>Lot time per layout (markers: min, max, lower bound)</source>
+        <translation>Время партии по компоновкам (маркеры: мин., макс., нижняя граница)</translation>
+    </message>
+    <message>
+        <source>Lot times over launch orders (step outline of the histogram)</source>
+        <translation>Время партии по порядкам запуска (ступенчатый контур гистограммы)</translation>
+    </message>
+    <message>
+        <source>Move model</source>
+        <translation>Модель переноса</translation>
+    </message>
+    <message>
+        <source>Schedule search</source>
+        <translation>Поиск расписания</translation>
+    </message>
+    <message>
+        <source>Searched layout indices</source>
+        <translation>Номера просмотренных компоновок</translation>
+    </message>
+    <message>
+        <source>Simulation step bound</source>
+        <translation>Предел шагов моделирования</translation>
+    </message>
+    <message>
+        <source>Study</source>
+        <translation>Исследование</translation>
+    </message>
+    <message>
+        <source>a layout is pruned when its lower bound exceeds the base layout&apos;s best lot time</source>
+        <translation>компоновка отсекается, если её нижняя граница больше лучшего времени партии базовой компоновки</translation>
+    </message>
+    <message>
+        <source>best lot time (evaluated layouts)</source>
+        <translation>лучшее время партии (рассчитанные компоновки)</translation>
+    </message>
+    <message>
+        <source>best lot time, s</source>
+        <translation>лучшее время партии, с</translation>
+    </message>
+    <message>
+        <source>best order</source>
+        <translation>лучший порядок</translation>
+    </message>
+    <message>
+        <source>bottleneck of the bound</source>
+        <translation>узкое место границы</translation>
+    </message>
+    <message>
+        <source>its lower bound, s</source>
+        <translation>её нижняя граница, с</translation>
+    </message>
+    <message>
+        <source>launch orders</source>
+        <translation>порядки запуска</translation>
+    </message>
+    <message>
+        <source>layout index</source>
+        <translation>номер компоновки</translation>
+    </message>
+    <message>
+        <source>layouts evaluated / pruned / deadlocked</source>
+        <translation>компоновок рассчитано / отсечено / с взаимоблокировкой</translation>
+    </message>
+    <message>
+        <source>lot time, s</source>
+        <translation>время партии, с</translation>
+    </message>
+    <message>
+        <source>lower bound</source>
+        <translation>нижняя граница</translation>
+    </message>
+    <message>
+        <source>lower bound, s</source>
+        <translation>нижняя граница, с</translation>
+    </message>
+    <message>
+        <source>max lot time</source>
+        <translation>макс. время партии</translation>
+    </message>
+    <message>
+        <source>max lot time, s</source>
+        <translation>макс. время партии, с</translation>
+    </message>
+    <message>
+        <source>min bound over the range, s</source>
+        <translation>мин. граница по диапазону, с</translation>
+    </message>
+    <message>
+        <source>min lot time</source>
+        <translation>мин. время партии</translation>
+    </message>
+    <message>
+        <source>min lot time, s</source>
+        <translation>мин. время партии, с</translation>
+    </message>
+    <message>
+        <source>min/max lot time, best and worst order, histogram, lower bound, Gantt events</source>
+        <translation>мин./макс. время партии, лучший и худший порядок, гистограмма, нижняя граница, события Ганта</translation>
+    </message>
+    <message>
+        <source>no pruning (base deadlocks)</source>
+        <translation>без отсечения (базовая компоновка блокируется)</translation>
+    </message>
+    <message>
+        <source>none of the searched layouts can finish the lot</source>
+        <translation>ни одна из просмотренных компоновок не может завершить партию</translation>
+    </message>
+    <message>
+        <source>pruned above (base layout&apos;s lot time), s</source>
+        <translation>порог отсечения (время партии базовой компоновки), с</translation>
+    </message>
+    <message>
+        <source>random-restart local search</source>
+        <translation>локальный поиск со случайными перезапусками</translation>
+    </message>
+    <message>
+        <source>routes (module(ring))</source>
+        <translation>маршруты (модуль(кольцо))</translation>
+    </message>
+    <message>
+        <source>time, s</source>
+        <translation>время, с</translation>
+    </message>
+    <message>
+        <source>worst order</source>
+        <translation>худший порядок</translation>
+    </message>
+    <message>
+        <source>Column — ethanolamine rectification control</source>
+        <translation>Колонна — управление ректификацией этаноламинов</translation>
+    </message>
+    <message>
+        <source>Combined scheme against feedback alone</source>
+        <translation>Комбинированная схема в сравнении с одной обратной связью</translation>
+    </message>
+    <message>
+        <source>Disturbance: feed MEA fraction Xf (analyser)</source>
+        <translation>Возмущение: доля МЭА в питании Xf (анализатор)</translation>
+    </message>
+    <message>
+        <source>Disturbance: feed flow F (transmitted)</source>
+        <translation>Возмущение: расход питания F (датчик)</translation>
+    </message>
+    <message>
+        <source>Regulation violations</source>
+        <translation>Нарушения регулирования</translation>
+    </message>
+    <message>
+        <source>controller sample</source>
+        <translation>такт регулятора</translation>
+    </message>
+    <message>
+        <source>duration, min</source>
+        <translation>длительность, мин</translation>
+    </message>
+    <message>
+        <source>end, h</source>
+        <translation>конец, ч</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>предел</translation>
+    </message>
+    <message>
+        <source>material balance closure (relative)</source>
+        <translation>невязка материального баланса (относительная)</translation>
+    </message>
+    <message>
+        <source>peak</source>
+        <translation>пик</translation>
+    </message>
+    <message>
+        <source>purities, steam per tonne, time out of spec, material balance closure</source>
+        <translation>чистота продуктов, пар на тонну, время вне норм, невязка материального баланса</translation>
+    </message>
+    <message>
+        <source>quantity</source>
+        <translation>величина</translation>
+    </message>
+    <message>
+        <source>regulation violations</source>
+        <translation>нарушения регулирования</translation>
+    </message>
+    <message>
+        <source>scenario duration</source>
+        <translation>длительность сценария</translation>
+    </message>
+    <message>
+        <source>scheme</source>
+        <translation>схема</translation>
+    </message>
+    <message>
+        <source>side</source>
+        <translation>сторона</translation>
+    </message>
+    <message>
+        <source>start, h</source>
+        <translation>начало, ч</translation>
+    </message>
+    <message>
+        <source>tag</source>
+        <translation>тег</translation>
+    </message>
+    <message>
+        <source>time, h</source>
+        <translation>время, ч</translation>
+    </message>
+    <message>
+        <source>Dock — ship structure measurement with theodolites</source>
+        <translation>Док — измерение корпусных конструкций теодолитами</translation>
+    </message>
+    <message>
+        <source>Dock, blocks, stations and lines of sight</source>
+        <translation>Док, секции, станции и визирные лучи</translation>
+    </message>
+    <message>
+        <source>Horizontal intersection error vs intersection angle γ</source>
+        <translation>Горизонтальная погрешность засечки в зависимости от угла засечки γ</translation>
+    </message>
+    <message>
+        <source>Intersection, deviation from the drawing (ship frame) and errors (dock frame)</source>
+        <translation>Засечка, отклонение от чертежа (судовая система) и погрешности (доковая система)</translation>
+    </message>
+    <message>
+        <source>Monte Carlo seed</source>
+        <translation>Зерно Монте-Карло</translation>
+    </message>
+    <message>
+        <source>Placement heat map</source>
+        <translation>Тепловая карта расстановки</translation>
+    </message>
+    <message>
+        <source>Setting-out angles</source>
+        <translation>Разбивочные углы</translation>
+    </message>
+    <message>
+        <source>best position</source>
+        <translation>лучшее положение</translation>
+    </message>
+    <message>
+        <source>cannot sight the point</source>
+        <translation>точка не видна</translation>
+    </message>
+    <message>
+        <source>common points</source>
+        <translation>общие точки</translation>
+    </message>
+    <message>
+        <source>dock floor</source>
+        <translation>дно дока</translation>
+    </message>
+    <message>
+        <source>dock walls</source>
+        <translation>стенки дока</translation>
+    </message>
+    <message>
+        <source>error, mm</source>
+        <translation>погрешность, мм</translation>
+    </message>
+    <message>
+        <source>geodetic network</source>
+        <translation>геодезическая сеть</translation>
+    </message>
+    <message>
+        <source>isolated bases (Helmert tie)</source>
+        <translation>изолированные базисы (привязка Гельмерта)</translation>
+    </message>
+    <message>
+        <source>lines of sight</source>
+        <translation>визирные лучи</translation>
+    </message>
+    <message>
+        <source>miss, mm</source>
+        <translation>промах, мм</translation>
+    </message>
+    <message>
+        <source>placement heat map</source>
+        <translation>тепловая карта расстановки</translation>
+    </message>
+    <message>
+        <source>point error √tr C, mm</source>
+        <translation>погрешность точки √tr C, мм</translation>
+    </message>
+    <message>
+        <source>pose a, b, c (m)</source>
+        <translation>положение a, b, c (м)</translation>
+    </message>
+    <message>
+        <source>pose ψ, ϑ, γ (°)</source>
+        <translation>ориентация ψ, ϑ, γ (°)</translation>
+    </message>
+    <message>
+        <source>pre-dock area</source>
+        <translation>площадка перед доком</translation>
+    </message>
+    <message>
+        <source>station error limits (mm)</source>
+        <translation>пределы погрешностей станций (мм)</translation>
+    </message>
+    <message>
+        <source>worst case max |Δ|</source>
+        <translation>наихудший случай max |Δ|</translation>
+    </message>
+    <message>
+        <source>worst x, mm</source>
+        <translation>наихудшая x, мм</translation>
+    </message>
+    <message>
+        <source>worst y, mm</source>
+        <translation>наихудшая y, мм</translation>
+    </message>
+    <message>
+        <source>worst z, mm</source>
+        <translation>наихудшая z, мм</translation>
+    </message>
+    <message>
+        <source>σ x/y/z lin, mm</source>
+        <translation>σ x/y/z лин., мм</translation>
+    </message>
+    <message>
+        <source>√tr C (first order)</source>
+        <translation>√tr C (первый порядок)</translation>
+    </message>
+    <message>
+        <source>Rhs,hj (rad)</source>
+        <translation>Rhs,hj (рад)</translation>
+    </message>
+    <message>
+        <source>a&apos; / C&apos;ref (normalised)</source>
+        <translation>a&apos; / C&apos;эт (нормированная)</translation>
+    </message>
+    <message>
+        <source>a&apos; ref</source>
+        <translation>a&apos; эталон</translation>
+    </message>
+    <message>
+        <source>a&apos; test</source>
+        <translation>a&apos; испыт.</translation>
+    </message>
+    <message>
+        <source>b&apos; / C&apos;ref (normalised)</source>
+        <translation>b&apos; / C&apos;эт (нормированная)</translation>
+    </message>
+    <message>
+        <source>b&apos; ref</source>
+        <translation>b&apos; эталон</translation>
+    </message>
+    <message>
+        <source>b&apos; test</source>
+        <translation>b&apos; испыт.</translation>
+    </message>
+    <message>
+        <source>complementary wavelength</source>
+        <translation>дополнительная длина волны</translation>
+    </message>
+    <message>
+        <source>dominant wavelength</source>
+        <translation>доминирующая длина волны</translation>
+    </message>
+    <message>
+        <source>excitation purity</source>
+        <translation>колориметрическая чистота</translation>
+    </message>
+    <message>
+        <source>flux / measured P</source>
+        <translation>поток / измеренная P</translation>
+    </message>
+    <message>
+        <source>hue angle</source>
+        <translation>угол цветового тона</translation>
+    </message>
+    <message>
+        <source>luminous flux</source>
+        <translation>световой поток</translation>
+    </message>
+    <message>
+        <source>method / note</source>
+        <translation>метод / примечание</translation>
+    </message>
+    <message>
+        <source>out of sRGB gamut</source>
+        <translation>вне охвата sRGB</translation>
+    </message>
+    <message>
+        <source>peak wavelength</source>
+        <translation>длина волны максимума</translation>
+    </message>
+    <message>
+        <source>power factor</source>
+        <translation>коэффициент мощности</translation>
+    </message>
+    <message>
+        <source>relative spectral power</source>
+        <translation>относительная спектральная мощность</translation>
+    </message>
+    <message>
+        <source>relative spectrum: no flux</source>
+        <translation>относительный спектр: потока нет</translation>
+    </message>
+    <message>
+        <source>sRGB under lamp</source>
+        <translation>sRGB при лампе</translation>
+    </message>
+    <message>
+        <source>sRGB under reference</source>
+        <translation>sRGB при эталоне</translation>
+    </message>
+    <message>
+        <source>test colour sample</source>
+        <translation>контрольный образец цвета</translation>
+    </message>
+    <message>
+        <source>test colour sample i</source>
+        <translation>контрольный образец цвета i</translation>
+    </message>
+    <message>
+        <source>wavelength λ, nm</source>
+        <translation>длина волны λ, нм</translation>
+    </message>
+    <message>
+        <source>x̄(λ) / max z̄</source>
+        <translation>x̄(λ) / max z̄</translation>
+    </message>
+    <message>
+        <source>z̄(λ) / max z̄</source>
+        <translation>z̄(λ) / max z̄</translation>
+    </message>
+    <message>
+        <source>ȳ(λ) / max z̄</source>
+        <translation>ȳ(λ) / max z̄</translation>
+    </message>
+    <message>
+        <source>Article</source>
+        <translation>Статья</translation>
+    </message>
+    <message>
+        <source>Derived columns recomputed from the printed inputs (interval arithmetic on ±½ unit of the last digit)</source>
+        <translation>Производные столбцы, пересчитанные по опубликованным исходным данным (интервальная арифметика на ±½ единицы последнего разряда)</translation>
+    </message>
+    <message>
+        <source>Lamps side by side</source>
+        <translation>Сравнение ламп</translation>
+    </message>
+    <message>
+        <source>Lamps — fluorescent lamp spectra and colour rendering</source>
+        <translation>Лампы — спектры люминесцентных ламп и цветопередача</translation>
+    </message>
+    <message>
+        <source>MODEL (mercury lines + phosphor bands), not a measurement</source>
+        <translation>МОДЕЛЬ (линии ртути + полосы люминофора), не измерение</translation>
+    </message>
+    <message>
+        <source>Methods</source>
+        <translation>Методы</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Примечания</translation>
+    </message>
+    <message>
+        <source>P measured / declared</source>
+        <translation>P измеренная / заявленная</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Отсчёты</translation>
+    </message>
+    <message>
+        <source>Spectrum</source>
+        <translation>Спектр</translation>
+    </message>
+    <message>
+        <source>Test colours</source>
+        <translation>Контрольные цвета</translation>
+    </message>
+    <message>
+        <source>White point (dominant wavelength)</source>
+        <translation>Белая точка (доминирующая длина волны)</translation>
+    </message>
+    <message>
+        <source>absolute, W/nm</source>
+        <translation>абсолютный, Вт/нм</translation>
+    </message>
+    <message>
+        <source>allowed range</source>
+        <translation>допустимый диапазон</translation>
+    </message>
+    <message>
+        <source>article&apos;s declared/measured tables</source>
+        <translation>заявленные и измеренные таблицы статьи</translation>
+    </message>
+    <message>
+        <source>cos φ = P/(U·I) recomputed</source>
+        <translation>cos φ = P/(U·I), пересчёт</translation>
+    </message>
+    <message>
+        <source>declared efficacy, lm/W</source>
+        <translation>заявленная световая отдача, лм/Вт</translation>
+    </message>
+    <message>
+        <source>dominant λ, nm</source>
+        <translation>доминирующая λ, нм</translation>
+    </message>
+    <message>
+        <source>efficacy declared, lm/W</source>
+        <translation>световая отдача заявленная, лм/Вт</translation>
+    </message>
+    <message>
+        <source>efficacy measured (flux/P), lm/W</source>
+        <translation>световая отдача измеренная (поток/P), лм/Вт</translation>
+    </message>
+    <message>
+        <source>efficacy, lm/W</source>
+        <translation>световая отдача, лм/Вт</translation>
+    </message>
+    <message>
+        <source>flux measured / declared</source>
+        <translation>поток измеренный / заявленный</translation>
+    </message>
+    <message>
+        <source>flux, lm</source>
+        <translation>поток, лм</translation>
+    </message>
+    <message>
+        <source>life, h</source>
+        <translation>срок службы, ч</translation>
+    </message>
+    <message>
+        <source>Accumulated cost J(t) = ½∫(xᵀQx + uᵀRu)dt</source>
+        <translation>Накопленный критерий J(t) = ½∫(xᵀQx + uᵀRu)dt</translation>
+    </message>
+    <message>
+        <source>Closed-loop spectral abscissa max Re λ(A(x) − B(x)K(x))</source>
+        <translation>Спектральная абсцисса замкнутой системы max Re λ(A(x) − B(x)K(x))</translation>
+    </message>
+    <message>
+        <source>Control u(t)</source>
+        <translation>Управление u(t)</translation>
+    </message>
+    <message>
+        <source>Controllers</source>
+        <translation>Регуляторы</translation>
+    </message>
+    <message>
+        <source>Controllers compared</source>
+        <translation>Сравнение регуляторов</translation>
+    </message>
+    <message>
+        <source>Hamiltonian H(t) along the path</source>
+        <translation>Гамильтониан H(t) вдоль траектории</translation>
+    </message>
+    <message>
+        <source>Horizon</source>
+        <translation>Горизонт</translation>
+    </message>
+    <message>
+        <source>Integrator</source>
+        <translation>Интегратор</translation>
+    </message>
+    <message>
+        <source>Plant</source>
+        <translation>Объект</translation>
+    </message>
+    <message>
+        <source>SDRE — optimal and suboptimal control</source>
+        <translation>SDRE — оптимальное и субоптимальное управление</translation>
+    </message>
+    <message>
+        <source>State x(t)</source>
+        <translation>Состояние x(t)</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Предупреждения</translation>
+    </message>
+    <message>
+        <source>compare trajectories, cost J, Hamiltonian H and closed-loop eigenvalues</source>
+        <translation>сравнение траекторий, критерия J, гамильтониана H и собственных значений замкнутой системы</translation>
+    </message>
+    <message>
+        <source>final |x|</source>
+        <translation>конечная |x|</translation>
+    </message>
+    <message>
+        <source>max Re λ</source>
+        <translation>max Re λ</translation>
+    </message>
+    <message>
+        <source>max |H|</source>
+        <translation>max |H|</translation>
+    </message>
+    <message>
+        <source>max |u|</source>
+        <translation>max |u|</translation>
+    </message>
+    <message>
+        <source>not settled</source>
+        <translation>не установилось</translation>
+    </message>
+    <message>
+        <source>field</source>
+        <translation>поле</translation>
+    </message>
+    <message>
+        <source>index</source>
+        <translation>номер</translation>
+    </message>
+    <message>
+        <source>layout</source>
+        <translation>компоновка</translation>
+    </message>
+    <message>
+        <source>status</source>
+        <translation>состояние</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>значение</translation>
+    </message>
+    <message>
+        <source>point</source>
+        <translation>точка</translation>
+    </message>
+    <message>
+        <source>station</source>
+        <translation>станция</translation>
+    </message>
+    <message>
+        <source>note</source>
+        <translation>примечание</translation>
+    </message>
+    <message>
+        <source>controller</source>
+        <translation>регулятор</translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation>предупреждение</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Verstak engineering workbench</source>
