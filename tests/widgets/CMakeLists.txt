@@ -53,3 +53,9 @@ vtk_module_autoinit(TARGETS test_scene_fields MODULES ${VTK_LIBRARIES})
 add_test(NAME widgets.test_scene_fields COMMAND test_scene_fields)
 set_tests_properties(widgets.test_scene_fields PROPERTIES LABELS widgets TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=xcb;LC_ALL=C.UTF-8;LANG=C.UTF-8")
+# Core text in Russian: loads the app's compiled translation from the build tree.
+verstak_widget_test(test_core_text test_core_text.cpp)
+target_compile_definitions(test_core_text PRIVATE VERSTAK_RU_QM="${CMAKE_BINARY_DIR}/app/verstak_ru.qm")
+if(TARGET verstak_app_lib_lrelease)
+  add_dependencies(test_core_text verstak_app_lib_lrelease)
+endif()
