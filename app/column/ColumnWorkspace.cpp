@@ -9,6 +9,7 @@
 #include "TrendView.h"
 #include "column/ColumnPid.h"
 #include "column/Faceplate.h"
+#include "column/tags.h"
 #include "shell/StudyFile.h"
 
 #include <QComboBox>
@@ -162,9 +163,16 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
 
     // Centre: P&ID over the tabs of trends, alarms, journals, accounting, comparison.
     auto* centre = new QSplitter(Qt::Vertical, splitter);
-    pid_ = new verstak::PidScene(centre);
-    pid_->addText(QPointF(0, 0), tr("Press Start (Live run) to simulate the plant: the P&ID of both columns appears here."));
-    centre->addWidget(pid_);
+    auto* pidHost = new QWidget(centre);
+    auto* pidLayout = new QVBoxLayout(pidHost);
+    pidLayout->setContentsMargins(0, 0, 0, 0);
+    pidLayout->setSpacing(2);
+    pidStatus_ = new QLabel(tr("Load a study: its P&ID appears here."), pidHost);
+    pidStatus_->setObjectName(QStringLiteral("pidStatus"));
+    pidLayout->addWidget(pidStatus_);
+    pid_ = new verstak::PidScene(pidHost);
+    pidLayout->addWidget(pid_, 1);
+    centre->addWidget(pidHost);
     bottomTabs_ = new QTabWidget(centre);
     for (int stage = 0; stage < 2; ++stage) {
         auto* page = new QWidget(bottomTabs_);
@@ -226,11 +234,11 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
     layout->addWidget(splitter);
 
     connect(pid_, &verstak::PidScene::clicked, this, [this](const QString& tag) {
-        faceplate_->showInstrument(tag, tags_, frame_.loops);
-        faceplate_->update(frame_, tags_);
+        faceplate_->showInstrument(tag, pidTags(), pidFrame().loops);
+        faceplate_->update(pidFrame(), pidTags());
         // Its trend starts with the last hour from the archive.
         verstak::TrendView* trend = faceplate_->trend();
-        if (historian_->isOpen() && trend->penCount() > 0) {
+        if (pidLive_ && historian_->isOpen() && trend->penCount() > 0) {
             historian_->flush();
             for (int pen = 0; pen < trend->penCount(); ++pen)
                 for (const QPointF& p : historian_->samples(trend->pen(pen).tag, frame_.time_s - trend->timeWindow(), frame_.time_s, 2000))
@@ -254,6 +262,10 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
 ColumnWorkspace::~ColumnWorkspace()
 {
     stopLive();
+    retireDesignPreview();
+    for (const QPointer<QThread>& thread : retiredPreviews_)
+        if (thread)
+            thread->wait();
 }
 
 verstak::Json ColumnWorkspace::newStudy() const
@@ -624,6 +636,8 @@ void ColumnWorkspace::showStudy()
     updating_ = false;
     validation_->setStyleSheet(QString());
     validation_->setText(tr("Study valid."));
+    if (!run_)
+        startDesignPreview(study);
 }
 
 // ---- live run ----------------------------------------------------------------------------
@@ -633,6 +647,7 @@ QWidget* ColumnWorkspace::buildLiveControls()
     auto* box = new QGroupBox(tr("Live run"), this);
     auto* grid = new QGridLayout(box);
     scheme_ = new QComboBox(box);
+    scheme_->setObjectName(QStringLiteral("scheme"));
     scheme_->addItem(QString::fromStdString(schemeLabel(Scheme::Combined)), int(Scheme::Combined));
     scheme_->addItem(QString::fromStdString(schemeLabel(Scheme::Feedback)), int(Scheme::Feedback));
     speed_ = new QComboBox(box);
@@ -681,6 +696,12 @@ QWidget* ColumnWorkspace::buildLiveControls()
 
     connect(start_, &QPushButton::clicked, this, [this] { startLive(Scheme(scheme_->currentData().toInt())); });
     connect(pause_, &QPushButton::toggled, this, &ColumnWorkspace::setPaused);
+    // The schemes have different loops: show the chosen one's design point.
+    connect(scheme_, &QComboBox::currentIndexChanged, this, [this] {
+        Study study;
+        if (!run_ && currentStudy(study, nullptr))
+            startDesignPreview(study);
+    });
     connect(step_, &QPushButton::clicked, this, &ColumnWorkspace::singleStep);
     connect(speed_, &QComboBox::activated, this, [this] { setSpeed(speed_->currentData().toDouble()); });
     connect(browse, &QPushButton::clicked, this, [this] {
@@ -727,6 +748,7 @@ bool ColumnWorkspace::openHistorian(QString* error)
 void ColumnWorkspace::startLive(Scheme scheme)
 {
     stopLive();
+    retireDesignPreview();
     Study study;
     QString error;
     if (!currentStudy(study, &error) || !openHistorian(&error)) {
@@ -763,6 +785,78 @@ void ColumnWorkspace::startLive(Scheme scheme)
     start_->setText(tr("Restart"));
 }
 
+void ColumnWorkspace::drawPid(const std::vector<TagInfo>& tags, const LiveFrame& frame)
+{
+    pidShows_ = buildColumnPid(*pid_, tags, frame.loops);
+    pidIndex_.clear();
+    QHash<QString, int> indexOfTag;
+    for (std::size_t i = 0; i < tags.size(); ++i)
+        indexOfTag.insert(QString::fromStdString(tags[i].tag), int(i));
+    for (auto it = pidShows_.cbegin(); it != pidShows_.cend(); ++it) {
+        const int index = indexOfTag.value(it.value(), -1);
+        pidIndex_.insert(it.key(), index);
+        if (index >= 0 && std::size_t(index) < frame.values.size())
+            pid_->setValue(it.key(), frame.values[std::size_t(index)]);
+    }
+}
+
+void ColumnWorkspace::startDesignPreview(const Study& study)
+{
+    retireDesignPreview();
+    designTags_.clear();
+    designFrame_ = LiveFrame();
+    // The instruments at once (from the core's catalogue, values "—"), so the plant can be
+    // looked at and clicked while its design point settles on the worker thread.
+    pidLive_ = false;
+    drawPid(tagCatalogue(), LiveFrame());
+    pidStatus_->setText(tr("Design point of the study is being settled… Press Start (Live run) to simulate the plant."));
+    preview_ = new LiveRun(study, Scheme(scheme_->currentData().toInt()), nullptr, archivePeriod_->value(), 0.0);
+    previewThread_ = new QThread; // not parented: a retired preview may outlive a study change
+    previewThread_->setObjectName(QStringLiteral("column-design-point"));
+    preview_->moveToThread(previewThread_);
+    connect(previewThread_, &QThread::finished, preview_, &QObject::deleteLater);
+    connect(previewThread_, &QThread::finished, previewThread_, &QObject::deleteLater);
+    LiveRun* run = preview_;
+    connect(preview_, &LiveRun::ready, this, [this, run] { onDesignReady(run); });
+    connect(preview_, &LiveRun::failed, this, [this, run](const QString& message) {
+        if (run != preview_)
+            return;
+        retireDesignPreview();
+        pidStatus_->setText(tr("The design point could not be settled: %1").arg(message));
+    });
+    previewThread_->start();
+    QMetaObject::invokeMethod(preview_, &LiveRun::initialise, Qt::QueuedConnection);
+}
+
+void ColumnWorkspace::retireDesignPreview()
+{
+    if (!preview_)
+        return;
+    disconnect(preview_, nullptr, this, nullptr);
+    // The worker may be settling: quit() ends its thread once initialise() returns, and the
+    // thread's finished() deletes both.
+    previewThread_->quit();
+    retiredPreviews_.append(QPointer<QThread>(previewThread_));
+    preview_ = nullptr;
+    previewThread_ = nullptr;
+}
+
+void ColumnWorkspace::onDesignReady(LiveRun* run)
+{
+    if (run != preview_)
+        return;
+    designTags_ = run->tags();
+    std::vector<LiveSampleRow> rows;
+    run->take(designFrame_, rows);
+    retireDesignPreview();
+    if (pidLive_)
+        return;
+    drawPid(designTags_, designFrame_);
+    pidStatus_->setText(tr("Design point of the study (not running). Press Start (Live run) to simulate the plant."));
+    faceplate_->update(designFrame_, designTags_);
+    emit designShown();
+}
+
 void ColumnWorkspace::onLiveReady()
 {
     if (!run_)
@@ -777,10 +871,9 @@ void ColumnWorkspace::onLiveReady()
     std::vector<LiveSampleRow> rows;
     run_->take(initial, rows);
     frame_ = initial;
-    pidShows_ = buildColumnPid(*pid_, tags_, frame_.loops);
-    pidIndex_.clear();
-    for (auto it = pidShows_.cbegin(); it != pidShows_.cend(); ++it)
-        pidIndex_.insert(it.key(), tagIndex(it.value()));
+    pidLive_ = true;
+    drawPid(tags_, frame_);
+    pidStatus_->setText(tr("Live run, %1").arg(QString::fromStdString(schemeLabel(run_->scheme()))));
     buildTrends();
     alarmEntries_.clear();
     alarms_->setRowCount(0);

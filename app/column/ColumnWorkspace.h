@@ -64,6 +64,11 @@ public:
     verstak::Historian* historian() const { return historian_; }
     const LiveFrame& lastFrame() const { return frame_; }
     const std::vector<verstak::column::TagInfo>& liveTags() const { return tags_; }
+    /// The study's design point (tags with the study's limits, loops with its tuning), as a
+    /// settled Simulation gives it; built on a worker thread whenever a study is shown.
+    bool designReady() const { return !designTags_.empty(); }
+    const LiveFrame& designFrame() const { return designFrame_; }
+    QLabel* pidStatus() const { return pidStatus_; }
     /// Post a faceplate command to the simulation (as the faceplate does).
     void postCommand(const LoopCommand& command);
     /// Acknowledge the alarm in row `row` of the alarm list (all when -1); logged.
@@ -88,6 +93,8 @@ public:
 
 signals:
     void liveStarted();
+    /// The P&ID shows the design point of the current study (before any live run).
+    void designShown();
     void liveFailed(const QString& message);
     void commandResult(bool applied, const QString& text);
 
@@ -110,6 +117,15 @@ private:
     /// Validate and commit an edited study; false with the reason shown if invalid.
     bool commitEdited(const verstak::column::Study& edited, const QString& description);
     void onLiveReady();
+    /// Settle the study's design point on a worker thread; the P&ID shows tags at once.
+    void startDesignPreview(const verstak::column::Study& study);
+    /// Let a running preview finish on its own thread and discard it (never blocks).
+    void retireDesignPreview();
+    void onDesignReady(LiveRun* run);
+    /// Draw the P&ID from `tags`, with the values and loops of `frame` (none: "—").
+    void drawPid(const std::vector<verstak::column::TagInfo>& tags, const LiveFrame& frame);
+    const std::vector<verstak::column::TagInfo>& pidTags() const { return pidLive_ ? tags_ : designTags_; }
+    const LiveFrame& pidFrame() const { return pidLive_ ? frame_ : designFrame_; }
     void onFrame();
     void updateAlarms();
     void updateAccounting();
@@ -142,7 +158,14 @@ private:
     // views
     verstak::PidScene* pid_ = nullptr;
     QHash<QString, QString> pidShows_;
-    QHash<QString, int> pidIndex_;             ///< bubble → index into tags_
+    QHash<QString, int> pidIndex_;             ///< bubble → index into the drawn tags
+    QLabel* pidStatus_ = nullptr;
+    bool pidLive_ = false;                     ///< the P&ID shows the live run (else the design point)
+    LiveRun* preview_ = nullptr;               ///< design-point preview being settled
+    QThread* previewThread_ = nullptr;
+    QList<QPointer<QThread>> retiredPreviews_; ///< finishing on their own; waited for on exit
+    std::vector<verstak::column::TagInfo> designTags_;
+    LiveFrame designFrame_;
     QTabWidget* bottomTabs_ = nullptr;
     QList<verstak::TrendView*> trends_;
     QList<QVector<int>> trendTagIndex_;        ///< per trend, per pen: index into tags_

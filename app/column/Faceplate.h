@@ -38,6 +38,9 @@ public:
     QDoubleSpinBox* setpointEditor() const { return sp_; }
     QDoubleSpinBox* outputEditor() const { return op_; }
     QComboBox* modeEditor() const { return mode_; }
+    QDoubleSpinBox* gainEditor() const { return kp_; }
+    QDoubleSpinBox* integralTimeEditor() const { return ti_; }
+    QLabel* limitsLabel() const { return limits_; }
     QLineEdit* commentEditor() const { return comment_; }
     QPushButton* applySetpointButton() const { return applySp_; }
     QPushButton* applyOutputButton() const { return applyOp_; }

@@ -72,6 +72,7 @@ public:
     /// The latest frame and every archived row since the last call; false if nothing new.
     bool take(LiveFrame& frame, std::vector<LiveSampleRow>& rows);
     double archivePeriod() const { return archivePeriod_; }
+    verstak::column::Scheme scheme() const { return scheme_; } ///< fixed for the run
 
 public slots:
     // ---- worker thread (call through QMetaObject::invokeMethod, queued) ----

@@ -18,6 +18,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -65,6 +66,62 @@ private slots:
         QCoreApplication::setApplicationName(QStringLiteral("gui-test-column"));
         QSettings().clear();
         QVERIFY2(!examplePath().isEmpty(), "no example study in resources/studies/column");
+    }
+
+    void pidAndFaceplatesBeforeStart()
+    {
+        MainWindow window;
+        window.resize(1600, 1000);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openStudy(examplePath(), false));
+        auto* column = qobject_cast<ColumnWorkspace*>(window.currentWorkspace());
+        QVERIFY(column);
+        QVERIFY(!column->isLive());
+        // The instruments of both stages are on the drawing right after loading.
+        verstak::PidScene* pid = column->pid();
+        for (const char* tag : {"FT-101", "AT-105", "AT-106", "PC-101", "LT-101", "FT-201", "AT-205", "AT-206", "PC-201"})
+            QVERIFY2(pid->hasInstrument(QString::fromLatin1(tag)), tag);
+        QVERIFY(pid->instrumentTags().size() >= 30);
+
+        // The design point settles on the worker thread; the GUI stays responsive meanwhile.
+        QSignalSpy shown(column, &ColumnWorkspace::designShown);
+        QTRY_VERIFY_WITH_TIMEOUT(column->designReady(), 120000);
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 1, 5000);
+        QVERIFY(!column->isLive());
+        const verstak::Json study = column->study();
+        // At the design point the transmitted feed is the scenario's initial feed.
+        const double feed = study["scenario"]["feed_kmol_h"].get<double>();
+        bool ok = false;
+        const double shownFeed = pid->valueText(QStringLiteral("FT-101")).section(QLatin1Char(' '), 0, 0).toDouble(&ok);
+        QVERIFY2(ok, qPrintable(pid->valueText(QStringLiteral("FT-101"))));
+        QVERIFY(std::abs(shownFeed - feed) < 1e-3 * feed);
+        QVERIFY(column->pidStatus()->text().contains(QStringLiteral("Start")));
+
+        // A click opens the faceplate with the study's tuning and regulation band. The study
+        // tunes AC-106, a loop of the feedback scheme: choosing it redraws that scheme.
+        auto* scheme = column->findChild<QComboBox*>(QStringLiteral("scheme"));
+        QVERIFY(scheme);
+        scheme->setCurrentIndex(scheme->findData(int(Scheme::Feedback)));
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 2, 120000);
+        pid->zoomToFit();
+        QTest::mouseClick(pid->viewport(), Qt::LeftButton, {}, pid->mapFromScene(pid->instrumentPosition("AC-106")));
+        Faceplate* faceplate = column->faceplate();
+        QCOMPARE(faceplate->loop(), QStringLiteral("AC-106"));
+        QCOMPARE(faceplate->gainEditor()->value(), study["loops"]["AC-106"]["kp"].get<double>());
+        QCOMPARE(faceplate->integralTimeEditor()->value(), study["loops"]["AC-106"]["ti_s"].get<double>());
+        QTest::mouseClick(pid->viewport(), Qt::LeftButton, {}, pid->mapFromScene(pid->instrumentPosition("LT-101")));
+        QCOMPARE(faceplate->instrument(), QStringLiteral("LT-101"));
+        QVERIFY2(faceplate->limitsLabel()->text().contains(QStringLiteral("low 20, high 80")), qPrintable(faceplate->limitsLabel()->text()));
+        // Operating the plant needs the live run.
+        QSignalSpy result(column, &ColumnWorkspace::commandResult);
+        QTest::mouseClick(pid->viewport(), Qt::LeftButton, {}, pid->mapFromScene(pid->instrumentPosition("PC-102")));
+        faceplate->applySetpointButton()->click();
+        QTRY_COMPARE(result.count(), 1);
+        QCOMPARE(result.first().at(0).toBool(), false);
+
+        if (const QByteArray shot = qgetenv("VERSTAK_COLUMN_BEFORE_START_SCREENSHOT"); !shot.isEmpty())
+            window.grab().save(QString::fromLocal8Bit(shot));
     }
 
     void liveRunFaceplateAlarmsJournalsComparison()
