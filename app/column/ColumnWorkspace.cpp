@@ -9,6 +9,7 @@
 #include "TrendView.h"
 #include "column/ColumnPid.h"
 #include "column/Faceplate.h"
+#include "column/SchemeComparison.h"
 #include "column/tags.h"
 #include "shell/StudyFile.h"
 
@@ -211,8 +212,10 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
     accountingLayout->addWidget(accounting_);
     accountingLayout->addWidget(balance_);
     bottomTabs_->addTab(accountingPage, tr("Accounting"));
+    comparison_ = new SchemeComparison(bottomTabs_);
+    bottomTabs_->addTab(comparison_, tr("Scheme comparison"));
     results_ = new ResultsView(bottomTabs_);
-    bottomTabs_->addTab(results_, tr("Scheme comparison"));
+    bottomTabs_->addTab(results_, tr("Comparison figures"));
     centre->addWidget(bottomTabs_);
     centre->setStretchFactor(0, 3);
     centre->setStretchFactor(1, 2);
@@ -711,7 +714,10 @@ QWidget* ColumnWorkspace::buildLiveControls()
             setArchivePath(path);
     });
     connect(compare_, &QPushButton::clicked, this, [this] {
-        bottomTabs_->setCurrentWidget(results_);
+        bottomTabs_->setCurrentWidget(comparison_);
+        // The side-by-side panels need the height more than the P&ID does.
+        if (auto* centre = qobject_cast<QSplitter*>(bottomTabs_->parentWidget()))
+            centre->setSizes({220, 680});
         runStudy();
     });
     return box;
@@ -1188,6 +1194,7 @@ void ColumnWorkspace::updateAccounting()
 void ColumnWorkspace::showOutput(const verstak::RunOutput& output)
 {
     results_->setOutput(output);
+    comparison_->setOutput(output);
     validation_->setStyleSheet(QString());
     validation_->setText(tr("Comparison finished."));
 }
@@ -1227,7 +1234,9 @@ bool ColumnWorkspace::writeReport(const QString& path, QString* error)
         const verstak::RunOutput& run = lastOutput();
         report.addSection(tr("Scheme comparison"));
         for (const verstak::Figure& figure : run.figures)
-            report.addFigure(figure);
+            // The per-scheme panels repeat the two-scheme figures' curves.
+            if (figure.id.rfind("combined_", 0) != 0 && figure.id.rfind("feedback_", 0) != 0)
+                report.addFigure(figure);
         for (const verstak::Table& table : run.tables)
             if (table.inReport)
                 report.addTable(table);

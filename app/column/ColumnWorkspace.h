@@ -25,6 +25,7 @@ class PidScene;
 class TrendView;
 } // namespace verstak
 class Faceplate;
+class SchemeComparison;
 class QComboBox;
 class QDoubleSpinBox;
 class QLineEdit;
@@ -85,6 +86,7 @@ public:
     QTableWidget* violationJournal() const { return violations_; }
     QTableWidget* decisionJournal() const { return decisions_; }
     ResultsView* results() const { return results_; }
+    SchemeComparison* comparison() const { return comparison_; }
     QTabWidget* bottomTabs() const { return bottomTabs_; }
     /// GUI time spent per frame taking the worker's data and updating every view (ms).
     double meanFrameMilliseconds() const { return frames_ ? frameMsTotal_ / frames_ : 0.0; }
@@ -177,6 +179,7 @@ private:
     QTableWidget* accounting_ = nullptr;
     QLabel* balance_ = nullptr;
     ResultsView* results_ = nullptr;
+    SchemeComparison* comparison_ = nullptr;
 
     // live state
     verstak::Historian* historian_ = nullptr;

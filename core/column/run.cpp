@@ -114,6 +114,44 @@ Figure twoTagFigure(const RunResult& r, const std::string& id, const std::string
     return f;
 }
 
+/// `tagList` of one scheme's run (the first solid, the rest dashed) with the regulation band
+/// of `bandTag`: one panel of the side-by-side comparison, id "<scheme>_<what>".
+Figure schemeFigure(const RunResult& r, const SchemeRun& run, const std::string& what, const std::string& title,
+                    const std::string& yLabel, const std::vector<std::string>& tagList, const std::string& bandTag = {})
+{
+    Figure f;
+    f.id = schemeId(run.scheme) + "_" + what;
+    f.title = schemeLabel(run.scheme) + ": " + title;
+    f.xLabel = "time, h";
+    f.yLabel = yLabel;
+    for (std::size_t n = 0; n < tagList.size(); ++n) {
+        const std::size_t k = tagPosition(r.tags, tagList[n]);
+        Series s;
+        s.name = tagList[n];
+        s.color = schemeColour(run.scheme);
+        s.dashed = n > 0;
+        for (std::size_t i = 0; i < run.t_s.size(); ++i) {
+            s.x.push_back(run.t_s[i] / 3600.0);
+            s.y.push_back(run.series[k][i]);
+        }
+        f.series.push_back(std::move(s));
+    }
+    if (!bandTag.empty() && !run.t_s.empty()) {
+        const TagInfo& info = r.tags[tagPosition(r.tags, bandTag)];
+        for (double limit : {info.low_limit, info.high_limit})
+            if (std::isfinite(limit)) {
+                Series band;
+                band.name = std::string(limit == info.low_limit ? "low" : "high") + " limit";
+                band.color = "#555555";
+                band.dashed = true;
+                band.x = {run.t_s.front() / 3600.0, run.t_s.back() / 3600.0};
+                band.y = {limit, limit};
+                f.series.push_back(std::move(band));
+            }
+    }
+    return f;
+}
+
 std::string hours(double seconds) { return formatNumber(seconds / 3600.0, 4) + " h"; }
 
 } // namespace
@@ -225,6 +263,18 @@ RunOutput makeRunOutput(const Study& study, const RunResult& r)
                                        {"FT-104", "FT-204"}));
     out.figures.push_back(twoTagFigure(r, "steam", "Heating steam (stage 1 solid, stage 2 dashed)", "t/h",
                                        {"FT-108", "FT-208"}));
+    // The same quantities once per scheme, for the side-by-side view (after the figures above,
+    // whose order the report and the CLI keep).
+    for (const SchemeRun& run : r.runs) {
+        out.figures.push_back(schemeFigure(r, run, "xd_stage1", "Xd stage 1", "mol/mol", {"XI-105"}, "AT-105"));
+        out.figures.push_back(schemeFigure(r, run, "xw_stage1", "Xw stage 1", "mol/mol", {"XI-106"}, "AT-106"));
+        out.figures.push_back(schemeFigure(r, run, "xd_stage2", "Xd stage 2", "mol/mol", {"XI-205"}, "AT-205"));
+        out.figures.push_back(schemeFigure(r, run, "xw_stage2", "Xw stage 2", "mol/mol", {"XI-206"}, "AT-206"));
+        out.figures.push_back(schemeFigure(r, run, "distillate", "D (2: dashed)", "kmol/h",
+                                           {"FT-104", "FT-204"}));
+        out.figures.push_back(schemeFigure(r, run, "steam", "steam (2: dashed)", "t/h",
+                                           {"FT-108", "FT-208"}));
+    }
 
     // ---- tables ---------------------------------------------------------------------------------
     Table cmp;

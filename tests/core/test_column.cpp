@@ -38,6 +38,15 @@ double total(const Accounting& a, bool column1)
     return column1 ? a.timeOutOfSpec_s[0] : a.timeOutOfSpec_s[1];
 }
 
+std::size_t tagPosition(const RunOutput& out, const std::string& tag)
+{
+    const Json& tags = out.result["tags"];
+    for (std::size_t k = 0; k < tags.size(); ++k)
+        if (tags[k]["tag"] == tag)
+            return k;
+    return tags.size();
+}
+
 } // namespace
 
 TEST(ColumnSimulation, SteadyStateClosesTheBalancesAndSatisfiesRelationOne)
@@ -214,6 +223,26 @@ TEST(ColumnRun, OutputCarriesEverySchemeTagAndComparison)
     // The feed step is in the disturbance figure: +4 kmol/h after one hour.
     const Series& feed = out.figures[4].series[0];
     EXPECT_NEAR(feed.y.back() - feed.y.front(), 4.0, 0.5);
+    // The per-scheme panels carry the same curves as the two-scheme figures, and the band.
+    auto figure = [&](const std::string& id) -> const Figure* {
+        for (const Figure& f : out.figures)
+            if (f.id == id)
+                return &f;
+        return nullptr;
+    };
+    const Figure* both = figure("xd_stage1");
+    ASSERT_TRUE(both);
+    for (const char* scheme : {"combined", "feedback"}) {
+        const Figure* panel = figure(std::string(scheme) + "_xd_stage1");
+        ASSERT_TRUE(panel) << scheme;
+        const Series& curve = both->series[std::string(scheme) == "combined" ? 0 : 1];
+        EXPECT_EQ(panel->series[0].y, curve.y) << scheme;
+        ASSERT_EQ(panel->series.size(), 2u);
+        EXPECT_TRUE(panel->series[1].dashed);
+        EXPECT_EQ(panel->series[1].y.front(), out.result["tags"][tagPosition(out, "AT-105")]["low_limit"].get<double>());
+        for (const char* quantity : {"xw_stage1", "xd_stage2", "xw_stage2", "distillate", "steam"})
+            EXPECT_TRUE(figure(std::string(scheme) + "_" + quantity)) << scheme << quantity;
+    }
 }
 
 TEST(ColumnRun, CancelStopsTheRun)

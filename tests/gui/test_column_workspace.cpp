@@ -13,6 +13,7 @@
 #include "TrendView.h"
 #include "column/ColumnWorkspace.h"
 #include "column/Faceplate.h"
+#include "column/SchemeComparison.h"
 #include "shell/MainWindow.h"
 
 #include <QComboBox>
@@ -22,9 +23,12 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSplitter>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <qcustomplot.h>
 
 #include <cmath>
 
@@ -307,6 +311,42 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 300000);
         QVERIFY(column->results()->count() > 0);
         QVERIFY(!column->lastOutput().figures.empty());
+        // Side by side: both panels have every quantity, on the same scales, and each curve is
+        // that scheme's series of the result JSON.
+        SchemeComparison* comparison = column->comparison();
+        const verstak::Json& schemes = column->lastOutput().result["schemes"];
+        const char* const schemeIds[2] = {"combined", "feedback"};
+        const char* const firstTag[6] = {"XI-105", "XI-106", "XI-205", "XI-206", "FT-104", "FT-108"};
+        const std::size_t seriesCount[6] = {2, 2, 2, 2, 2, 2}; // value + its one-sided band; D or steam of both stages
+        for (int q = 0; q < 6; ++q) {
+            for (int s = 0; s < 2; ++s) {
+                const verstak::Figure& figure = comparison->plot(s, q)->figure();
+                QVERIFY2(figure.series.size() == seriesCount[q], SchemeComparison::kQuantities[std::size_t(q)]);
+                const std::vector<double> expected = schemes[schemeIds[s]]["series"][firstTag[q]].get<std::vector<double>>();
+                QVERIFY(expected.size() > 100);
+                QCOMPARE(figure.series[0].y.size(), expected.size());
+                QCOMPARE(figure.series[0].y[expected.size() / 2], expected[expected.size() / 2]);
+            }
+            QVERIFY(comparison->plot(0, q)->yRange() == comparison->plot(1, q)->yRange());
+            QVERIFY(comparison->plot(0, q)->xRange() == comparison->plot(1, q)->xRange());
+        }
+        // The schemes differ (otherwise the comparison shows nothing).
+        QVERIFY(comparison->plot(0, 4)->figure().series[0].y != comparison->plot(1, 4)->figure().series[0].y);
+        // Linked time axes: zooming one plot moves the other side's.
+        const auto fullTime = comparison->plot(0, 0)->xRange();
+        comparison->plot(0, 0)->customPlot()->xAxis->setRange(1.0, 2.0);
+        QCOMPARE(comparison->plot(1, 5)->xRange(), std::make_pair(1.0, 2.0));
+        comparison->plot(1, 5)->customPlot()->xAxis->setRange(fullTime.first, fullTime.second);
+        QCOMPARE(comparison->plot(0, 0)->xRange(), fullTime);
+        QCOMPARE(comparison->table()->rowCount(), int(column->lastOutput().tables.front().rows.size()));
+        QCOMPARE(comparison->table()->columnCount(), 3);
+        if (qEnvironmentVariableIsSet("VERSTAK_COLUMN_COMPARISON_SCREENSHOT")) {
+            column->bottomTabs()->setCurrentWidget(comparison);
+            if (auto* centre = qobject_cast<QSplitter*>(column->bottomTabs()->parentWidget()))
+                centre->setSizes({220, 680});
+            QTest::qWait(200);
+            window.grab().save(qEnvironmentVariable("VERSTAK_COLUMN_COMPARISON_SCREENSHOT"));
+        }
         QString error;
         QVERIFY2(column->writeReport(dir.filePath("report.pdf"), &error), qPrintable(error));
         QVERIFY(isPdf(dir.filePath("report.pdf")));
