@@ -252,6 +252,14 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
     connect(faceplate_, &Faceplate::command, this, &ColumnWorkspace::postCommand);
     connect(historian_, &verstak::Historian::writeFailed, this,
             [this](const QString& message) { emit statusMessage(tr("Archive: %1").arg(message)); });
+    previewDelay_ = new QTimer(this);
+    previewDelay_->setSingleShot(true);
+    previewDelay_->setInterval(300);
+    connect(previewDelay_, &QTimer::timeout, this, [this] {
+        Study study;
+        if (!run_ && currentStudy(study, nullptr))
+            startDesignPreview(study);
+    });
     frameTimer_->setInterval(kGuiFrameMs);
     connect(frameTimer_, &QTimer::timeout, this, &ColumnWorkspace::onFrame);
     connect(taskRunner(), &TaskRunner::started, this, [this] { compare_->setEnabled(false); });
@@ -265,6 +273,7 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
 ColumnWorkspace::~ColumnWorkspace()
 {
     stopLive();
+    previewDelay_->stop();
     retireDesignPreview();
     for (const QPointer<QThread>& thread : retiredPreviews_)
         if (thread)
@@ -639,8 +648,12 @@ void ColumnWorkspace::showStudy()
     updating_ = false;
     validation_->setStyleSheet(QString());
     validation_->setText(tr("Study valid."));
-    if (!run_)
-        startDesignPreview(study);
+    if (!run_) {
+        // The instruments at once on a first study; its design point after the edits settle.
+        if (pidShows_.isEmpty())
+            drawPid(tagCatalogue(), LiveFrame());
+        previewDelay_->start();
+    }
 }
 
 // ---- live run ----------------------------------------------------------------------------
@@ -701,9 +714,8 @@ QWidget* ColumnWorkspace::buildLiveControls()
     connect(pause_, &QPushButton::toggled, this, &ColumnWorkspace::setPaused);
     // The schemes have different loops: show the chosen one's design point.
     connect(scheme_, &QComboBox::currentIndexChanged, this, [this] {
-        Study study;
-        if (!run_ && currentStudy(study, nullptr))
-            startDesignPreview(study);
+        if (!run_)
+            previewDelay_->start();
     });
     connect(step_, &QPushButton::clicked, this, &ColumnWorkspace::singleStep);
     connect(speed_, &QComboBox::activated, this, [this] { setSpeed(speed_->currentData().toDouble()); });
@@ -754,6 +766,7 @@ bool ColumnWorkspace::openHistorian(QString* error)
 void ColumnWorkspace::startLive(Scheme scheme)
 {
     stopLive();
+    previewDelay_->stop();
     retireDesignPreview();
     Study study;
     QString error;

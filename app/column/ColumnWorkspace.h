@@ -165,6 +165,7 @@ private:
     bool pidLive_ = false;                     ///< the P&ID shows the live run (else the design point)
     LiveRun* preview_ = nullptr;               ///< design-point preview being settled
     QThread* previewThread_ = nullptr;
+    QTimer* previewDelay_ = nullptr;           ///< one preview per burst of edits (typing)
     QList<QPointer<QThread>> retiredPreviews_; ///< finishing on their own; waited for on exit
     std::vector<verstak::column::TagInfo> designTags_;
     LiveFrame designFrame_;
