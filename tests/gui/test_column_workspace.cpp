@@ -13,17 +13,22 @@
 #include "TrendView.h"
 #include "column/ColumnWorkspace.h"
 #include "column/Faceplate.h"
+#include "column/SchemeComparison.h"
 #include "shell/MainWindow.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSplitter>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <qcustomplot.h>
 
 #include <cmath>
 
@@ -65,6 +70,62 @@ private slots:
         QCoreApplication::setApplicationName(QStringLiteral("gui-test-column"));
         QSettings().clear();
         QVERIFY2(!examplePath().isEmpty(), "no example study in resources/studies/column");
+    }
+
+    void pidAndFaceplatesBeforeStart()
+    {
+        MainWindow window;
+        window.resize(1600, 1000);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openStudy(examplePath(), false));
+        auto* column = qobject_cast<ColumnWorkspace*>(window.currentWorkspace());
+        QVERIFY(column);
+        QVERIFY(!column->isLive());
+        // The instruments of both stages are on the drawing right after loading.
+        verstak::PidScene* pid = column->pid();
+        for (const char* tag : {"FT-101", "AT-105", "AT-106", "PC-101", "LT-101", "FT-201", "AT-205", "AT-206", "PC-201"})
+            QVERIFY2(pid->hasInstrument(QString::fromLatin1(tag)), tag);
+        QVERIFY(pid->instrumentTags().size() >= 30);
+
+        // The design point settles on the worker thread; the GUI stays responsive meanwhile.
+        QSignalSpy shown(column, &ColumnWorkspace::designShown);
+        QTRY_VERIFY_WITH_TIMEOUT(column->designReady(), 120000);
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 1, 5000);
+        QVERIFY(!column->isLive());
+        const verstak::Json study = column->study();
+        // At the design point the transmitted feed is the scenario's initial feed.
+        const double feed = study["scenario"]["feed_kmol_h"].get<double>();
+        bool ok = false;
+        const double shownFeed = pid->valueText(QStringLiteral("FT-101")).section(QLatin1Char(' '), 0, 0).toDouble(&ok);
+        QVERIFY2(ok, qPrintable(pid->valueText(QStringLiteral("FT-101"))));
+        QVERIFY(std::abs(shownFeed - feed) < 1e-3 * feed);
+        QVERIFY(column->pidStatus()->text().contains(QStringLiteral("Start")));
+
+        // A click opens the faceplate with the study's tuning and regulation band. The study
+        // tunes AC-106, a loop of the feedback scheme: choosing it redraws that scheme.
+        auto* scheme = column->findChild<QComboBox*>(QStringLiteral("scheme"));
+        QVERIFY(scheme);
+        scheme->setCurrentIndex(scheme->findData(int(Scheme::Feedback)));
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() >= 2, 120000);
+        pid->zoomToFit();
+        QTest::mouseClick(pid->viewport(), Qt::LeftButton, {}, pid->mapFromScene(pid->instrumentPosition("AC-106")));
+        Faceplate* faceplate = column->faceplate();
+        QCOMPARE(faceplate->loop(), QStringLiteral("AC-106"));
+        QCOMPARE(faceplate->gainEditor()->value(), study["loops"]["AC-106"]["kp"].get<double>());
+        QCOMPARE(faceplate->integralTimeEditor()->value(), study["loops"]["AC-106"]["ti_s"].get<double>());
+        QTest::mouseClick(pid->viewport(), Qt::LeftButton, {}, pid->mapFromScene(pid->instrumentPosition("LT-101")));
+        QCOMPARE(faceplate->instrument(), QStringLiteral("LT-101"));
+        QVERIFY2(faceplate->limitsLabel()->text().contains(QStringLiteral("low 20, high 80")), qPrintable(faceplate->limitsLabel()->text()));
+        // Operating the plant needs the live run.
+        QSignalSpy result(column, &ColumnWorkspace::commandResult);
+        QTest::mouseClick(pid->viewport(), Qt::LeftButton, {}, pid->mapFromScene(pid->instrumentPosition("PC-102")));
+        faceplate->applySetpointButton()->click();
+        QTRY_COMPARE(result.count(), 1);
+        QCOMPARE(result.first().at(0).toBool(), false);
+
+        if (const QByteArray shot = qgetenv("VERSTAK_COLUMN_BEFORE_START_SCREENSHOT"); !shot.isEmpty())
+            window.grab().save(QString::fromLocal8Bit(shot));
     }
 
     void liveRunFaceplateAlarmsJournalsComparison()
@@ -250,6 +311,42 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 300000);
         QVERIFY(column->results()->count() > 0);
         QVERIFY(!column->lastOutput().figures.empty());
+        // Side by side: both panels have every quantity, on the same scales, and each curve is
+        // that scheme's series of the result JSON.
+        SchemeComparison* comparison = column->comparison();
+        const verstak::Json& schemes = column->lastOutput().result["schemes"];
+        const char* const schemeIds[2] = {"combined", "feedback"};
+        const char* const firstTag[6] = {"XI-105", "XI-106", "XI-205", "XI-206", "FT-104", "FT-108"};
+        const std::size_t seriesCount[6] = {2, 2, 2, 2, 2, 2}; // value + its one-sided band; D or steam of both stages
+        for (int q = 0; q < 6; ++q) {
+            for (int s = 0; s < 2; ++s) {
+                const verstak::Figure& figure = comparison->plot(s, q)->figure();
+                QVERIFY2(figure.series.size() == seriesCount[q], SchemeComparison::kQuantities[std::size_t(q)]);
+                const std::vector<double> expected = schemes[schemeIds[s]]["series"][firstTag[q]].get<std::vector<double>>();
+                QVERIFY(expected.size() > 100);
+                QCOMPARE(figure.series[0].y.size(), expected.size());
+                QCOMPARE(figure.series[0].y[expected.size() / 2], expected[expected.size() / 2]);
+            }
+            QVERIFY(comparison->plot(0, q)->yRange() == comparison->plot(1, q)->yRange());
+            QVERIFY(comparison->plot(0, q)->xRange() == comparison->plot(1, q)->xRange());
+        }
+        // The schemes differ (otherwise the comparison shows nothing).
+        QVERIFY(comparison->plot(0, 4)->figure().series[0].y != comparison->plot(1, 4)->figure().series[0].y);
+        // Linked time axes: zooming one plot moves the other side's.
+        const auto fullTime = comparison->plot(0, 0)->xRange();
+        comparison->plot(0, 0)->customPlot()->xAxis->setRange(1.0, 2.0);
+        QCOMPARE(comparison->plot(1, 5)->xRange(), std::make_pair(1.0, 2.0));
+        comparison->plot(1, 5)->customPlot()->xAxis->setRange(fullTime.first, fullTime.second);
+        QCOMPARE(comparison->plot(0, 0)->xRange(), fullTime);
+        QCOMPARE(comparison->table()->rowCount(), int(column->lastOutput().tables.front().rows.size()));
+        QCOMPARE(comparison->table()->columnCount(), 3);
+        if (qEnvironmentVariableIsSet("VERSTAK_COLUMN_COMPARISON_SCREENSHOT")) {
+            column->bottomTabs()->setCurrentWidget(comparison);
+            if (auto* centre = qobject_cast<QSplitter*>(column->bottomTabs()->parentWidget()))
+                centre->setSizes({220, 680});
+            QTest::qWait(200);
+            window.grab().save(qEnvironmentVariable("VERSTAK_COLUMN_COMPARISON_SCREENSHOT"));
+        }
         QString error;
         QVERIFY2(column->writeReport(dir.filePath("report.pdf"), &error), qPrintable(error));
         QVERIFY(isPdf(dir.filePath("report.pdf")));
