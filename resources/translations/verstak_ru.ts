@@ -435,10 +435,6 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
         <translation>Уровни</translation>
     </message>
     <message>
-        <source>Press Start (Live run) to simulate the plant: the P&amp;ID of both columns appears here.</source>
-        <translation>Нажмите «Старт» (панель «Моделирование»): здесь появится схема КИПиА обеих колонн.</translation>
-    </message>
-    <message>
         <source>Trends, stage %1</source>
         <translation>Тренды, ступень %1</translation>
     </message>
@@ -977,6 +973,30 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
     <message>
         <source>Column</source>
         <translation>Колонна</translation>
+    </message>
+    <message>
+        <source>Load a study: its P&amp;ID appears here.</source>
+        <translation>Загрузите исследование: здесь появится его схема КИПиА.</translation>
+    </message>
+    <message>
+        <source>Comparison figures</source>
+        <translation>Графики сравнения</translation>
+    </message>
+    <message>
+        <source>Design point of the study is being settled… Press Start (Live run) to simulate the plant.</source>
+        <translation>Расчёт проектного режима… Нажмите «Старт» (Моделирование), чтобы запустить модель установки.</translation>
+    </message>
+    <message>
+        <source>The design point could not be settled: %1</source>
+        <translation>Проектный режим не установился: %1</translation>
+    </message>
+    <message>
+        <source>Design point of the study (not running). Press Start (Live run) to simulate the plant.</source>
+        <translation>Проектный режим исследования (модель не запущена). Нажмите «Старт» (Моделирование), чтобы запустить модель установки.</translation>
+    </message>
+    <message>
+        <source>Live run, %1</source>
+        <translation>Моделирование, %1</translation>
     </message>
 </context>
 <context>
@@ -2113,6 +2133,17 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
     <message>
         <source>no image was produced</source>
         <translation>изображение не получено</translation>
+    </message>
+</context>
+<context>
+    <name>SchemeComparison</name>
+    <message>
+        <source>Combined scheme</source>
+        <translation>Комбинированная схема</translation>
+    </message>
+    <message>
+        <source>Feedback only</source>
+        <translation>Только обратная связь</translation>
     </message>
 </context>
 <context>
