@@ -43,28 +43,12 @@ void appendNumber(QByteArray& out, double value)
     out.append(buffer, result.ptr - buffer);
 }
 
-// RFC 4180: quote a field containing a separator, a quote or a line break; double quotes.
-void appendField(QByteArray& out, const std::string& field)
-{
-    if (field.find_first_of(",\"\r\n") == std::string::npos) {
-        out.append(field.data(), qsizetype(field.size()));
-        return;
-    }
-    out.append('"');
-    for (char c : field) {
-        if (c == '"')
-            out.append('"');
-        out.append(c);
-    }
-    out.append('"');
-}
-
 void appendRecord(QByteArray& out, const std::vector<std::string>& fields)
 {
     for (std::size_t i = 0; i < fields.size(); ++i) {
         if (i > 0)
             out.append(',');
-        appendField(out, fields[i]);
+        appendCsvField(out, fields[i]);
     }
     out.append("\r\n");
 }
@@ -86,6 +70,21 @@ std::string seriesColumnName(const Series& series, std::size_t index)
 }
 
 } // namespace
+
+void appendCsvField(QByteArray& out, const std::string& field)
+{
+    if (field.find_first_of(",\"\r\n") == std::string::npos) {
+        out.append(field.data(), qsizetype(field.size()));
+        return;
+    }
+    out.append('"');
+    for (char c : field) {
+        if (c == '"')
+            out.append('"');
+        out.append(c);
+    }
+    out.append('"');
+}
 
 void validateFigure(const Figure& figure)
 {

@@ -8,6 +8,7 @@
 #include "common/output.h"
 
 #include <QSize>
+#include <QByteArray>
 #include <QString>
 #include <QStringList>
 
@@ -30,6 +31,10 @@ QStringList exportFigureFiles(const Figure& figure, const QString& directory, co
 /// x column (named by the x label) followed by one column per series; otherwise each
 /// series has its own "<series> x","<series> y" pair and shorter series leave empty fields.
 bool writeFigureCsv(const Figure& figure, const QString& path, QString* error = nullptr);
+
+/// Append one CSV field (RFC 4180): quoted when it holds a comma, a quote or a line
+/// break, quotes doubled. Every CSV writer of the project goes through this.
+void appendCsvField(QByteArray& out, const std::string& field);
 
 /// CSV of a table (RFC 4180): a header of the column names, then the rows; fields with a
 /// comma, a quote or a line break are quoted, quotes doubled. Short rows are padded.

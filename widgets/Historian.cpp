@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Historian.h"
 
+#include "FigureExport.h"
+
 #include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
@@ -153,15 +155,6 @@ bool createSchema(QSqlDatabase& db, const HistorianConfig& config, QString* erro
         return false;
     }
     return true;
-}
-
-QString csvField(const QString& text)
-{
-    if (!text.contains(QLatin1Char(',')) && !text.contains(QLatin1Char('"')) && !text.contains(QLatin1Char('\n')))
-        return text;
-    QString quoted = text;
-    quoted.replace(QLatin1String("\""), QLatin1String("\"\""));
-    return QLatin1Char('"') + quoted + QLatin1Char('"');
 }
 
 QString shortest(double value)
@@ -969,12 +962,15 @@ bool Historian::exportCsv(const QString& path, const QStringList& tags, double t
         *error = QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
         return false;
     }
-    QStringList header{QStringLiteral("time_s")};
     QStringList names(columnOf.size());
     for (const QString& tag : tags)
-        names[columnOf.value(tagId(tag))] = csvField(tag);
-    header += names;
-    file.write((header.join(QLatin1Char(',')) + QLatin1Char('\n')).toUtf8());
+        names[columnOf.value(tagId(tag))] = tag;
+    QByteArray header("time_s");
+    for (const QString& name : names) {
+        header.append(',');
+        appendCsvField(header, name.toStdString());
+    }
+    file.write(header + '\n');
 
     QStringList cells(columnOf.size());
     double rowTime = kNaN;
