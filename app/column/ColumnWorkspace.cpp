@@ -324,10 +324,19 @@ bool ColumnWorkspace::currentStudy(Study& study, QString* error) const
 
 bool ColumnWorkspace::commitEdited(const Study& edited, const QString& description)
 {
-    const verstak::Json json = toJson(edited);
+    return commitEditedJson(toJson(edited), description);
+}
+
+void ColumnWorkspace::commitEdit(const verstak::Json& edited, const QString& description)
+{
+    if (!updating_)
+        commitEditedJson(edited, description);
+}
+
+bool ColumnWorkspace::commitEditedJson(const verstak::Json& json, const QString& description)
+{
     try {
-        validateStudy(json, source());
-        parseStudy(json, source().toStdString());
+        validateStudy(json, source()); // the column domain's validator is parseStudy
     } catch (const std::exception& e) {
         validation_->setStyleSheet(QStringLiteral("color: #b00020;"));
         validation_->setText(QString::fromStdString(e.what()));
@@ -346,7 +355,7 @@ QWidget* ColumnWorkspace::buildEditor()
     auto* panel = new QWidget;
     auto* column = new QVBoxLayout(panel);
     column->addWidget(createExamplesBox(panel));
-    column->addWidget(createStudyBox(panel, &name_, &description_));
+    column->addWidget(createStudyBox(panel));
     validation_ = new QLabel(this);
     validation_->setWordWrap(true);
     validation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -580,20 +589,6 @@ QWidget* ColumnWorkspace::buildEditor()
     });
     column->addWidget(tabs, 1);
 
-    connect(name_, &QLineEdit::editingFinished, this, [this] {
-        Study edited;
-        if (updating_ || !currentStudy(edited, nullptr) || edited.name == name_->text().toStdString())
-            return;
-        edited.name = name_->text().toStdString();
-        commitEdited(edited, tr("Rename study"));
-    });
-    connect(description_, &QPlainTextEdit::textChanged, this, [this] {
-        Study edited;
-        if (updating_ || !currentStudy(edited, nullptr))
-            return;
-        edited.description = description_->toPlainText().toStdString();
-        commitEdited(edited, tr("Edit description"));
-    });
     return panel;
 }
 
@@ -606,9 +601,7 @@ void ColumnWorkspace::showStudy()
         return;
     }
     updating_ = true;
-    name_->setText(QString::fromStdString(study.name));
-    if (description_->toPlainText() != QString::fromStdString(study.description))
-        description_->setPlainText(QString::fromStdString(study.description));
+    showStudyHeader();
     for (const auto& refresh : refreshers_)
         refresh(study);
     {

@@ -118,6 +118,9 @@ private:
     bool currentStudy(verstak::column::Study& study, QString* error) const;
     /// Validate and commit an edited study; false with the reason shown if invalid.
     bool commitEdited(const verstak::column::Study& edited, const QString& description);
+    bool commitEditedJson(const verstak::Json& edited, const QString& description);
+    /// The Study group's name/description edits are validated like every other edit.
+    void commitEdit(const verstak::Json& edited, const QString& description) override;
     void onLiveReady();
     /// Settle the study's design point on a worker thread; the P&ID shows tags at once.
     void startDesignPreview(const verstak::column::Study& study);
@@ -136,8 +139,6 @@ private:
     int tagIndex(const QString& tag) const;
 
     // editor
-    QLineEdit* name_ = nullptr;
-    QPlainTextEdit* description_ = nullptr;
     QList<std::function<void(const verstak::column::Study&)>> refreshers_;
     QTableWidget* disturbances_ = nullptr;
     QTableWidget* limits_ = nullptr;

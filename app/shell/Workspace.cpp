@@ -118,21 +118,15 @@ QComboBox* Workspace::createExamplesBox(QWidget* parent)
     return examples;
 }
 
-QGroupBox* Workspace::createStudyBox(QWidget* parent, QLineEdit** name, QPlainTextEdit** description)
+QGroupBox* Workspace::createStudyBox(QWidget* parent)
 {
     auto* box = new QGroupBox(tr("Study"), parent);
     auto* form = new QFormLayout(box);
-    *name = new QLineEdit(box);
-    *description = new QPlainTextEdit(box);
-    (*description)->setMaximumHeight(80);
-    form->addRow(tr("Name"), *name);
-    form->addRow(tr("Description"), *description);
-    return box;
-}
-
-QGroupBox* Workspace::createStudyBox(QWidget* parent)
-{
-    QGroupBox* box = createStudyBox(parent, &studyName_, &studyDescription_);
+    studyName_ = new QLineEdit(box);
+    studyDescription_ = new QPlainTextEdit(box);
+    studyDescription_->setMaximumHeight(80);
+    form->addRow(tr("Name"), studyName_);
+    form->addRow(tr("Description"), studyDescription_);
     auto edit = [this](const char* field, const QString& value, const QString& description) {
         if (showingHeader_)
             return;

@@ -77,10 +77,9 @@ protected:
     virtual QList<QImage> sceneImages() const { return {}; }
     /// "Examples…" list of this domain's shipped studies; picking one loads it.
     QComboBox* createExamplesBox(QWidget* parent);
-    /// The "Study" group with the name and description editors every domain has.
-    QGroupBox* createStudyBox(QWidget* parent, QLineEdit** name, QPlainTextEdit** description);
-    /// The same group with editors the workspace keeps: an edit goes through commitEdit(),
-    /// showStudyHeader() shows study()'s name and description in them.
+    /// The "Study" group with the name and description editors every domain has; the
+    /// workspace keeps them: an edit goes through commitEdit(), showStudyHeader() shows
+    /// study()'s name and description in them.
     QGroupBox* createStudyBox(QWidget* parent);
     void showStudyHeader();
     /// How an edit of the Study group is recorded: commitStudy(), or commitIfValid() in tabs
