@@ -19,6 +19,8 @@ struct CommandInput
     std::string path;
     Json study;                                  ///< null unless the file is a JSON study
     std::map<std::string, std::string> options;
+    /// Run even if the work estimate exceeds its limit (CLI --allow-large); see common/limits.h.
+    bool allowLarge = false;
 };
 
 struct Command

@@ -118,7 +118,16 @@ struct RunOutput
     std::vector<Figure> figures;
     std::vector<Scene3D> scenes;
     std::vector<Table> tables;
+    /// Inputs that look wrong but did not stop the run (a power factor above 1): the CLI
+    /// prints each as "verstak-cli: warning: …" on stderr.
+    std::vector<std::string> warnings;
 };
+
+/// The first thing in `output` that must not reach a file with exit 0, described for an
+/// error message, or "" if there is none: a NaN or infinity in the result (an explicit
+/// null, "not defined", is fine), in a figure's series or a table cell ("nan", "inf"),
+/// or text that is not UTF-8. Scenes may hold non-finite values ("no value").
+std::string findInvalidOutput(const RunOutput& output);
 
 /// Format a number for tables and reports with `digits` significant digits.
 std::string formatNumber(double value, int digits = 6);

@@ -1,8 +1,11 @@
 #include "io/json.h"
 
+#include "common/output.h"
+#include "common/text.h"
+#include "io/files.h"
+
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <limits>
 
 namespace verstak {
 
@@ -82,20 +85,57 @@ double JsonField::numberOr(const std::string& key, double fallback) const
 
 int JsonField::integer() const
 {
-    if (!value_->is_number_integer())
+    return static_cast<int>(integerIn(-2000000000LL, 2000000000LL));
+}
+
+long long JsonField::integerIn(long long lo, long long hi) const
+{
+    const std::string range = formatNumber(static_cast<double>(lo), 19) + "…" + formatNumber(static_cast<double>(hi), 19);
+    if (value_->is_number_unsigned())
     {
-        if (value_->is_number())
-        {
-            const double v = value_->get<double>();
-            if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 2e9)
-                return static_cast<int>(v);
-        }
-        fail(std::string("expected an integer, found ") + (value_->is_number() ? "a fraction" : typeName(*value_)));
+        // 2^64 − 1 is an unsigned JSON number: compare it as one, never as −1.
+        const auto v = value_->get<std::uint64_t>();
+        if (hi < 0 || v > static_cast<std::uint64_t>(hi) || (lo > 0 && v < static_cast<std::uint64_t>(lo)))
+            fail("expected " + range + ", found " + std::to_string(v));
+        return static_cast<long long>(v);
     }
-    const auto v = value_->get<long long>();
-    if (v < -2000000000LL || v > 2000000000LL)
-        fail("integer out of range");
-    return static_cast<int>(v);
+    if (value_->is_number_integer())
+    {
+        const auto v = value_->get<std::int64_t>();
+        if (v < lo || v > hi)
+            fail("expected " + range + ", found " + std::to_string(v));
+        return v;
+    }
+    if (value_->is_number_float())
+    {
+        const double v = value_->get<double>();
+        if (!std::isfinite(v) || v != std::floor(v))
+            fail("expected an integer in " + range + ", found " + formatNumber(v, 17));
+        if (v < static_cast<double>(lo) || v > static_cast<double>(hi) || std::abs(v) >= 9.2e18)
+            fail("expected " + range + ", found " + formatNumber(v, 17));
+        return static_cast<long long>(v);
+    }
+    fail(std::string("expected an integer, found ") + typeName(*value_));
+}
+
+long long JsonField::integerInOr(const std::string& key, long long lo, long long hi, long long fallback) const
+{
+    auto f = optional(key);
+    return f ? f->integerIn(lo, hi) : fallback;
+}
+
+double JsonField::numberIn(double lo, double hi) const
+{
+    const double v = number();
+    if (!(v >= lo && v <= hi))
+        fail("expected " + formatNumber(lo) + "…" + formatNumber(hi) + ", found " + formatNumber(v, 17));
+    return v;
+}
+
+double JsonField::numberInOr(const std::string& key, double lo, double hi, double fallback) const
+{
+    auto f = optional(key);
+    return f ? f->numberIn(lo, hi) : fallback;
 }
 
 int JsonField::integerOr(const std::string& key, int fallback) const
@@ -121,7 +161,9 @@ std::string JsonField::string() const
 {
     if (!value_->is_string())
         fail(std::string("expected a string, found ") + typeName(*value_));
-    return value_->get<std::string>();
+    const auto& text = value_->get_ref<const std::string&>();
+    requireUtf8(text, where());
+    return text;
 }
 
 std::string JsonField::stringOr(const std::string& key, const std::string& fallback) const
@@ -205,45 +247,6 @@ void rejectUnknownFields(const JsonField& object, const std::set<std::string>& k
         }
 }
 
-Json parseJson(const std::string& text, const std::string& source)
-{
-    try
-    {
-        return Json::parse(text);
-    }
-    catch (const Json::parse_error& e)
-    {
-        // Translate the byte offset into line:column, which an editor can jump to.
-        std::size_t line = 1, column = 1;
-        const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-        for (std::size_t i = 0; i < end; ++i)
-        {
-            if (text[i] == '\n')
-            {
-                ++line;
-                column = 1;
-            }
-            else
-                ++column;
-        }
-        std::string what = e.what();
-        const auto pos = what.find("syntax error");
-        if (pos != std::string::npos)
-            what = what.substr(pos);
-        throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(column), "invalid JSON: " + what);
-    }
-}
-
-Json loadJsonFile(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw InputError(path, "cannot open the file");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return parseJson(buffer.str(), path);
-}
-
 std::string checkStudyHeader(const Json& study, const std::string& source, const std::string& expectedDomain)
 {
     const JsonField root = JsonField::root(study, source);
@@ -263,24 +266,21 @@ void applyOverride(Json& study, const std::string& assignment)
 {
     const auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0)
-        throw InputError("--set " + assignment, "expected key=value");
+        throw InputError("--set " + clipForMessage(assignment), "expected key=value");
     const std::string key = assignment.substr(0, eq);
     const std::string text = assignment.substr(eq + 1);
-    Json value;
-    try
-    {
-        value = Json::parse(text);
-    }
-    catch (const Json::parse_error&)
-    {
-        value = text;
-    }
+    requireUtf8(key, "--set: the key");
+    requireUtf8(text, "--set " + clipForMessage(key));
+    // JSON if it is JSON (numbers, arrays, true/false), else the text as a string; a
+    // number out of range is an error, not the string "1e400".
+    std::optional<Json> parsed = parseJsonValue(text, "--set " + clipForMessage(key));
+    Json value = parsed ? std::move(*parsed) : Json(text);
 
     // Walk "a.b[2].c": objects by name, arrays by index.
     Json* node = &study;
     std::size_t i = 0;
     std::string walked;
-    auto fail = [&](const std::string& what) { throw InputError("--set " + key, what); };
+    auto fail = [&](const std::string& what) { throw InputError("--set " + clipForMessage(key), what); };
     while (i < key.size())
     {
         if (key[i] == '.')
@@ -300,10 +300,10 @@ void applyOverride(Json& study, const std::string& assignment)
             }
             catch (...)
             {
-                fail("bad index in '" + key.substr(i, close - i + 1) + "'");
+                fail("bad index in '" + clipForMessage(key.substr(i, close - i + 1)) + "'");
             }
             if (!node->is_array() || index >= node->size())
-                fail("'" + walked + "' has no element [" + std::to_string(index) + "]");
+                fail("'" + clipForMessage(walked) + "' has no element [" + std::to_string(index) + "]");
             node = &(*node)[index];
             walked += key.substr(i, close - i + 1);
             i = close + 1;
@@ -312,10 +312,10 @@ void applyOverride(Json& study, const std::string& assignment)
         const auto next = key.find_first_of(".[", i);
         const std::string name = key.substr(i, next == std::string::npos ? std::string::npos : next - i);
         if (!node->is_object())
-            fail("'" + walked + "' is not an object");
+            fail("'" + clipForMessage(walked) + "' is not an object");
         const bool last = next == std::string::npos;
         if (!node->contains(name) && !last)
-            fail("the study has no field '" + (walked.empty() ? name : walked + "." + name) + "'");
+            fail("the study has no field '" + clipForMessage(walked.empty() ? name : walked + "." + name) + "'");
         node = &(*node)[name];
         walked += (walked.empty() ? "" : ".") + name;
         i = last ? key.size() : next;

@@ -45,9 +45,15 @@ public:
     double numberOr(const std::string& key, double fallback) const;
     int integer() const;
     int integerOr(const std::string& key, int fallback) const;
+    /// A finite number in [lo, hi]; "ports: expected 1…64, found 30000" otherwise.
+    double numberIn(double lo, double hi) const;
+    double numberInOr(const std::string& key, double lo, double hi, double fallback) const;
+    /// An integer in [lo, hi] (a number with an integral value, e.g. 1e3, counts).
+    long long integerIn(long long lo, long long hi) const;
+    long long integerInOr(const std::string& key, long long lo, long long hi, long long fallback) const;
     bool boolean() const;
     bool booleanOr(const std::string& key, bool fallback) const;
-    std::string string() const;
+    std::string string() const;                 ///< valid UTF-8
     std::string stringOr(const std::string& key, const std::string& fallback) const;
     std::size_t size() const;                   ///< array length (error if not an array)
     std::vector<double> numbers() const;        ///< array of finite numbers
@@ -73,10 +79,24 @@ private:
 /// "horizon_s") is an error naming the field instead of a silently used default.
 void rejectUnknownFields(const JsonField& object, const std::set<std::string>& known);
 
-/// Parse a JSON file; InputError names the file and the line/column of a syntax error.
+/// Deepest nesting of arrays and objects a study may have (deeper text is refused, not
+/// recursed into).
+inline constexpr std::size_t kMaxJsonDepth = 200;
+
+/// Read (readInputFile, at most kMaxStudyBytes) and parse a JSON file; InputError names
+/// the file and the line/column of a syntax error.
 Json loadJsonFile(const std::string& path);
-/// Parse JSON text; `source` names it in errors.
+/// Parse JSON text; `source` names it in errors: "<source>:<line>:<col>: <field>: ...",
+/// also for numbers out of range (1e400) and nesting deeper than kMaxJsonDepth.
 Json parseJson(const std::string& text, const std::string& source);
+
+/// JSON text that may also be meant as a plain string (a --set value): the value, or
+/// nullopt if the text is not JSON syntax. Numbers out of range and nesting deeper than
+/// kMaxJsonDepth still throw InputError naming `source`.
+std::optional<Json> parseJsonValue(const std::string& text, const std::string& source);
+
+/// Text for a message about `value`: its JSON, cut to ~80 characters.
+std::string describeForMessage(const Json& value);
 
 /// Validate {"verstak": version, "domain": id}: version in 1..kStudyFormatVersion,
 /// domain equal to expectedDomain (if non-empty). Returns the domain.
