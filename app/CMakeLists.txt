@@ -32,9 +32,13 @@ add_executable(verstak main.cpp)
 target_link_libraries(verstak PRIVATE verstak_app_lib verstak_warnings)
 vtk_module_autoinit(TARGETS verstak MODULES ${VTK_LIBRARIES})
 
-add_executable(verstak-cli cli/main.cpp cli/cli.cpp cli/cli.h cli/mpi.cpp cli/mpi.h)
+# The CLI needs the widgets (figures, report) and the study files, not the workspaces:
+# the sanitizer build (scripts/sanitize) compiles only the core, the widgets and this.
+add_executable(verstak-cli cli/main.cpp cli/cli.cpp cli/cli.h cli/interrupt.cpp cli/interrupt.h cli/mpi.cpp cli/mpi.h
+               cli/output_dir.cpp cli/output_dir.h shell/StudyFile.cpp shell/StudyFile.h)
+target_include_directories(verstak-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # MPI only here: under mpirun the CLI splits a command's work over the processes.
-target_link_libraries(verstak-cli PRIVATE verstak_app_lib verstak_warnings MPI::MPI_C)
+target_link_libraries(verstak-cli PRIVATE verstak_widgets verstak_warnings MPI::MPI_C)
 # The C API from C++: keep OpenMPI's deprecated C++ bindings (libmpi_cxx) out.
 target_compile_definitions(verstak-cli PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 vtk_module_autoinit(TARGETS verstak-cli MODULES ${VTK_LIBRARIES})

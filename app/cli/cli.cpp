@@ -1,11 +1,15 @@
 #include "cli/cli.h"
 
+#include "cli/interrupt.h"
 #include "cli/mpi.h"
+#include "cli/output_dir.h"
 
 #include "FigureExport.h"
 #include "ReportWriter.h"
 #include "SceneRenderer.h"
 #include "common/domain.h"
+#include "common/output_check.h"
+#include "common/text.h"
 #include "shell/StudyFile.h"
 
 #include <QApplication>
@@ -14,8 +18,8 @@
 #include <QImage>
 
 #include <algorithm>
-#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
@@ -29,13 +33,6 @@ namespace {
 
 verstak::Progress* g_progress = nullptr;
 
-extern "C" void onInterrupt(int)
-{
-    // Only an atomic store: the job notices at its next progress report.
-    if (g_progress)
-        g_progress->cancel();
-}
-
 struct Arguments
 {
     std::string domain;
@@ -48,6 +45,7 @@ struct Arguments
     bool quiet = false;
     bool svg = false;
     bool figures = true;
+    bool allowLarge = false;
 };
 
 void printHelp()
@@ -61,6 +59,7 @@ void printHelp()
                  "  --json            print result.json on stdout\n"
                  "  --svg             also write figures as SVG\n"
                  "  --no-figures      write result.json and CSV only\n"
+                 "  --allow-large     run even if the study's work estimate exceeds its limit\n"
                  "  --quiet           no progress on stderr\n\n"
                  "outputs: DIR/result.json, DIR/<table>.csv, DIR/<figure>.png|.pdf, DIR/<scene>.png (needs a display),\n"
                  "         DIR/report.pdf\n\n"
@@ -71,8 +70,9 @@ void printHelp()
         for (const auto& c : d.commands)
         {
             std::cout << "      " << d.id << " " << c.name << " " << c.usage;
-            for (const auto& o : c.options)
-                std::cout << " [--" << o << " VALUE]";
+            for (const auto& o : c.options) // those the synopsis does not show already
+                if (c.usage.find("--" + o + " ") == std::string::npos && !c.usage.ends_with("--" + o))
+                    std::cout << " [--" << o << " VALUE]";
             std::cout << "\n          " << c.summary << "\n";
         }
     }
@@ -121,6 +121,8 @@ Arguments parse(int argc, char** argv)
             a.svg = true;
         else if (arg == "--no-figures")
             a.figures = false;
+        else if (arg == "--allow-large")
+            a.allowLarge = true;
         else if (arg.rfind("--", 0) == 0 && arg.size() > 2)
         {
             const auto eq = arg.find('=');
@@ -172,25 +174,24 @@ verstak::Progress::Callback stderrProgress(bool quiet)
     };
 }
 
+/// Write every output file into `dir`; `checkCancelled` throws Cancelled between files.
 bool writeOutputs(const verstak::RunOutput& output, const Arguments& a, const QString& dir, QStringList& written,
-                  QString& error)
+                  QString& error, const std::function<void()>& checkCancelled)
 {
-    if (!QDir().mkpath(dir))
-    {
-        error = QStringLiteral("%1: cannot create the output directory").arg(dir);
-        return false;
-    }
     const QString resultPath = QDir(dir).filePath(QStringLiteral("result.json"));
-    if (!studyfile::writeBytes(QByteArray::fromStdString(output.result.dump(1) + "\n"), resultPath, &error))
+    // findInvalidOutput() has checked the text; `replace` only keeps a bug from aborting.
+    const std::string json = output.result.dump(1, ' ', false, verstak::Json::error_handler_t::replace) + "\n";
+    if (!studyfile::writeBytes(QByteArray::fromStdString(json), resultPath, &error))
         return false;
-    written << resultPath;
+    written << QStringLiteral("result.json");
 
     for (const auto& table : output.tables)
     {
-        const QString path = QDir(dir).filePath(QString::fromStdString(table.id) + QStringLiteral(".csv"));
-        if (!verstak::writeTableCsv(table, path, &error))
+        checkCancelled();
+        const QString name = QString::fromStdString(table.id) + QStringLiteral(".csv");
+        if (!verstak::writeTableCsv(table, QDir(dir).filePath(name), &error))
             return false;
-        written << path;
+        written << name;
     }
     if (!a.figures)
         return true;
@@ -200,6 +201,7 @@ bool writeOutputs(const verstak::RunOutput& output, const Arguments& a, const QS
         formats << QStringLiteral("svg");
     for (const auto& figure : output.figures)
     {
+        checkCancelled();
         const QStringList files = verstak::exportFigureFiles(figure, dir, formats, QSize(1000, 650), &error);
         if (files.isEmpty())
             return false;
@@ -208,6 +210,7 @@ bool writeOutputs(const verstak::RunOutput& output, const Arguments& a, const QS
     QList<QImage> sceneImages;
     for (const auto& scene : output.scenes)
     {
+        checkCancelled();
         QString sceneError;
         const QImage image = renderSceneToImage(scene, QSize(1000, 800), &sceneError);
         if (image.isNull())
@@ -216,20 +219,37 @@ bool writeOutputs(const verstak::RunOutput& output, const Arguments& a, const QS
                       << "); run under xvfb-run for 3D images\n";
             continue;
         }
-        const QString path = QDir(dir).filePath(QString::fromStdString(scene.id) + QStringLiteral(".png"));
-        if (!image.save(path))
+        const QString name = QString::fromStdString(scene.id) + QStringLiteral(".png");
+        if (!image.save(QDir(dir).filePath(name)))
         {
-            error = QStringLiteral("%1: cannot write the image").arg(path);
+            error = QStringLiteral("%1: cannot write the image").arg(name);
             return false;
         }
         sceneImages << image;
-        written << path;
+        written << name;
     }
-    const QString reportPath = QDir(dir).filePath(QStringLiteral("report.pdf"));
-    if (!verstak::writeRunReport(output, sceneImages, reportPath, &error))
+    checkCancelled();
+    if (!verstak::writeRunReport(output, sceneImages, QDir(dir).filePath(QStringLiteral("report.pdf")), &error))
         return false;
-    written << reportPath;
+    written << QStringLiteral("report.pdf");
     return true;
+}
+
+/// The output directory when --out is not given: "<input stem>-<domain>" here, by bytes.
+std::string defaultOutDir(const Arguments& a)
+{
+    return std::filesystem::path(a.input).stem().string() + "-" + a.domain;
+}
+
+/// `message` naming the input file, unless it already does (errors raised in a run
+/// often name only the field).
+std::string namingInput(const std::string& message, const std::string& input)
+{
+    const std::string name = verstak::toValidUtf8(input);
+    const std::string clipped = verstak::clipQuotedValues(message);
+    if (clipped.find(name) != std::string::npos)
+        return clipped;
+    return name + ": " + clipped;
 }
 
 /// Qt's own chatter (e.g. about XDG_RUNTIME_DIR) must not break the one-line error
@@ -245,6 +265,7 @@ void qtMessages(QtMsgType type, const QMessageLogContext&, const QString& messag
 
 int main(int argc, char** argv)
 {
+    interrupt::install();
     qInstallMessageHandler(qtMessages);
     // Figures are drawn by the same QWidget code as in the GUI, on the offscreen platform.
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
@@ -257,7 +278,7 @@ int main(int argc, char** argv)
         std::string known;
         for (const auto& d : verstak::domains())
             known += (known.empty() ? "" : ", ") + d.id;
-        usageError("unknown domain '" + a.domain + "' (known: " + known + ")");
+        usageError("unknown domain '" + verstak::clipForMessage(a.domain) + "' (known: " + known + ")");
     }
     const verstak::Command* command = verstak::findCommand(*domain, a.command);
     if (!command)
@@ -265,11 +286,12 @@ int main(int argc, char** argv)
         std::string known;
         for (const auto& c : domain->commands)
             known += (known.empty() ? "" : ", ") + c.name;
-        usageError("domain '" + a.domain + "' has no command '" + a.command + "' (known: " + known + ")");
+        usageError("domain '" + a.domain + "' has no command '" + verstak::clipForMessage(a.command) +
+                   "' (known: " + known + ")");
     }
     for (const auto& [name, value] : a.options)
         if (std::find(command->options.begin(), command->options.end(), name) == command->options.end())
-            usageError("unknown option --" + name + " for '" + a.domain + " " + a.command + "'");
+            usageError("unknown option --" + verstak::clipForMessage(name) + " for '" + a.domain + " " + a.command + "'");
 
     // Under mpirun every process runs this; rank 0 alone prints and writes files.
     mpi::Session session;
@@ -290,6 +312,7 @@ int main(int argc, char** argv)
     verstak::CommandInput input;
     input.path = a.input;
     input.options = a.options;
+    input.allowLarge = a.allowLarge;
     // Processes on one machine share its cores unless --threads says otherwise.
     const auto& accepted = command->options;
     if (split && session.localSize() > 1 && !input.options.count("threads") &&
@@ -303,6 +326,8 @@ int main(int argc, char** argv)
         if (printer)
             printer(fraction, message);
     });
+    g_progress = &progress;
+    interrupt::watch(&progress);
     verstak::RunOutput output;
     int code = Ok;
     std::string message;
@@ -316,7 +341,7 @@ int main(int argc, char** argv)
         catch (const verstak::InputError& e)
         {
             code = BadInput;
-            message = std::string("error: ") + e.what();
+            message = "error: " + namingInput(e.what(), a.input);
         }
         catch (const verstak::Cancelled&)
         {
@@ -326,28 +351,25 @@ int main(int argc, char** argv)
         catch (const std::exception& e)
         {
             code = RunFailed;
-            message = std::string("error: ") + e.what();
+            message = "error: " + namingInput(e.what(), a.input);
         }
         return false;
     };
     bool ok = attempt([&] {
         if (command->inputIsStudy)
         {
-            input.study = studyfile::read(QString::fromStdString(a.input));
-            verstak::checkStudyHeader(input.study, a.input, domain->id);
+            input.study = verstak::loadJsonFile(a.input);
+            const std::string source = verstak::toValidUtf8(a.input);
+            verstak::checkStudyHeader(input.study, source, domain->id);
             for (const auto& assignment : a.overrides)
                 verstak::applyOverride(input.study, assignment);
             if (domain->validate)
-                domain->validate(input.study, a.input);
+                domain->validate(input.study, source);
         }
         else if (!a.overrides.empty())
             usageError("--set applies to studies; '" + a.command + "' reads " + command->usage);
-        else if (!QFileInfo::exists(QString::fromStdString(a.input)))
-            throw verstak::InputError(a.input, "no such file");
+        progress.checkCancelled();
     });
-    g_progress = &progress;
-    std::signal(SIGINT, onInterrupt);
-    std::signal(SIGTERM, onInterrupt);
     if (split)
     {
         // Each process searches its share; rank 0 merges the shares in rank order, which
@@ -358,7 +380,8 @@ int main(int argc, char** argv)
         if (!ok)
             session.sendCancel();
         const verstak::Json mine = {{"code", code}, {"message", message}, {"part", part}};
-        const std::vector<std::string> gathered = session.gather(mine.dump());
+        const std::vector<std::string> gathered =
+            session.gather(mine.dump(-1, ' ', false, verstak::Json::error_handler_t::replace));
         if (root)
         {
             std::vector<verstak::Json> parts;
@@ -386,37 +409,65 @@ int main(int argc, char** argv)
         }
         code = session.broadcast(code);
         if (!root)
+        {
+            interrupt::finish();
             return code;
+        }
     }
     else if (ok)
         attempt([&] { output = command->run(input, progress); });
-    g_progress = nullptr;
+    if (code == Ok)
+        attempt([&] { verstak::requireValidOutput(output); }); // whichever domain made it
+    if (code == Ok && interrupt::requested())
+        code = Cancelled;
     if (code == Cancelled)
     {
+        interrupt::finish();
         std::cerr << "\nverstak-cli: cancelled\n";
         return Cancelled;
     }
     if (code != Ok)
     {
+        interrupt::finish();
         std::cerr << "verstak-cli: " << message << "\n";
         return code;
     }
 
-    const QString dir = a.outDir.empty()
-                            ? QStringLiteral("%1-%2").arg(QFileInfo(QString::fromStdString(a.input)).completeBaseName(),
-                                                          QString::fromStdString(a.domain))
-                            : QString::fromStdString(a.outDir);
+    for (const auto& warning : output.warnings)
+        std::cerr << "verstak-cli: warning: " << verstak::clipQuotedValues(warning) << "\n";
+    OutputDir out(a.outDir.empty() ? defaultOutDir(a) : a.outDir);
     QStringList written;
     QString error;
-    if (!writeOutputs(output, a, dir, written, error))
+    bool wrote = out.open(&error);
+    if (wrote)
     {
-        std::cerr << "verstak-cli: error: " << error.toStdString() << "\n";
+        interrupt::setPartialOutput(out.stagingPath());
+        try
+        {
+            wrote = writeOutputs(output, a, out.staging(), written, error, [&] { progress.checkCancelled(); }) &&
+                    out.commit([] { return interrupt::requested(); }, &error);
+        }
+        catch (const verstak::Cancelled&)
+        {
+        }
+    }
+    const bool cancelled = interrupt::requested();
+    out.discard();
+    interrupt::finish();
+    if (cancelled)
+    {
+        std::cerr << "\nverstak-cli: cancelled\n";
+        return Cancelled;
+    }
+    if (!wrote)
+    {
+        std::cerr << "verstak-cli: error: " << out.mapMessage(error).toStdString() << "\n";
         return CannotWrite;
     }
     if (!a.quiet)
-        std::cerr << "verstak-cli: wrote " << written.size() << " files to " << QDir(dir).absolutePath().toStdString() << "\n";
+        std::cerr << "verstak-cli: wrote " << written.size() << " files to " << out.display().toStdString() << "\n";
     if (a.printJson)
-        std::cout << output.result.dump(1) << std::endl;
+        std::cout << output.result.dump(1, ' ', false, verstak::Json::error_handler_t::replace) << std::endl;
     return Ok;
 }
 

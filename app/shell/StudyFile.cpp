@@ -1,5 +1,7 @@
 #include "shell/StudyFile.h"
 
+#include "io/files.h"
+
 #include <QFile>
 #include <QSaveFile>
 
@@ -7,9 +9,15 @@ namespace studyfile {
 
 verstak::Json read(const QString& path)
 {
+    if (!path.startsWith(QLatin1Char(':')))
+        return verstak::loadJsonFile(QFile::encodeName(path).toStdString());
+    // A compiled-in resource: ours, but held to the same size limit.
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         throw verstak::InputError(path.toStdString(), "cannot open the file: " + file.errorString().toStdString());
+    if (static_cast<std::uint64_t>(file.size()) > verstak::kMaxStudyBytes)
+        throw verstak::InputError(path.toStdString(), "the study is larger than " +
+                                                           verstak::formatBytes(double(verstak::kMaxStudyBytes)));
     const QByteArray bytes = file.readAll();
     return verstak::parseJson(bytes.toStdString(), path.toStdString());
 }
