@@ -24,6 +24,21 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 
 option(VERSTAK_BUILD_TESTS "Build the test suite" ON)
 option(VERSTAK_WERROR "Treat warnings in our code as errors" OFF)
+# scripts/sanitize: AddressSanitizer + UndefinedBehaviorSanitizer on everything we compile.
+option(VERSTAK_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# scripts/fuzz: clang, libFuzzer binaries for tests/fuzz (instrumented core).
+option(VERSTAK_FUZZ "Build the fuzz targets as libFuzzer binaries (clang)" OFF)
+if(VERSTAK_SANITIZE OR VERSTAK_FUZZ)
+  # -fno-sanitize-recover: a UBSan finding fails the test instead of printing a line.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(VERSTAK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VERSTAK_FUZZ needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Warnings for our targets only (third-party headers are included as SYSTEM).
 add_library(verstak_warnings INTERFACE)
