@@ -77,8 +77,11 @@ LampAnalysis analyzeLamp(const Spectrum& spectrum, const Electrical& electrical,
     {
         a.powerFactor = powerFactorOf(*electrical.powerW, *electrical.voltageV, *electrical.currentA);
         if (*a.powerFactor > 1.0)
-            a.notes.push_back("power factor P/(U·I) = " + formatNumber(*a.powerFactor, 4) +
-                              " exceeds 1: P, U and I cannot all be right");
+        {
+            a.warnings.push_back("power factor P/(U·I) = " + formatNumber(*a.powerFactor, 4) +
+                                 " exceeds 1: P, U and I cannot all be right");
+            a.notes.push_back(a.warnings.back());
+        }
     }
     else if (electrical.powerW || electrical.voltageV || electrical.currentA)
         a.notes.push_back("no power factor: it needs all of P, U and I");

@@ -48,6 +48,7 @@ struct LampAnalysis
     std::string colourReference;   ///< the illuminant the test colours are compared with
     std::vector<RenderedColour> colours;
     std::vector<std::string> notes;
+    std::vector<std::string> warnings; ///< notes that say an input is wrong (also in notes)
 };
 
 /// Analyse one spectrum. Quantities that do not exist for it (CCT far from the locus, no

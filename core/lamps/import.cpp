@@ -2,13 +2,14 @@
 
 #include "common/error.h"
 #include "common/output.h"
+#include "common/text.h"
+#include "io/files.h"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -170,8 +171,15 @@ std::optional<std::pair<double, std::string>> detectFluxUnit(const std::vector<s
 
 } // namespace
 
-Spectrum parseSpectrumText(const std::string& text, const std::string& source, const ImportOptions& options)
+Spectrum parseSpectrumText(const std::string& bytes, const std::string& source, const ImportOptions& options)
 {
+    // Instruments write their metadata in the system's 8-bit code page as often as in
+    // UTF-8 ("\xb5W/nm"): text that is not UTF-8 is read as Latin-1, and said so.
+    std::vector<std::string> notes;
+    const bool utf8 = isValidUtf8(bytes);
+    const std::string text = utf8 ? bytes : latin1ToUtf8(bytes);
+    if (!utf8)
+        notes.push_back("the file is not UTF-8 text; it was read as Latin-1 (ISO 8859-1)");
     // Lines, without a UTF-8 byte-order mark and CR.
     std::vector<Line> lines;
     {
@@ -180,7 +188,9 @@ Spectrum parseSpectrumText(const std::string& text, const std::string& source, c
         int number = 0;
         while (std::getline(in, raw))
         {
-            ++number;
+            if (++number > kMaxSpectrumLines)
+                throw InputError(source, "more than " + std::to_string(kMaxSpectrumLines) +
+                                             " lines: this is not a spectrum file");
             if (number == 1 && raw.rfind("\xef\xbb\xbf", 0) == 0)
                 raw.erase(0, 3);
             Line line;
@@ -219,15 +229,17 @@ Spectrum parseSpectrumText(const std::string& text, const std::string& source, c
     if (options.valueColumnName)
     {
         if (!header)
-            throw InputError(source, "there is no header line to find the column '" + *options.valueColumnName + "' in");
+            throw InputError(source, "there is no header line to find the column '" +
+                                         clipForMessage(*options.valueColumnName) + "' in");
         const std::string wanted = lowercase(*options.valueColumnName);
         const auto found = std::find_if(header->cells.begin(), header->cells.end(),
                                         [&](const std::string& cell) { return lowercase(cell) == wanted; });
         if (found == header->cells.end())
-            throw InputError(where(header->number), "the header has no column '" + *options.valueColumnName + "'");
+            throw InputError(where(header->number),
+                             "the header has no column '" + clipForMessage(*options.valueColumnName) + "'");
         valueColumn = static_cast<std::size_t>(found - header->cells.begin());
         if (valueColumn == 0)
-            throw InputError(where(header->number), "column '" + *options.valueColumnName +
+            throw InputError(where(header->number), "column '" + clipForMessage(*options.valueColumnName) +
                                                         "' is the wavelength column");
     }
     if (valueColumn == 0)
@@ -244,7 +256,7 @@ Spectrum parseSpectrumText(const std::string& text, const std::string& source, c
         if (blockEnd->text.empty())
             throw InputError(where(blockEnd->number), "empty line inside the data (data continues at line " +
                                                           std::to_string(laterData->number) + ")");
-        throw InputError(where(blockEnd->number), "expected a wavelength and a value, found \"" + blockEnd->text + "\"");
+        throw InputError(where(blockEnd->number), "expected a wavelength and a value, found \"" + clipForMessage(blockEnd->text) + "\"");
     }
 
     std::vector<double> wavelengths, values;
@@ -257,11 +269,11 @@ Spectrum parseSpectrumText(const std::string& text, const std::string& source, c
         const auto wavelength = parseNumber(it->cells[0]);
         const auto value = parseNumber(it->cells[valueColumn]);
         if (!value)
-            throw InputError(where(it->number), "the value \"" + it->cells[valueColumn] + "\" is not a number");
+            throw InputError(where(it->number), "the value \"" + clipForMessage(it->cells[valueColumn]) + "\" is not a number");
         if (!std::isfinite(*wavelength))
-            throw InputError(where(it->number), "the wavelength is not a finite number (\"" + it->cells[0] + "\")");
+            throw InputError(where(it->number), "the wavelength is not a finite number (\"" + clipForMessage(it->cells[0]) + "\")");
         if (!std::isfinite(*value))
-            throw InputError(where(it->number), "the value is not a finite number (\"" + it->cells[valueColumn] + "\")");
+            throw InputError(where(it->number), "the value is not a finite number (\"" + clipForMessage(it->cells[valueColumn]) + "\")");
         if (*wavelength <= 0.0)
             throw InputError(where(it->number), "the wavelength " + formatNumber(*wavelength) + " nm is not positive");
         wavelengths.push_back(*wavelength);
@@ -283,7 +295,6 @@ Spectrum parseSpectrumText(const std::string& text, const std::string& source, c
                                  formatNumber(wavelengths[i - 1]) + " nm: the wavelengths must be strictly " +
                                  (descending ? "decreasing" : "increasing") + " (no repeats, no reordering)");
     }
-    std::vector<std::string> notes;
     if (descending)
     {
         std::reverse(wavelengths.begin(), wavelengths.end());
@@ -358,12 +369,7 @@ Spectrum parseSpectrumText(const std::string& text, const std::string& source, c
 
 Spectrum importSpectrum(const std::string& path, const ImportOptions& options)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw InputError(path, "cannot open the file");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return parseSpectrumText(buffer.str(), path, options);
+    return parseSpectrumText(readInputFile(path, kMaxSpectrumBytes, "spectrum"), toValidUtf8(path), options);
 }
 
 } // namespace verstak::lamps

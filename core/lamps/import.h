@@ -6,6 +6,7 @@
 
 #include "lamps/spectrum.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,10 @@ struct ImportOptions
 /// shorter spectrum is accepted with a note as long as it covers this.
 inline constexpr double kMinimumCoverageStartNm = 400.0;
 inline constexpr double kMinimumCoverageEndNm = 700.0;
+
+/// Spectrometer exports are kilobytes; these bound the memory a wrong file can take.
+inline constexpr std::uint64_t kMaxSpectrumBytes = 16ull << 20;
+inline constexpr int kMaxSpectrumLines = 200000;
 
 /// Parse spectrum text; `source` names it in errors and becomes the spectrum's name
 /// (its file stem). Notes on the result say what was detected and adjusted.

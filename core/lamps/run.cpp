@@ -62,6 +62,7 @@ RunOutput makeAnalyzeOutput(const LampAnalysis& a, const std::string& input)
         out.parameters.emplace_back("Test colours", "reflectance MODELS of the article's eight colours, compared under " +
                                                         a.colourReference);
     out.result = analysisJson(a);
+    out.warnings = a.warnings;
     const std::vector<const LampAnalysis*> one = {&a};
     out.figures = {spectrumFigure(one), criBarsFigure(one), chromaticityFigure(one), colourVectorFigure(one)};
     out.tables = {summaryTable(a), rValuesTable(one), tm30BinsTable(a), testColoursTable(one), spectrumDataTable(a)};
@@ -292,12 +293,12 @@ Domain domain()
     analyze.options = {"power", "voltage", "current"};
     analyze.run = [](const CommandInput& in, Progress& progress) {
         const Electrical electrical = electricalFromOptions(in.options);
-        progress.report(0.0, "importing " + in.path);
+        progress.report(0.0, "importing " + toValidUtf8(in.path));
         const Spectrum spectrum = importSpectrum(in.path);
         progress.report(0.2, "analysing the spectrum");
         const LampAnalysis analysis = analyzeLamp(spectrum, electrical);
         progress.report(0.9, "building figures");
-        RunOutput out = makeAnalyzeOutput(analysis, in.path);
+        RunOutput out = makeAnalyzeOutput(analysis, toValidUtf8(in.path));
         progress.report(1.0, "done");
         return out;
     };

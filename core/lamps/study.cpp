@@ -2,6 +2,7 @@
 
 #include "common/error.h"
 #include "common/output.h"
+#include "common/text.h"
 #include "lamps/illuminants.h"
 
 #include <charconv>
@@ -57,6 +58,8 @@ PrintedNumber positivePrinted(const JsonField& row, const std::string& key)
     const PrintedNumber n = parsePrinted(row[key]);
     if (!(n.value > 0))
         row[key].fail("must be positive");
+    if (n.value > 1e6) // W, V, A, lm of a lamp
+        row[key].fail("expected at most 1e+06, found " + clipForMessage(n.text));
     return n;
 }
 
@@ -201,7 +204,7 @@ Study parseStudy(const Json& json, const std::string& source)
     rejectUnknownFields(root, {"verstak", "domain", "name", "description", "white_point", "render_colours", "lamps",
                                "article"});
     Study study;
-    study.name = root.stringOr("name", std::filesystem::path(source).stem().string());
+    study.name = root.stringOr("name", toValidUtf8(std::filesystem::path(source).stem().string()));
     study.description = root.stringOr("description", "");
     if (auto white = root.optional("white_point"))
     {

@@ -139,6 +139,10 @@ Eigen::MatrixXd parseWeight(const JsonField& field, int size, bool strictlyPosit
     return 0.5 * (M + M.transpose());
 }
 
+/// Largest |x0|, γ (the plants are scaled to order 1; 10⁶ only overflows) and horizon.
+constexpr double kMaxMagnitude = 1e6;
+constexpr double kMaxHorizon_s = 1e6;
+
 int parseDimension(const JsonField& field)
 {
     const int value = field.integer();
@@ -226,7 +230,7 @@ Study parseStudy(const Json& json, const std::string& source)
                                "samples", "controllers", "suboptimal", "integrator"});
 
     Study study;
-    const std::string stem = source.empty() ? "untitled" : std::filesystem::path(source).stem().string();
+    const std::string stem = source.empty() ? "untitled" : toValidUtf8(std::filesystem::path(source).stem().string());
     study.name = root.stringOr("name", stem);
     study.description = root.stringOr("description", "");
 
@@ -260,8 +264,13 @@ Study parseStudy(const Json& json, const std::string& source)
     study.x0 = x0Field.vector();
     if (study.x0.size() != n)
         x0Field.fail("expected " + std::to_string(n) + " entries, found " + std::to_string(study.x0.size()));
+    if (x0Field.json().is_array()) // far beyond any plant's scale: the integration would only overflow
+        for (Eigen::Index i = 0; i < n; ++i)
+            x0Field[static_cast<std::size_t>(i)].numberIn(-kMaxMagnitude, kMaxMagnitude);
+    else
+        x0Field.numberIn(-kMaxMagnitude, kMaxMagnitude);
 
-    study.horizon = root["horizon_s"].number();
+    study.horizon = root["horizon_s"].numberIn(0.0, kMaxHorizon_s);
     if (study.horizon <= 0.0)
         root["horizon_s"].fail("must be > 0, found " + formatNumber(study.horizon));
     study.samples = root.integerOr("samples", 501);
@@ -286,7 +295,7 @@ Study parseStudy(const Json& json, const std::string& source)
     if (const auto suboptimal = root.optional("suboptimal"))
     {
         rejectUnknownFields(*suboptimal, {"gamma"});
-        study.gamma = suboptimal->numberOr("gamma", 1.0);
+        study.gamma = suboptimal->numberInOr("gamma", 0.0, kMaxMagnitude, 1.0);
         if (study.gamma <= 0.0)
             (*suboptimal)["gamma"].fail("must be > 0, found " + formatNumber(study.gamma));
     }
@@ -302,7 +311,9 @@ Study parseStudy(const Json& json, const std::string& source)
         else
             (*integrator)["method"].fail("unknown method '" + method + "' (bdf, adams)");
         study.integrator.relativeTolerance = integrator->numberOr("rtol", study.integrator.relativeTolerance);
-        study.integrator.absoluteTolerance = integrator->numberOr("atol", study.integrator.absoluteTolerance);
+        study.integrator.absoluteTolerance = integrator->numberInOr("atol", 0.0, 1.0, study.integrator.absoluteTolerance);
+        if (study.integrator.relativeTolerance < 1e-15) // below the double precision: CVODE only fails
+            (*integrator)["rtol"].fail("must be at least 1e-15, found " + formatNumber(study.integrator.relativeTolerance));
         if (study.integrator.relativeTolerance <= 0.0 || study.integrator.relativeTolerance >= 1.0)
             (*integrator)["rtol"].fail("must be in (0, 1)");
         if (study.integrator.absoluteTolerance <= 0.0)
