@@ -1,6 +1,9 @@
 #include "cluster/run.h"
 
 #include "common/error.h"
+#include "common/limits.h"
+#include "common/text.h"
+#include "common/threads.h"
 
 #include <algorithm>
 #include <cmath>
@@ -412,12 +415,41 @@ std::uint64_t optionIndex(const CommandInput& in, const std::string& name, std::
     catch (const std::exception&)
     {
     }
-    throw InputError("--" + name, "expected a non-negative integer, found '" + it->second + "'");
+    throw InputError("--" + name, "expected a non-negative integer, found '" + clipForMessage(it->second) + "'");
 }
 
 int optionThreads(const CommandInput& in)
 {
-    return static_cast<int>(optionIndex(in, "threads", 0));
+    const std::uint64_t threads = optionIndex(in, "threads", 0);
+    if (threads > static_cast<std::uint64_t>(kMaxThreads))
+        throw InputError("--threads", "expected 0…" + std::to_string(kMaxThreads) + " (0 = all hardware threads), found " +
+                                          std::to_string(threads));
+    return static_cast<int>(threads);
+}
+
+/// Refuse a run of `layouts` layouts whose simulations would take too long or whose list
+/// of launch orders would not fit in memory (before any of it starts).
+void checkWorkOf(const Study& study, double layouts, const CommandInput& in)
+{
+    const std::vector<int> counts = lotCounts(study);
+    const std::uint64_t distinct = countOrders(counts);
+    const bool exhaustive = distinct <= static_cast<std::uint64_t>(study.scheduleSearch.exhaustiveLimit);
+    const double orders = exhaustive ? static_cast<double>(distinct)
+                                     : static_cast<double>(study.scheduleSearch.restarts) *
+                                           static_cast<double>(study.scheduleSearch.localSearchEvaluations);
+    double operations = 0.0, wafers = 0.0;
+    for (std::size_t r = 0; r < study.recipes.size(); ++r)
+    {
+        wafers += counts[r];
+        operations += static_cast<double>(counts[r]) * static_cast<double>(study.recipes[r].route.size() + 1);
+    }
+    const std::string field = exhaustive ? "schedule_search.exhaustive_limit" : "schedule_search.restarts";
+    // A wafer move is a handful of events (pick, turn, place, process).
+    checkWork(layouts * orders * operations, kStepLimit, field,
+              "wafer moves simulated (" + formatNumber(layouts * orders, 3) + " lots)", in.allowLarge);
+    if (exhaustive) // every order, its time and its state are kept until the best and worst are known
+        checkWork(static_cast<double>(distinct) * (wafers * sizeof(int) + 64.0), kMemoryLimitBytes, field,
+                  "bytes of memory", in.allowLarge);
 }
 
 /// The layout index range [first, end) that --first/--count select.
@@ -426,6 +458,8 @@ std::pair<std::uint64_t, std::uint64_t> searchRange(const Study& study, const Co
     const std::uint64_t total = layoutCount(study);
     const std::uint64_t first = optionIndex(in, "first", 0);
     const std::uint64_t count = optionIndex(in, "count", total);
+    if (count == 0)
+        throw InputError("--count", "expected at least 1 layout, found 0");
     if (first >= total)
         throw InputError("--first", std::to_string(first) + " is beyond the last layout index " +
                                         std::to_string(total - 1));
@@ -486,6 +520,7 @@ Domain domain()
     run.options = {"threads"};
     run.run = [](const CommandInput& in, Progress& progress) {
         const Study study = parseStudy(in.study, in.path);
+        checkWorkOf(study, static_cast<double>(study.layouts.size()), in);
         return makeRunOutput(study, runStudy(study, progress, optionThreads(in)));
     };
 
@@ -499,6 +534,7 @@ Domain domain()
     search.runPart = [](const CommandInput& in, int part, int parts, Progress& progress) {
         const Study study = parseStudy(in.study, in.path);
         const auto [first, end] = searchRange(study, in);
+        checkWorkOf(study, static_cast<double>(end - first), in);
         // Contiguous shares of the range; part p gets [first + n·p/parts, first + n·(p+1)/parts).
         const std::uint64_t n = end - first;
         const auto share = [&](int p) { return first + n * static_cast<std::uint64_t>(p) / static_cast<std::uint64_t>(parts); };

@@ -1,6 +1,7 @@
 #include "cluster/search.h"
 
 #include "common/output.h"
+#include "common/threads.h"
 
 #include <algorithm>
 #include <atomic>
@@ -65,10 +66,7 @@ namespace {
 
 int threadCount(const Study& study, int requested)
 {
-    int threads = requested > 0 ? requested : study.scheduleSearch.threads;
-    if (threads <= 0)
-        threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    return threads;
+    return resolveThreadCount(requested > 0 ? requested : study.scheduleSearch.threads);
 }
 
 /// Run job(i) for i in [0, count) on `threads` threads (the caller's thread is one of
@@ -122,12 +120,8 @@ void parallelFor(std::size_t count, int threads, Progress& progress, double from
             }
         }
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads && static_cast<std::size_t>(t) * chunk < count; ++t)
-        pool.emplace_back(worker, false);
-    worker(true);
-    for (auto& thread : pool)
-        thread.join();
+    const auto needed = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), (count + chunk - 1) / chunk));
+    runOnThreads(needed, [&](int t) { worker(t == 0); }, [&] { stop.store(true); });
     progress.checkCancelled();
     if (cancelled.load())
         throw Cancelled();

@@ -1,6 +1,8 @@
 #include "cluster/study.h"
 
 #include "common/error.h"
+#include "common/text.h"
+#include "common/threads.h"
 
 #include <map>
 #include <set>
@@ -31,21 +33,11 @@ std::string routeText(const Study& study, const Recipe& recipe)
 
 namespace {
 
-double nonNegative(const JsonField& field)
-{
-    const double value = field.number();
-    if (value < 0.0)
-        field.fail("must be ≥ 0, found " + std::to_string(value));
-    return value;
-}
-
-double positive(const JsonField& field)
-{
-    const double value = field.number();
-    if (value <= 0.0)
-        field.fail("must be > 0, found " + std::to_string(value));
-    return value;
-}
+/// Ranges of the study's sizes (issue 13: ports drove memory ∝ ports², bins ∝ bins).
+constexpr long long kMaxPorts = 64;          // a ring of 64 ports is far beyond any tool
+constexpr long long kMaxWafers = 1000;       // wafers in one lot
+constexpr long long kMaxHistogramBins = 10000;
+constexpr double kMaxDuration = 1e6;         // s, any single operation or transfer (11.6 days)
 
 int integerAtLeast(const JsonField& field, int least)
 {
@@ -55,11 +47,17 @@ int integerAtLeast(const JsonField& field, int least)
     return value;
 }
 
+/// Names are labels in tables and charts: short, so that a huge one cannot multiply memory.
+constexpr std::size_t kMaxNameLength = 100;
+
 std::string nonEmptyString(const JsonField& field)
 {
     std::string text = field.string();
     if (text.empty())
         field.fail("must not be empty");
+    if (text.size() > kMaxNameLength)
+        field.fail("at most " + std::to_string(kMaxNameLength) + " characters, found " + std::to_string(text.size()) +
+                   ": '" + clipForMessage(text, 40) + "'");
     return text;
 }
 
@@ -128,15 +126,15 @@ Study parseStudy(const Json& json, const std::string& source)
         ClusterRing ring;
         ring.id = nonEmptyString(c["id"]);
         clusterNames.add(c["id"], ring.id, "cluster");
-        ring.ports = integerAtLeast(c["ports"], 2);
+        ring.ports = static_cast<int>(c["ports"].integerIn(2, kMaxPorts));
         const JsonField r = c["robot"];
         rejectUnknownFields(r, {"arms", "omega_rad_s", "pick_s", "place_s", "home_port"});
         ring.robot.arms = r["arms"].integer();
         if (ring.robot.arms != 1 && ring.robot.arms != 2)
             r["arms"].fail("expected 1 (single-arm) or 2 (dual-arm), found " + std::to_string(ring.robot.arms));
-        ring.robot.omega = positive(r["omega_rad_s"]);
-        ring.robot.pickTime = nonNegative(r["pick_s"]);
-        ring.robot.placeTime = nonNegative(r["place_s"]);
+        ring.robot.omega = r["omega_rad_s"].numberIn(1e-3, 1e3);
+        ring.robot.pickTime = r["pick_s"].numberIn(0, kMaxDuration);
+        ring.robot.placeTime = r["place_s"].numberIn(0, kMaxDuration);
         ring.robot.homePort = r["home_port"].integer();
         if (ring.robot.homePort < 0 || ring.robot.homePort >= ring.ports)
             r["home_port"].fail("port " + std::to_string(ring.robot.homePort) + " does not exist (ports 0.." +
@@ -167,7 +165,7 @@ Study parseStudy(const Json& json, const std::string& source)
         if (link.a.cluster == link.b.cluster)
             l["b"].fail("a link joins two different clusters; both ends are on " +
                         study.clusters[static_cast<std::size_t>(link.a.cluster)].id);
-        link.dwellTime = nonNegative(l["dwell_s"]);
+        link.dwellTime = l["dwell_s"].numberIn(0, kMaxDuration);
         claim(l["a"], link.a, "link " + link.id, fixedPorts);
         claim(l["b"], link.b, "link " + link.id, fixedPorts);
         study.links.push_back(link);
@@ -255,7 +253,7 @@ Study parseStudy(const Json& json, const std::string& source)
         recipe.type = nonEmptyString(r["type"]);
         if (!types.insert(recipe.type).second)
             r["type"].fail("duplicate wafer type '" + recipe.type + "'");
-        recipe.count = integerAtLeast(r["count"], 0);
+        recipe.count = static_cast<int>(r["count"].integerIn(0, kMaxWafers));
         wafers += recipe.count;
         const JsonField route = r["route"];
         if (route.size() == 0)
@@ -264,7 +262,7 @@ Study parseStudy(const Json& json, const std::string& source)
         {
             const JsonField op = route[k];
             rejectUnknownFields(op, {"module", "duration_s"});
-            recipe.route.push_back({moduleNames.find(op["module"], "module"), nonNegative(op["duration_s"])});
+            recipe.route.push_back({moduleNames.find(op["module"], "module"), op["duration_s"].numberIn(0, kMaxDuration)});
             // A wafer cannot be moved from a module into that same module.
             if (k > 0 && recipe.route[k].module == recipe.route[k - 1].module)
                 op["module"].fail("the same module twice in a row");
@@ -273,6 +271,8 @@ Study parseStudy(const Json& json, const std::string& source)
     }
     if (wafers == 0)
         recipes.fail("the lot is empty (every count is 0)");
+    if (wafers > kMaxWafers)
+        recipes.fail("the lot has " + std::to_string(wafers) + " wafers, more than " + std::to_string(kMaxWafers));
 
     // ---- simulation and search settings --------------------------------------------------
     const JsonField sim = root["simulation"];
@@ -286,17 +286,18 @@ Study parseStudy(const Json& json, const std::string& source)
         study.simulation.dispatch = DispatchRule::LaunchOrder;
     else
         sim["dispatch"].fail("unknown rule '" + rule + "' (known: earliest_ready, route_order, launch_order)");
-    study.simulation.maxEvents = integerAtLeast(sim["max_events"], 1);
+    study.simulation.maxEvents = static_cast<int>(sim["max_events"].integerIn(1, 1'000'000'000));
 
     const JsonField search = root["schedule_search"];
     rejectUnknownFields(search, {"exhaustive_limit", "threads", "seed", "restarts", "local_search_evaluations",
                                  "histogram_bins"});
-    study.scheduleSearch.exhaustiveLimit = integerAtLeast(search["exhaustive_limit"], 1);
-    study.scheduleSearch.threads = integerAtLeast(search["threads"], 0);
+    study.scheduleSearch.exhaustiveLimit = static_cast<int>(search["exhaustive_limit"].integerIn(1, 1'000'000'000));
+    study.scheduleSearch.threads = static_cast<int>(search["threads"].integerIn(0, kMaxThreads));
     study.scheduleSearch.seed = static_cast<std::uint64_t>(integerAtLeast(search["seed"], 0));
-    study.scheduleSearch.restarts = integerAtLeast(search["restarts"], 1);
-    study.scheduleSearch.localSearchEvaluations = integerAtLeast(search["local_search_evaluations"], 1);
-    study.scheduleSearch.histogramBins = integerAtLeast(search["histogram_bins"], 1);
+    study.scheduleSearch.restarts = static_cast<int>(search["restarts"].integerIn(1, 1'000'000));
+    study.scheduleSearch.localSearchEvaluations =
+        static_cast<int>(search["local_search_evaluations"].integerIn(1, 1'000'000'000));
+    study.scheduleSearch.histogramBins = static_cast<int>(search["histogram_bins"].integerIn(1, kMaxHistogramBins));
 
     const JsonField layoutSearch = root["layout_search"];
     rejectUnknownFields(layoutSearch, {"movable_modules", "base_layout"});

@@ -1,6 +1,8 @@
 #include "column/run.h"
 
+#include "column/tags.h"
 #include "common/error.h"
+#include "common/limits.h"
 
 #include <chrono>
 #include <cmath>
@@ -353,6 +355,13 @@ Domain domain()
                   "purities, steam per tonne, time out of spec, material balance closure";
     run.run = [](const CommandInput& in, Progress& progress) {
         const Study study = parseStudy(in.study, in.path);
+        // Both schemes step the controllers every sample_s and record every tag every
+        // record_s (a series in result.json, the CSV and the figures: ~48 bytes a value).
+        const double samples = 2.0 * study.scenario.duration_s / study.sample_s;
+        checkWork(samples, kStepLimit / 100.0, "scenario.duration_s", "controller samples (sample_s " +
+                  formatNumber(study.sample_s) + " s, both schemes)", in.allowLarge);
+        const double values = 2.0 * study.scenario.duration_s / study.record_s * static_cast<double>(tagCatalogue().size());
+        checkWork(48.0 * values, kMemoryLimitBytes, "record_s", "bytes of memory", in.allowLarge);
         return makeRunOutput(study, runStudy(study, progress));
     };
     Domain column;

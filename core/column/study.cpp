@@ -81,19 +81,30 @@ double disturbanceValue(const Disturbance& d, double t)
     return 0.0;
 }
 
-double positive(const JsonField& f)
+/// No flow, holdup, time constant, gain or area of this plant comes near 10⁶ in its unit;
+/// values beyond (1e308) only overflow the model into NaN (issue 13).
+constexpr double kMaxValue = 1e6;
+/// The longest scenario (30 days) and the finest controller sample.
+constexpr double kMaxDuration_s = 30 * 86400.0;
+constexpr double kMinSample_s = 0.01;
+
+double positive(const JsonField& f, double max = kMaxValue)
 {
     const double v = f.number();
     if (!(v > 0.0))
         f.fail("must be positive, got " + formatNumber(v));
+    if (v > max)
+        f.fail("expected at most " + formatNumber(max) + ", got " + formatNumber(v));
     return v;
 }
 
-double nonNegative(const JsonField& f)
+double nonNegative(const JsonField& f, double max = kMaxValue)
 {
     const double v = f.number();
     if (v < 0.0)
         f.fail("must not be negative, got " + formatNumber(v));
+    if (v > max)
+        f.fail("expected at most " + formatNumber(max) + ", got " + formatNumber(v));
     return v;
 }
 
@@ -185,6 +196,8 @@ Disturbance parseDisturbance(const JsonField& f)
             const std::vector<double> row = table[i].numbers();
             if (row.size() != 2)
                 table[i].fail("expected [t_s, value]");
+            table[i][0].numberIn(0, kMaxDuration_s);
+            table[i][1].numberIn(-kMaxValue, kMaxValue);
             if (!d.table.empty() && row[0] <= d.table.back().first)
                 table[i].fail("times must increase");
             d.table.emplace_back(row[0], row[1]);
@@ -193,10 +206,10 @@ Disturbance parseDisturbance(const JsonField& f)
             table.fail("needs at least one [t_s, value] row");
         return d;
     }
-    d.start_s = optionalNonNegative(f, "start_s", 0.0);
-    d.amplitude = f["amplitude"].number();
+    d.start_s = f.has("start_s") ? nonNegative(f["start_s"], kMaxDuration_s) : 0.0;
+    d.amplitude = f["amplitude"].numberIn(-kMaxValue, kMaxValue);
     if (f.has("end_s")) {
-        d.end_s = f["end_s"].number();
+        d.end_s = f["end_s"].numberIn(0, kMaxDuration_s);
         if (!(d.end_s > d.start_s))
             f["end_s"].fail("must be after start_s");
     } else if (d.kind == Disturbance::Kind::Ramp) {
@@ -261,7 +274,7 @@ Study parseStudy(const Json& json, const std::string& source)
 
     const JsonField sc = root["scenario"];
     rejectUnknownFields(sc, {"duration_s", "feed_kmol_h", "x_MEA", "x_DEA", "disturbances"});
-    study.scenario.duration_s = positive(sc["duration_s"]);
+    study.scenario.duration_s = positive(sc["duration_s"], kMaxDuration_s);
     study.scenario.feed_kmol_h = positive(sc["feed_kmol_h"]);
     study.scenario.feedMEA = fraction(sc["x_MEA"]);
     study.scenario.feedDEA = fraction(sc["x_DEA"]);
@@ -327,23 +340,21 @@ Study parseStudy(const Json& json, const std::string& source)
                 entry.fail("expected [low, high] with null for an open side");
             double bounds[2];
             for (std::size_t s = 0; s < 2; ++s)
-                bounds[s] = value[s].is_null() ? kNoLimit : entry[s].number();
+                bounds[s] = value[s].is_null() ? kNoLimit : entry[s].numberIn(-kMaxValue, kMaxValue);
             if (std::isfinite(bounds[0]) && std::isfinite(bounds[1]) && !(bounds[0] < bounds[1]))
                 entry.fail("low limit must be below the high limit");
             study.limits[tag] = {bounds[0], bounds[1]};
         }
     }
-    study.sample_s = root.has("sample_s") ? positive(root["sample_s"]) : study.sample_s;
-    if (study.sample_s > 60.0)
-        root["sample_s"].fail("controllers must sample at least once a minute");
+    study.sample_s = root.has("sample_s") ? root["sample_s"].numberIn(kMinSample_s, 60.0) : study.sample_s;
     study.record_s = root.has("record_s") ? positive(root["record_s"]) : study.record_s;
     if (study.record_s < study.sample_s)
         root["record_s"].fail("must not be shorter than sample_s");
     study.violationHold_s = optionalNonNegative(root, "violation_hold_s", study.violationHold_s);
     if (auto f = root.optional("integrator")) {
         rejectUnknownFields(*f, {"rtol", "atol"});
-        study.relativeTolerance = optionalPositive(*f, "rtol", study.relativeTolerance);
-        study.absoluteTolerance = optionalPositive(*f, "atol", study.absoluteTolerance);
+        study.relativeTolerance = f->numberInOr("rtol", 1e-14, 0.1, study.relativeTolerance);
+        study.absoluteTolerance = f->numberInOr("atol", 1e-20, 1.0, study.absoluteTolerance);
     }
 
     // The feed must stay physical and separable over the whole scenario (checked every 10 s).

@@ -1,6 +1,7 @@
 #include "dock/analysis.h"
 
 #include "common/error.h"
+#include "common/threads.h"
 
 #include <algorithm>
 #include <atomic>
@@ -314,12 +315,7 @@ void runBlocks(const MeasurementChain& chain, const MonteCarloSettings& settings
         }
     };
     const int count = std::max(1, std::min<int>(threads, static_cast<int>(blocks)));
-    std::vector<std::thread> pool;
-    for (int i = 1; i < count; ++i)
-        pool.emplace_back(worker);
-    worker();
-    for (auto& thread : pool)
-        thread.join();
+    runOnThreads(count, [&](int) { worker(); }, [&] { next = blocks; });
     if (failure)
         std::rethrow_exception(failure);
 }
@@ -330,8 +326,7 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
                             Progress* progress)
 {
     const auto started = std::chrono::steady_clock::now();
-    int threads = settings.threads > 0 ? settings.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::max(1, threads);
+    const int threads = resolveThreadCount(settings.threads);
     // §7.9.4: batch size M = max(J, 10⁴) with J the smallest integer ≥ 100/(1 − p),
     // rounded up to whole blocks.
     const long long J = static_cast<long long>(std::ceil(100.0 / (1.0 - settings.coverage) - 1e-9));

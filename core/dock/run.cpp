@@ -1,6 +1,8 @@
 #include "dock/run.h"
 
 #include "common/error.h"
+#include "common/limits.h"
+#include "common/threads.h"
 
 #include <algorithm>
 #include <chrono>
@@ -289,14 +291,8 @@ HeatMap heatMap(const Study& study, const HeatMapSettings& settings, int threads
                 }
             }
     };
-    const std::size_t count =
-        static_cast<std::size_t>(std::max(1, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency())));
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < count; ++t)
-        pool.emplace_back(rowJob, t, count);
-    rowJob(0, count);
-    for (auto& thread : pool)
-        thread.join();
+    const auto count = static_cast<std::size_t>(resolveThreadCount(threads));
+    runOnThreads(static_cast<int>(count), [&](int t) { rowJob(static_cast<std::size_t>(t), count); });
     bool found = false;
     for (std::size_t iy = 0; iy < map.y.size(); ++iy)
         for (std::size_t ix = 0; ix < map.x.size(); ++ix)
@@ -700,6 +696,9 @@ Domain domain()
     run.inputIsStudy = true;
     run.run = [](const CommandInput& in, Progress& progress) {
         const Study study = parseStudy(in.study, in.path);
+        // The Monte Carlo keeps every trial of a point (a 3-vector) until it is summarised.
+        checkWork(static_cast<double>(study.monteCarlo.maxTrials) * sizeof(Vec3), kMemoryLimitBytes,
+                  "monte_carlo.max_trials", "bytes of memory", in.allowLarge);
         return makeRunOutput(study, runStudy(study, progress));
     };
     Domain dock;

@@ -2,13 +2,14 @@
 
 #include "common/error.h"
 #include "common/output.h"
+#include "common/text.h"
+#include "io/files.h"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <set>
@@ -24,29 +25,43 @@ constexpr double kMillimetre = 1e-3;
 /// Closer than this (horizontally) the azimuth of a sighting is undefined.
 constexpr double kMinimumHorizontalDistance = 0.01; // m
 
-Vec3 readVec3(const JsonField& field)
+/// Ranges (issue 13: 1e308 passed and overflowed into a 51 m deviation or NaN): every
+/// coordinate and size within a dock site, every error limit below what any instrument
+/// or survey gets wrong.
+constexpr double kMaxCoordinate_m = 1e5;
+constexpr double kMaxSize_m = 1e4;
+constexpr double kMaxErrorLimit_mm = 1000.0;
+constexpr double kMaxErrorLimit_arcsec = 3600.0;
+
+Vec3 readVec3(const JsonField& field, double lo = -kMaxCoordinate_m, double hi = kMaxCoordinate_m)
 {
     const std::vector<double> values = field.numbers();
     if (values.size() != 3)
         field.fail("expected 3 numbers [x, y, z], found " + std::to_string(values.size()));
+    for (std::size_t i = 0; i < 3; ++i)
+        field[i].numberIn(lo, hi);
     return {values[0], values[1], values[2]};
 }
 
-double nonNegative(const JsonField& field)
+double nonNegative(const JsonField& field, double max)
 {
     const double value = field.number();
     if (value < 0.0)
         field.fail("must not be negative, found " + formatNumber(value));
-    return value;
+    return field.numberIn(0.0, max);
 }
 
-Vec3 nonNegativeVec3(const JsonField& field)
+Vec3 nonNegativeVec3(const JsonField& field, double max)
 {
-    const Vec3 v = readVec3(field);
-    for (int i = 0; i < 3; ++i)
-        if (v(i) < 0.0)
-            field[static_cast<std::size_t>(i)].fail("must not be negative, found " + formatNumber(v(i)));
-    return v;
+    return readVec3(field, 0.0, max);
+}
+
+double positive(const JsonField& field, double max)
+{
+    const double value = field.numberIn(0.0, max);
+    if (!(value > 0.0))
+        field.fail("must be positive");
+    return value;
 }
 
 Distribution readDistribution(const JsonField& object)
@@ -110,13 +125,16 @@ std::vector<MeasuredAngle> parseMeasuredAnglesCsv(const std::string& text, const
         const std::string content = trim(line);
         if (content.empty() || content[0] == '#')
             continue;
+        requireUtf8(content, where);
         if (!delimiter)
             delimiter = content.find(';') != std::string::npos    ? ';'
                         : content.find('\t') != std::string::npos ? '\t'
                                                                   : ',';
         std::vector<std::string> cells;
         std::size_t from = 0;
-        for (;;)
+        // Count before splitting: a long line of separators must not become millions of cells.
+        const auto separators = static_cast<std::size_t>(std::count(content.begin(), content.end(), delimiter));
+        while (separators == 3)
         {
             const std::size_t at = content.find(delimiter, from);
             cells.push_back(trim(content.substr(from, at == std::string::npos ? std::string::npos : at - from)));
@@ -127,11 +145,11 @@ std::vector<MeasuredAngle> parseMeasuredAnglesCsv(const std::string& text, const
         const bool header = firstRow && !cells.empty() && lowercase(cells[0]) == "point";
         firstRow = false;
         const std::string separator = delimiter == '\t' ? "tab" : std::string(1, delimiter);
-        if (cells.size() != 4)
+        if (separators != 3)
             throw InputError(where, "expected 4 columns (point, station, A_deg, phi_deg) separated by " +
                                         (delimiter == '\t' ? separator : "'" + separator + "'") + ", found " +
-                                        std::to_string(cells.size()) +
-                                        (delimiter == ',' && cells.size() > 4
+                                        std::to_string(separators + 1) +
+                                        (delimiter == ',' && separators > 3
                                              ? " (with decimal commas, separate the columns by ';' or tab)"
                                              : ""));
         if (header)
@@ -139,7 +157,7 @@ std::vector<MeasuredAngle> parseMeasuredAnglesCsv(const std::string& text, const
             for (std::size_t c = 0; c < 4; ++c)
                 if (lowercase(cells[c]) != lowercase(columns[c]))
                     throw InputError(where, "header column " + std::to_string(c + 1) + ": expected '" + columns[c] +
-                                                "', found '" + cells[c] + "'");
+                                                "', found '" + clipForMessage(cells[c]) + "'");
             continue;
         }
         MeasuredAngle row;
@@ -161,12 +179,16 @@ std::vector<MeasuredAngle> parseMeasuredAnglesCsv(const std::string& text, const
             const auto [stop, error] = std::from_chars(begin, end, value);
             if (number.empty() || error != std::errc() || stop != end || !std::isfinite(value))
                 throw InputError(where, std::string(columns[2 + c]) + ": expected a number in degrees, found '" +
-                                            cells[2 + c] + "'");
+                                            clipForMessage(cells[2 + c]) + "'");
             values[c] = value;
         }
+        if (std::abs(values[0]) > 360.0)
+            throw InputError(where, "A_deg: a horizontal angle must be within ±360°, found " + formatNumber(values[0]));
         if (std::abs(values[1]) > 90.0)
             throw InputError(where, "phi_deg: elevation must be within ±90°, found " + formatNumber(values[1]));
         row.angles = {values[0] * kDegree, values[1] * kDegree};
+        if (rows.size() >= kMaxMeasuredAngles)
+            throw InputError(where, "more than " + std::to_string(kMaxMeasuredAngles) + " measured angles");
         rows.push_back(std::move(row));
     }
     return rows;
@@ -186,18 +208,16 @@ Study parseStudy(const Json& json, const std::string& source)
 
     const JsonField dock = root["dock"];
     rejectUnknownFields(dock, {"length_m", "width_m", "depth_m", "predock"});
-    study.dockLength = dock["length_m"].number();
-    study.dockWidth = dock["width_m"].number();
-    study.dockDepth = dock["depth_m"].number();
-    if (study.dockLength <= 0 || study.dockWidth <= 0 || study.dockDepth <= 0)
-        dock.fail("length_m, width_m and depth_m must be positive");
+    study.dockLength = positive(dock["length_m"], kMaxSize_m);
+    study.dockWidth = positive(dock["width_m"], kMaxSize_m);
+    study.dockDepth = positive(dock["depth_m"], kMaxSize_m);
     const JsonField predock = dock["predock"];
     rejectUnknownFields(predock, {"x_min_m", "x_max_m", "y_min_m", "y_max_m", "z_m"});
-    study.predockXMin = predock["x_min_m"].number();
-    study.predockXMax = predock["x_max_m"].number();
-    study.predockYMin = predock["y_min_m"].number();
-    study.predockYMax = predock["y_max_m"].number();
-    study.predockZ = predock["z_m"].number();
+    study.predockXMin = predock["x_min_m"].numberIn(-kMaxCoordinate_m, kMaxCoordinate_m);
+    study.predockXMax = predock["x_max_m"].numberIn(-kMaxCoordinate_m, kMaxCoordinate_m);
+    study.predockYMin = predock["y_min_m"].numberIn(-kMaxCoordinate_m, kMaxCoordinate_m);
+    study.predockYMax = predock["y_max_m"].numberIn(-kMaxCoordinate_m, kMaxCoordinate_m);
+    study.predockZ = predock["z_m"].numberIn(-kMaxCoordinate_m, kMaxCoordinate_m);
     if (!(study.predockXMax > study.predockXMin))
         predock["x_max_m"].fail("must be greater than x_min_m");
     if (!(study.predockYMax > study.predockYMin))
@@ -205,10 +225,12 @@ Study parseStudy(const Json& json, const std::string& source)
 
     const JsonField pose = root["pose"];
     rejectUnknownFields(pose, {"a_m", "b_m", "c_m", "psi_deg", "theta_deg", "gamma_deg"});
-    study.pose.offset = {pose["a_m"].number(), pose["b_m"].number(), pose["c_m"].number()};
-    study.pose.yaw = pose.numberOr("psi_deg", 0.0) * kDegree;
-    study.pose.pitch = pose.numberOr("theta_deg", 0.0) * kDegree;
-    study.pose.roll = pose.numberOr("gamma_deg", 0.0) * kDegree;
+    study.pose.offset = {pose["a_m"].numberIn(-kMaxCoordinate_m, kMaxCoordinate_m),
+                         pose["b_m"].numberIn(-kMaxCoordinate_m, kMaxCoordinate_m),
+                         pose["c_m"].numberIn(-kMaxCoordinate_m, kMaxCoordinate_m)};
+    study.pose.yaw = pose.numberInOr("psi_deg", -360.0, 360.0, 0.0) * kDegree;
+    study.pose.pitch = pose.numberInOr("theta_deg", -360.0, 360.0, 0.0) * kDegree;
+    study.pose.roll = pose.numberInOr("gamma_deg", -360.0, 360.0, 0.0) * kDegree;
     if (std::abs(study.pose.pitch) >= 89.0 * kDegree)
         pose["theta_deg"].fail("pitch must be within ±89°");
 
@@ -235,9 +257,7 @@ Study parseStudy(const Json& json, const std::string& source)
         if (station.name.empty() || !stationNames.insert(station.name).second)
             s["name"].fail(station.name.empty() ? "empty name" : "duplicate station name '" + station.name + "'");
         station.position = readVec3(s["position_m"]);
-        station.base = s.integerOr("base", 0);
-        if (station.base < 0)
-            s["base"].fail("must not be negative");
+        station.base = static_cast<int>(s.integerInOr("base", 0, static_cast<long long>(stations.size()) - 1, 0));
         if (!isolated && station.base != 0)
             s["base"].fail("bases belong to the isolated approach (set \"approach\": \"isolated\")");
         study.bases = std::max(study.bases, station.base + 1);
@@ -265,7 +285,10 @@ Study parseStudy(const Json& json, const std::string& source)
         Block block;
         block.name = blockField["name"].string();
         block.corner = readVec3(blockField["corner_m"]);
-        block.size = nonNegativeVec3(blockField["size_m"]);
+        block.size = nonNegativeVec3(blockField["size_m"], kMaxSize_m);
+        for (std::size_t i = 0; i < 3; ++i)
+            if (!(block.size(static_cast<Eigen::Index>(i)) > 0.0))
+                blockField["size_m"][i].fail("a block has a positive size, found 0");
         const JsonField points = blockField["points"];
         if (points.size() == 0)
             points.fail("a block needs at least one characteristic point");
@@ -365,7 +388,7 @@ Study parseStudy(const Json& json, const std::string& source)
 
     const JsonField instrument = root["instrument"];
     rejectUnknownFields(instrument, {"delta_T_arcsec", "distribution"});
-    study.errors.angle = nonNegative(instrument["delta_T_arcsec"]) * kArcSecond;
+    study.errors.angle = nonNegative(instrument["delta_T_arcsec"], kMaxErrorLimit_arcsec) * kArcSecond;
     study.errors.angleDistribution = readDistribution(instrument);
     if (root.has("station_error"))
     {
@@ -373,23 +396,25 @@ Study parseStudy(const Json& json, const std::string& source)
         rejectUnknownFields(f, {"limit_mm", "distribution"});
         if (isolated)
             f.fail("isolated bases have no network station errors (remove station_error or use \"network\")");
-        study.errors.station = nonNegativeVec3(f["limit_mm"]) * kMillimetre;
+        study.errors.station = nonNegativeVec3(f["limit_mm"], kMaxErrorLimit_mm) * kMillimetre;
         study.errors.stationDistribution = readDistribution(f);
     }
     if (root.has("pose_error"))
     {
         const JsonField f = root["pose_error"];
         rejectUnknownFields(f, {"a_mm", "b_mm", "c_mm", "psi_arcsec", "theta_arcsec", "gamma_arcsec", "distribution"});
-        study.errors.offset = Vec3(nonNegative(f["a_mm"]), nonNegative(f["b_mm"]), nonNegative(f["c_mm"])) * kMillimetre;
-        study.errors.attitude = Vec3(nonNegative(f["psi_arcsec"]), nonNegative(f["theta_arcsec"]),
-                                     nonNegative(f["gamma_arcsec"])) * kArcSecond;
+        study.errors.offset = Vec3(nonNegative(f["a_mm"], kMaxErrorLimit_mm), nonNegative(f["b_mm"], kMaxErrorLimit_mm),
+                                   nonNegative(f["c_mm"], kMaxErrorLimit_mm)) * kMillimetre;
+        study.errors.attitude = Vec3(nonNegative(f["psi_arcsec"], kMaxErrorLimit_arcsec),
+                                     nonNegative(f["theta_arcsec"], kMaxErrorLimit_arcsec),
+                                     nonNegative(f["gamma_arcsec"], kMaxErrorLimit_arcsec)) * kArcSecond;
         study.errors.poseDistribution = readDistribution(f);
     }
     if (root.has("drawing_error"))
     {
         const JsonField f = root["drawing_error"];
         rejectUnknownFields(f, {"limit_mm", "distribution"});
-        study.errors.drawing = nonNegativeVec3(f["limit_mm"]) * kMillimetre;
+        study.errors.drawing = nonNegativeVec3(f["limit_mm"], kMaxErrorLimit_mm) * kMillimetre;
         study.errors.drawingDistribution = readDistribution(f);
     }
 
@@ -408,14 +433,12 @@ Study parseStudy(const Json& json, const std::string& source)
             std::filesystem::path path = f["csv_file"].string();
             if (path.is_relative())
                 path = std::filesystem::path(source).parent_path() / path;
-            std::ifstream file(path);
-            if (!file)
-                f["csv_file"].fail("cannot read '" + path.string() + "'");
-            std::stringstream text;
-            text << file.rdbuf();
-            csvSource = path.string();
-            study.measured = parseMeasuredAnglesCsv(text.str(), csvSource);
+            const std::string text = readInputFile(path.string(), kMaxStudyBytes, "measured angles file");
+            csvSource = toValidUtf8(path.string());
+            study.measured = parseMeasuredAnglesCsv(text, csvSource);
         }
+        if (study.measured.empty())
+            throw InputError(csvSource, "no measured angles: expected rows point, station, A_deg, phi_deg");
         std::set<std::pair<std::string, std::string>> seen;
         for (const auto& row : study.measured)
         {
@@ -465,7 +488,7 @@ Study parseStudy(const Json& json, const std::string& source)
             f["significant_digits"].fail("must be 1..4");
         if (f.has("tolerance_mm"))
         {
-            const double tolerance = f["tolerance_mm"].number();
+            const double tolerance = f["tolerance_mm"].numberIn(0.0, kMaxErrorLimit_mm);
             if (!(tolerance > 0))
                 f["tolerance_mm"].fail("must be positive");
             study.monteCarlo.tolerance = tolerance * kMillimetre;
@@ -480,7 +503,7 @@ Study parseStudy(const Json& json, const std::string& source)
     }
     if (root.has("ellipsoid_magnification"))
     {
-        study.ellipsoidMagnification = root["ellipsoid_magnification"].number();
+        study.ellipsoidMagnification = root["ellipsoid_magnification"].numberIn(0.0, 1e6);
         if (!(study.ellipsoidMagnification > 0.0))
             root["ellipsoid_magnification"].fail("must be positive");
     }

@@ -120,11 +120,14 @@ struct Study
 /// `source` is the file (measured_angles.csv_file is relative to its folder).
 Study parseStudy(const Json& study, const std::string& source);
 
+/// More rows than any block needs (points × stations); bounds the memory of a wrong file.
+inline constexpr std::size_t kMaxMeasuredAngles = 100000;
+
 /// Read measured angles: rows "point, station, A_deg, phi_deg" separated by ',', ';' or tab
 /// (the first row decides; with ';' or tab a decimal comma is accepted), an optional
 /// header row naming those four columns, '#' comments and blank lines skipped, a UTF-8
 /// BOM ignored. Angles in degrees, A from the x axis towards y, φ up from the horizon.
-/// InputError names "<source>:<line>" and the column.
+/// InputError names "<source>:<line>" and the column; at most kMaxMeasuredAngles rows.
 std::vector<MeasuredAngle> parseMeasuredAnglesCsv(const std::string& text, const std::string& source);
 
 std::string distributionId(Distribution distribution);
