@@ -1,5 +1,7 @@
 #include "TaskRunner.h"
 
+#include "common/output_check.h"
+
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
@@ -43,6 +45,7 @@ bool TaskRunner::start(const QString& title, Job job)
         try
         {
             outcome.output = std::make_shared<verstak::RunOutput>(job(*progress));
+            verstak::requireValidOutput(*outcome.output); // no NaN on screen or in a report either
         }
         catch (const verstak::Cancelled&)
         {

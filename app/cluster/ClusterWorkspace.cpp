@@ -814,13 +814,10 @@ void ClusterWorkspace::searchLayouts()
         searchSummary_->setText(tr("Cannot search: %1").arg(text(e.what())));
         return;
     }
-    verstak::CommandInput input;
-    input.path = source().toStdString();
-    input.study = study();
     searchSummary_->setText(tr("Searching…"));
     addBestLayout_->setEnabled(false);
-    searchRunner_->start(tr("Searching layouts…"),
-                         [run = command->run, input](verstak::Progress& progress) { return run(input, progress); });
+    searchRunner_->start(tr("Searching layouts…"), [run = command->run, input = commandInput()](
+                                                       verstak::Progress& progress) { return run(input, progress); });
 }
 
 void ClusterWorkspace::showLayoutSearch()

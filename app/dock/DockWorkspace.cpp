@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "dock/PointDetailsPanel.h"
 #include "dock/study.h"
+#include "io/files.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -775,13 +776,11 @@ bool DockWorkspace::importMeasuredAngles(const QString& path)
         measuredStatus_->setText(tr("Not imported: %1").arg(why));
         return false;
     };
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return refuse(tr("cannot read %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
-    const std::string text = file.readAll().toStdString();
     const QString fileName = QFileInfo(path).fileName();
+    std::string text;
     try
     {
+        text = verstak::readInputFile(QFile::encodeName(path).toStdString(), verstak::kMaxStudyBytes, "measured angles file");
         if (verstak::dock::parseMeasuredAnglesCsv(text, fileName.toStdString()).empty())
             return refuse(tr("%1 has no measured angles").arg(fileName));
         // The rows against the study (known points, stations that sight them), with the

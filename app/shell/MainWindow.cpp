@@ -149,6 +149,14 @@ void MainWindow::createMenus()
         if (Workspace* w = currentWorkspace())
             w->taskRunner()->cancel();
     });
+    run->addSeparator();
+    // A run whose work estimate exceeds its limit is refused with the estimate, the
+    // limit and this menu entry named; checking it lifts the limits.
+    QAction* allowLarge = run->addAction(tr("Allow &large runs"));
+    allowLarge->setCheckable(true);
+    allowLarge->setChecked(allowLargeRuns());
+    allowLarge->setToolTip(tr("Run studies even when their estimated memory or time exceeds the usual limits"));
+    connect(allowLarge, &QAction::toggled, this, [](bool on) { setAllowLargeRuns(on); });
 
     QMenu* settings = menuBar()->addMenu(tr("&Settings"));
     QMenu* languageMenu = settings->addMenu(tr("&Language"));

@@ -15,6 +15,7 @@
 #include <QMetaObject>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSettings>
 #include <QSplitter>
 #include <QVBoxLayout>
 
@@ -289,12 +290,28 @@ void Workspace::runStudy()
         runner_->cancel();
         return;
     }
+    // The job owns copies: the user may keep editing while it runs.
+    runner_->start(tr("Running %1…").arg(tabTitle()), [run = command->run, input = commandInput()](
+                                                          verstak::Progress& progress) { return run(input, progress); });
+}
+
+verstak::CommandInput Workspace::commandInput() const
+{
     verstak::CommandInput input;
     input.path = source_.toStdString();
     input.study = study_;
-    // The job owns copies: the user may keep editing while it runs.
-    runner_->start(tr("Running %1…").arg(tabTitle()),
-                   [run = command->run, input](verstak::Progress& progress) { return run(input, progress); });
+    input.allowLarge = allowLargeRuns();
+    return input;
+}
+
+bool allowLargeRuns()
+{
+    return QSettings().value(QStringLiteral("run/allowLarge"), false).toBool();
+}
+
+void setAllowLargeRuns(bool allow)
+{
+    QSettings().setValue(QStringLiteral("run/allowLarge"), allow);
 }
 
 bool Workspace::writeReport(const QString& path, QString* error)

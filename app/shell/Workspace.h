@@ -22,6 +22,11 @@ class QPlainTextEdit;
 class QPushButton;
 class TaskRunner;
 
+/// Run › Allow large runs (a setting): commands run even if their work estimate exceeds
+/// its limit (CommandInput::allowLarge, the CLI's --allow-large).
+bool allowLargeRuns();
+void setAllowLargeRuns(bool allow);
+
 class Workspace : public QWidget
 {
     Q_OBJECT
@@ -108,6 +113,9 @@ protected:
     /// Record an edit (undoable). Editors call this with the edited study.
     void commitStudy(const verstak::Json& edited, const QString& description);
     QString source() const { return source_; }
+    /// The input of a command on study() as it is now (copied: the job owns it), with
+    /// allowLarge from Run › Allow large runs.
+    verstak::CommandInput commandInput() const;
 
 private:
     friend class StudySnapshotCommand;

@@ -408,10 +408,6 @@
         <translation>Не импортировано: %1</translation>
     </message>
     <message>
-        <source>cannot read %1: %2</source>
-        <translation>не удаётся прочитать %1: %2</translation>
-    </message>
-    <message>
         <source>%1 has no measured angles</source>
         <translation>в %1 нет измеренных углов</translation>
     </message>

@@ -183,6 +183,14 @@
         <source>The new language is used from the next start of Verstak.</source>
         <translation>Новый язык будет применён при следующем запуске Verstak.</translation>
     </message>
+    <message>
+        <source>Allow &amp;large runs</source>
+        <translation>Разрешить &amp;большие расчёты</translation>
+    </message>
+    <message>
+        <source>Run studies even when their estimated memory or time exceeds the usual limits</source>
+        <translation>Запускать исследования, даже если оценка памяти или времени превышает обычные пределы</translation>
+    </message>
 </context>
 <context>
     <name>ResultsView</name>
@@ -1421,6 +1429,10 @@
     <message>
         <source>Results</source>
         <translation>Результаты</translation>
+    </message>
+    <message>
+        <source>Table %1 (continued, part %2 of %3).</source>
+        <translation>Таблица %1 (продолжение, часть %2 из %3).</translation>
     </message>
 </context>
 <context>
