@@ -9,7 +9,9 @@
 #include <QDir>
 #include <QFile>
 #include <QFont>
+#include <QFontMetricsF>
 #include <QGuiApplication>
+#include <QImage>
 #include <QPainter>
 #include <QPdfWriter>
 #include <QTextBlock>
@@ -20,6 +22,7 @@
 #include <QTextTable>
 #include <QUrl>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -87,15 +90,20 @@ QString caption(const QString& label, const QString& text)
     return html + QStringLiteral("</p>");
 }
 
+constexpr double kTableFontPt = 8.5;
+constexpr double kTableFontFloorPt = 6.5; // smallest print a wide table is shrunk to
+constexpr double kTableSplitFontPt = 7.5; // the parts of a table split over its columns
+constexpr double kCellPaddingMm = 1.3;     // htmlTable's cellpadding, px(1.3), per side
+
 // A table with a shaded header row (repeated on each page), light rules and zebra rows;
 // in result tables numbers are right-aligned so that their digits line up.
 QString htmlTable(const std::vector<std::string>& columns, const std::vector<std::vector<std::string>>& rows,
-                  const QString& width, bool alignNumbers)
+                  const QString& width, bool alignNumbers, double fontPt = kTableFontPt)
 {
     QString html = QStringLiteral("<table width=\"%1\" cellspacing=\"0\" cellpadding=\"%2\" border=\"1\" "
                                   "style=\"border-collapse:collapse; border-style:solid; border-color:%3; "
-                                  "font-size:8.5pt; margin-bottom:%4px;\">")
-                       .arg(width, px(1.3), QLatin1String(kRule), px(2.0));
+                                  "font-size:%5pt; margin-bottom:%4px;\">")
+                       .arg(width, px(1.3), QLatin1String(kRule), px(2.0), QString::number(fontPt));
     html += QStringLiteral("<thead><tr bgcolor=\"%1\">").arg(QLatin1String(kHeaderFill));
     for (const std::string& column : columns)
         html += QStringLiteral("<th align=\"left\">%1</th>").arg(coreText(column).toHtmlEscaped());
@@ -111,6 +119,75 @@ QString htmlTable(const std::vector<std::string>& columns, const std::vector<std
         html += QStringLiteral("</tr>");
     }
     return html + QStringLiteral("</table>");
+}
+
+// The columns of a result table as they are printed: which columns, at what size.
+struct TablePart
+{
+    std::vector<std::size_t> columns;
+    double fontPt = kTableFontPt;
+};
+
+// Qt's table layout breaks words (a "point" header as "poi/nt", numbers mid-digit) once
+// the columns' widest words do not fit across the page. So: the widest word of every
+// column (header bold) is measured at print resolution; a table that does not fit is
+// printed smaller, down to a floor, and beyond that split into column groups that each
+// repeat the first (key) column. Words then break only at spaces.
+std::vector<TablePart> fitTable(const std::vector<QString>& headers, const std::vector<std::vector<std::string>>& rows)
+{
+    QImage device(1, 1, QImage::Format_ARGB32);
+    device.setDotsPerMeterX(qRound(kPrintDpi / 0.0254));
+    device.setDotsPerMeterY(qRound(kPrintDpi / 0.0254));
+    const double available = 210.0 - kMarginLeftMm - kMarginRightMm;
+    const std::size_t n = headers.size();
+    auto widthsAt = [&](double pt) {
+        QFont font(QStringLiteral("DejaVu Sans"));
+        font.setPointSizeF(pt);
+        QFont bold = font;
+        bold.setWeight(QFont::DemiBold);
+        const QFontMetricsF plain(font, &device), strong(bold, &device);
+        auto widest = [](const QFontMetricsF& metrics, const QString& text) {
+            double w = 0.0;
+            for (const QString& word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts))
+                w = std::max(w, metrics.horizontalAdvance(word));
+            return w / kPrintDpi * 25.4;
+        };
+        std::vector<double> widths(n, 0.0);
+        for (std::size_t c = 0; c < n; ++c) {
+            widths[c] = widest(strong, headers[c]);
+            for (const auto& row : rows)
+                if (c < row.size())
+                    widths[c] = std::max(widths[c], widest(plain, QString::fromStdString(row[c])));
+            widths[c] += 2.0 * kCellPaddingMm + 0.6; // padding and rules
+        }
+        return widths;
+    };
+    std::vector<std::size_t> all(n);
+    for (std::size_t c = 0; c < n; ++c)
+        all[c] = c;
+    for (double pt = kTableFontPt; pt >= kTableFontFloorPt - 1e-9; pt -= 0.5) {
+        const std::vector<double> widths = widthsAt(pt);
+        double total = 0.0;
+        for (const double w : widths)
+            total += w;
+        if (total <= available)
+            return {{all, pt}};
+    }
+    const std::vector<double> widths = widthsAt(kTableSplitFontPt);
+    std::vector<TablePart> parts;
+    TablePart part{{0}, kTableSplitFontPt};
+    double used = widths[0];
+    for (std::size_t c = 1; c < n; ++c) {
+        if (part.columns.size() > 1 && used + widths[c] > available) {
+            parts.push_back(part);
+            part.columns = {0};
+            used = widths[0];
+        }
+        part.columns.push_back(c);
+        used += widths[c];
+    }
+    parts.push_back(part);
+    return parts;
 }
 
 QString paragraphs(const QString& text)
@@ -319,12 +396,32 @@ bool ReportWriter::write(const QString& path, QString* error) const
             html += caption(tr("Figure %1.").arg(figureNumber), imageBlock->caption);
         } else if (const auto* tableBlock = std::get_if<TableBlock>(&block)) {
             ++tableNumber;
-            // An <h4> styled as a caption, so that it stays with its table (keepWithNext()).
-            html += QStringLiteral("<h4 style=\"font-size:8.5pt; font-weight:normal; color:#2f3740; margin-top:%1px; "
-                                   "margin-bottom:%2px;\"><b>%3</b> %4</h4>")
-                        .arg(px(3.0), px(1.2), tr("Table %1.").arg(tableNumber).toHtmlEscaped(),
-                             coreText(tableBlock->table.title).toHtmlEscaped());
-            html += htmlTable(tableBlock->table.columns, tableBlock->table.rows, QStringLiteral("100%"), true);
+            const Table& table = tableBlock->table;
+            std::vector<QString> headers;
+            for (const std::string& column : table.columns)
+                headers.push_back(coreText(column));
+            const std::vector<TablePart> parts = fitTable(headers, table.rows);
+            for (std::size_t p = 0; p < parts.size(); ++p) {
+                const TablePart& part = parts[p];
+                // An <h4> styled as a caption, so that it stays with its table (keepWithNext()).
+                const QString label = p == 0 ? tr("Table %1.").arg(tableNumber)
+                                             : tr("Table %1 (continued, part %2 of %3).").arg(tableNumber).arg(p + 1).arg(parts.size());
+                html += QStringLiteral("<h4 style=\"font-size:8.5pt; font-weight:normal; color:#2f3740; margin-top:%1px; "
+                                       "margin-bottom:%2px;\"><b>%3</b> %4</h4>")
+                            .arg(px(3.0), px(1.2), label.toHtmlEscaped(), coreText(table.title).toHtmlEscaped());
+                std::vector<std::string> columns;
+                for (const std::size_t c : part.columns)
+                    columns.push_back(c < table.columns.size() ? table.columns[c] : std::string());
+                std::vector<std::vector<std::string>> rows;
+                rows.reserve(table.rows.size());
+                for (const auto& row : table.rows) {
+                    std::vector<std::string> cells;
+                    for (const std::size_t c : part.columns)
+                        cells.push_back(c < row.size() ? row[c] : std::string());
+                    rows.push_back(std::move(cells));
+                }
+                html += htmlTable(columns, rows, QStringLiteral("100%"), true, part.fontPt);
+            }
         } else if (const auto* text = std::get_if<TextBlock>(&block)) {
             if (!text->heading.isEmpty())
                 html += heading(text->heading);
