@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Helper of test_historian's kill test: appends time steps to an archive until it is killed.
-//   historian_writer ARCHIVE TAGS
+//   historian_writer ARCHIVE TAGS      (ARCHIVE: an SQLite file, or pgsql:<conninfo>)
 // Registers tags W0..W{TAGS-1}, continues at lastTime() + 1 (0 for a new archive), and appends
 // one step per integer second: tag k gets value 1000 t + k. Whenever the committed row count
 // grows it prints "committed ROWS" (rows of this run), so the test knows batches are on disk.
 // The producer waits while more than a few batches are queued, so nothing is ever dropped
 // and every committed step is contiguous in t.
 #include "Historian.h"
+#include "historian_test_config.h"
 
 #include <QCoreApplication>
 #include <QThread>
@@ -24,8 +25,7 @@ int main(int argc, char** argv)
         return 2;
     }
     const int tagCount = std::atoi(argv[2]);
-    verstak::HistorianConfig config;
-    config.database = QString::fromLocal8Bit(argv[1]);
+    verstak::HistorianConfig config = verstak::test::archiveFromArgument(QString::fromLocal8Bit(argv[1]));
     config.batchRows = 400;
     config.batchIntervalMs = 20;
     verstak::Historian historian;

@@ -6,6 +6,7 @@
 // reopening continues the archive, a full queue is reported, and an archive whose writer
 // process is SIGKILLed mid-run stays consistent and holds only whole committed steps.
 #include "Historian.h"
+#include "historian_test_config.h"
 
 #include <QFile>
 #include <QProcess>
@@ -78,25 +79,10 @@ struct Lcg
 };
 
 // The PostgreSQL server for the "pgsql" rows, from VERSTAK_TEST_PGSQL="host=H port=P user=U
-// dbname=D" (libpq style); without it only SQLite is tested. Its tables are dropped per test.
+// dbname=D" (libpq style); without it those rows are skipped. Its tables are dropped per test.
 HistorianConfig postgresConfig()
 {
-    HistorianConfig config;
-    config.driver = QStringLiteral("QPSQL");
-    const QStringList pairs = qEnvironmentVariable("VERSTAK_TEST_PGSQL").split(QLatin1Char(' '), Qt::SkipEmptyParts);
-    for (const QString& pair : pairs) {
-        const QString key = pair.section(QLatin1Char('='), 0, 0);
-        const QString value = pair.section(QLatin1Char('='), 1);
-        if (key == QLatin1String("host"))
-            config.host = value;
-        else if (key == QLatin1String("port"))
-            config.port = value.toInt();
-        else if (key == QLatin1String("user"))
-            config.user = value;
-        else if (key == QLatin1String("dbname"))
-            config.database = value;
-    }
-    return config;
+    return verstak::test::postgresConfig(qEnvironmentVariable("VERSTAK_TEST_PGSQL"));
 }
 
 // A new, empty archive on the backend of the current global data row.
@@ -124,6 +110,7 @@ class TestHistorian : public QObject
     Q_OBJECT
 private slots:
     void initTestCase_data();
+    void init();
     void rowsWrittenEqualSamplesProduced();
     void rangeQueryReturnsExactlyTheAppendedValues();
     void decimationKeepsEachBucketsMinimumAndMaximum();
@@ -143,8 +130,14 @@ void TestHistorian::initTestCase_data()
 {
     QTest::addColumn<QString>("backend");
     QTest::newRow("sqlite") << QStringLiteral("sqlite");
-    if (!qEnvironmentVariableIsEmpty("VERSTAK_TEST_PGSQL"))
-        QTest::newRow("pgsql") << QStringLiteral("pgsql");
+    QTest::newRow("pgsql") << QStringLiteral("pgsql");
+}
+
+void TestHistorian::init()
+{
+    if (!onSqlite() && qEnvironmentVariableIsEmpty("VERSTAK_TEST_PGSQL"))
+        QSKIP("no PostgreSQL server: set VERSTAK_TEST_PGSQL=\"host=… port=… user=… dbname=…\" "
+              "(scripts/test starts a throwaway one)");
 }
 
 void TestHistorian::rowsWrittenEqualSamplesProduced()
@@ -508,17 +501,18 @@ void TestHistorian::settingsRoundTrip()
 
 void TestHistorian::killedWriterLeavesAConsistentArchive()
 {
-    if (!onSqlite())
-        QSKIP("SQLite only");
     QTemporaryDir dir;
-    const QString path = dir.filePath("killed.sqlite");
+    const HistorianConfig archive = archiveConfig(dir, QStringLiteral("killed.sqlite"));
+    const bool sqlite = onSqlite();
+    const QString argument =
+        sqlite ? archive.database : QStringLiteral("pgsql:") + qEnvironmentVariable("VERSTAK_TEST_PGSQL");
     const int tags = 4;
     qint64 committedSoFar = 0;  // rows the writers reported committed, over all runs
     qint64 stepsBefore = 0;
     for (int run = 0; run < 2; ++run) {
         QProcess writer;
         writer.setProgram(QStringLiteral(HISTORIAN_WRITER));
-        writer.setArguments({path, QString::number(tags)});
+        writer.setArguments({argument, QString::number(tags)});
         writer.start();
         QVERIFY2(writer.waitForStarted(), qPrintable(writer.errorString()));
         qint64 reported = 0;
@@ -544,20 +538,21 @@ void TestHistorian::killedWriterLeavesAConsistentArchive()
         QVERIFY(writer.waitForFinished(10000));
         QCOMPARE(writer.exitStatus(), QProcess::CrashExit);
         committedSoFar += reported;
-        QVERIFY(QFile::exists(path + "-wal"));  // the killed writer's log was left behind
-
-        QCOMPARE(sqlColumn(path, "PRAGMA integrity_check"), QVariantList{QStringLiteral("ok")});
-        const qint64 rows = sqlCount(path, "SELECT COUNT(*) FROM samples");
+        if (sqlite) {
+            QVERIFY(QFile::exists(archive.database + "-wal"));  // the killed writer's log was left behind
+            QCOMPARE(sqlColumn(archive, "PRAGMA integrity_check"), QVariantList{QStringLiteral("ok")});
+        }
+        const qint64 rows = sqlCount(archive, "SELECT COUNT(*) FROM samples");
         QVERIFY2(rows >= committedSoFar, qPrintable(QStringLiteral("%1 rows, %2 reported").arg(rows).arg(committedSoFar)));
         QCOMPARE(rows % tags, 0);  // whole steps only
         const qint64 steps = rows / tags;
         QVERIFY(steps > stepsBefore);
         for (int k = 0; k < tags; ++k) {
             const QString per = QStringLiteral("FROM samples s JOIN tags g ON g.id = s.tag_id WHERE g.tag = 'W%1'").arg(k);
-            QCOMPARE(sqlCount(path, "SELECT COUNT(*) " + per), steps);
-            QCOMPARE(sqlCount(path, "SELECT CAST(MIN(s.t) AS INTEGER) " + per), qint64(0));
-            QCOMPARE(sqlCount(path, "SELECT CAST(MAX(s.t) AS INTEGER) " + per), steps - 1);  // contiguous
-            QCOMPARE(sqlCount(path, QStringLiteral("SELECT COUNT(*) %1 AND s.value <> 1000 * s.t + %2").arg(per).arg(k)),
+            QCOMPARE(sqlCount(archive, "SELECT COUNT(*) " + per), steps);
+            QCOMPARE(sqlCount(archive, "SELECT CAST(MIN(s.t) AS INTEGER) " + per), qint64(0));
+            QCOMPARE(sqlCount(archive, "SELECT CAST(MAX(s.t) AS INTEGER) " + per), steps - 1);  // contiguous
+            QCOMPARE(sqlCount(archive, QStringLiteral("SELECT COUNT(*) %1 AND s.value <> 1000 * s.t + %2").arg(per).arg(k)),
                      qint64(0));
         }
         stepsBefore = steps;
@@ -565,9 +560,7 @@ void TestHistorian::killedWriterLeavesAConsistentArchive()
     // The historian itself continues the recovered archive.
     Historian historian;
     QString error;
-    HistorianConfig config;
-    config.database = path;
-    QVERIFY2(historian.open(config, &error), qPrintable(error));
+    QVERIFY2(historian.open(archive, &error), qPrintable(error));
     QCOMPARE(historian.lastTime(), double(stepsBefore - 1));
     QCOMPARE(historian.tagNames().size(), tags);
 }
