@@ -12,3 +12,10 @@ add_test(NAME cli.cluster_mpi
          COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py cluster_mpi $<TARGET_FILE:verstak-cli>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-cluster_mpi)
 set_tests_properties(cli.cluster_mpi PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
+# Bad input (issue 13): exit codes, one-line errors naming file and field, bounded memory.
+foreach(case utf8 numbers files messages help limits threads signals warnings)
+  add_test(NAME cli.hardening_${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_hardening.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-hardening-${case})
+  set_tests_properties(cli.hardening_${case} PROPERTIES LABELS "cli;hardening" TIMEOUT 600)
+endforeach()
