@@ -1,6 +1,7 @@
 #include "cluster/study.h"
 
 #include "common/error.h"
+#include "common/output.h"
 #include "common/text.h"
 #include "common/threads.h"
 
@@ -38,6 +39,22 @@ constexpr long long kMaxPorts = 64;          // a ring of 64 ports is far beyond
 constexpr long long kMaxWafers = 1000;       // wafers in one lot
 constexpr long long kMaxHistogramBins = 10000;
 constexpr double kMaxDuration = 1e6;         // s, any single operation or transfer (11.6 days)
+
+double nonNegative(const JsonField& field, double max)
+{
+    const double value = field.number();
+    if (value < 0.0)
+        field.fail("must be ≥ 0, found " + formatNumber(value));
+    return field.numberIn(0.0, max);
+}
+
+double positive(const JsonField& field, double max)
+{
+    const double value = field.number();
+    if (value <= 0.0)
+        field.fail("must be > 0, found " + formatNumber(value));
+    return field.numberIn(0.0, max);
+}
 
 int integerAtLeast(const JsonField& field, int least)
 {
@@ -132,9 +149,9 @@ Study parseStudy(const Json& json, const std::string& source)
         ring.robot.arms = r["arms"].integer();
         if (ring.robot.arms != 1 && ring.robot.arms != 2)
             r["arms"].fail("expected 1 (single-arm) or 2 (dual-arm), found " + std::to_string(ring.robot.arms));
-        ring.robot.omega = r["omega_rad_s"].numberIn(1e-3, 1e3);
-        ring.robot.pickTime = r["pick_s"].numberIn(0, kMaxDuration);
-        ring.robot.placeTime = r["place_s"].numberIn(0, kMaxDuration);
+        ring.robot.omega = positive(r["omega_rad_s"], 1e3);
+        ring.robot.pickTime = nonNegative(r["pick_s"], kMaxDuration);
+        ring.robot.placeTime = nonNegative(r["place_s"], kMaxDuration);
         ring.robot.homePort = r["home_port"].integer();
         if (ring.robot.homePort < 0 || ring.robot.homePort >= ring.ports)
             r["home_port"].fail("port " + std::to_string(ring.robot.homePort) + " does not exist (ports 0.." +
@@ -165,7 +182,7 @@ Study parseStudy(const Json& json, const std::string& source)
         if (link.a.cluster == link.b.cluster)
             l["b"].fail("a link joins two different clusters; both ends are on " +
                         study.clusters[static_cast<std::size_t>(link.a.cluster)].id);
-        link.dwellTime = l["dwell_s"].numberIn(0, kMaxDuration);
+        link.dwellTime = nonNegative(l["dwell_s"], kMaxDuration);
         claim(l["a"], link.a, "link " + link.id, fixedPorts);
         claim(l["b"], link.b, "link " + link.id, fixedPorts);
         study.links.push_back(link);
@@ -262,7 +279,7 @@ Study parseStudy(const Json& json, const std::string& source)
         {
             const JsonField op = route[k];
             rejectUnknownFields(op, {"module", "duration_s"});
-            recipe.route.push_back({moduleNames.find(op["module"], "module"), op["duration_s"].numberIn(0, kMaxDuration)});
+            recipe.route.push_back({moduleNames.find(op["module"], "module"), nonNegative(op["duration_s"], kMaxDuration)});
             // A wafer cannot be moved from a module into that same module.
             if (k > 0 && recipe.route[k].module == recipe.route[k - 1].module)
                 op["module"].fail("the same module twice in a row");

@@ -433,7 +433,15 @@ Study parseStudy(const Json& json, const std::string& source)
             std::filesystem::path path = f["csv_file"].string();
             if (path.is_relative())
                 path = std::filesystem::path(source).parent_path() / path;
-            const std::string text = readInputFile(path.string(), kMaxStudyBytes, "measured angles file");
+            std::string text;
+            try
+            {
+                text = readInputFile(path.string(), kMaxStudyBytes, "measured angles file");
+            }
+            catch (const InputError& e)
+            {
+                f["csv_file"].fail(e.what());
+            }
             csvSource = toValidUtf8(path.string());
             study.measured = parseMeasuredAnglesCsv(text, csvSource);
         }

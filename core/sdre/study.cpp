@@ -295,9 +295,10 @@ Study parseStudy(const Json& json, const std::string& source)
     if (const auto suboptimal = root.optional("suboptimal"))
     {
         rejectUnknownFields(*suboptimal, {"gamma"});
-        study.gamma = suboptimal->numberInOr("gamma", 0.0, kMaxMagnitude, 1.0);
+        study.gamma = suboptimal->numberOr("gamma", 1.0);
         if (study.gamma <= 0.0)
             (*suboptimal)["gamma"].fail("must be > 0, found " + formatNumber(study.gamma));
+        suboptimal->numberInOr("gamma", 0.0, kMaxMagnitude, 1.0);
     }
 
     if (const auto integrator = root.optional("integrator"))

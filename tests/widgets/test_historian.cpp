@@ -55,11 +55,6 @@ QVariantList sqlColumn(const HistorianConfig& config, const QString& sql)
     return column;
 }
 
-QVariantList sqlColumn(const QString& sqlitePath, const QString& sql)
-{
-    return sqlColumn(sqliteFile(sqlitePath), sql);
-}
-
 template <typename Archive>
 qint64 sqlCount(const Archive& archive, const QString& sql)
 {
