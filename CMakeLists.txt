@@ -51,6 +51,8 @@ target_compile_options(verstak_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # ---- third-party -------------------------------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+# Boost.Math (header-only): χ² quantiles for the INS filters' consistency tests.
+find_package(Boost 1.74 REQUIRED)
 find_package(muparser REQUIRED)
 find_package(LAPACK REQUIRED)
 find_library(SUNDIALS_CVODE sundials_cvode REQUIRED)
@@ -81,7 +83,7 @@ set(HDF5_PREFER_PARALLEL FALSE)
 find_package(HDF5 1.10 REQUIRED COMPONENTS C)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport Concurrent Svg
-             Sql LinguistTools Test)
+             Sql Multimedia LinguistTools Test)
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)
 # Only rendering modules: Debian's VTK::GUISupportQt is built for Qt5 and must not be linked.
