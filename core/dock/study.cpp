@@ -62,27 +62,53 @@ Distribution readDistribution(const JsonField& object)
     field.fail("unknown distribution '" + id + "' (use \"uniform\" or \"normal\" with σ = limit/3)");
 }
 
-std::string trim(const std::string& text)
-{
-    const auto first = text.find_first_not_of(" \t\r");
-    if (first == std::string::npos)
-        return {};
-    const auto last = text.find_last_not_of(" \t\r");
-    return text.substr(first, last - first + 1);
-}
-
-std::string lowercase(std::string text)
-{
-    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return text;
-}
-
 std::size_t findStation(const std::vector<Station>& stations, const std::string& name, const JsonField& field)
 {
     for (std::size_t k = 0; k < stations.size(); ++k)
         if (stations[k].name == name)
             return k;
-    field.fail("unknown station '" + name + "'");
+    field.fail("no station '" + name + "'");
+}
+
+double numberWithin(const JsonField& field, double lo, double hi)
+{
+    const double value = field.number();
+    if (!(value >= lo && value <= hi))
+        field.fail("expected " + formatNumber(lo) + "…" + formatNumber(hi) + ", found " + formatNumber(value));
+    return value;
+}
+
+HorizontalKind readHorizontalKind(const JsonField& field)
+{
+    const std::string id = field.string();
+    if (id == "A")
+        return HorizontalKind::Azimuth;
+    if (id == "azimuth")
+        return HorizontalKind::SurveyAzimuth;
+    if (id == "hz")
+        return HorizontalKind::Circle;
+    field.fail("unknown horizontal angle '" + id +
+               "' (use \"A\" from +x towards +y, \"azimuth\" from north clockwise or \"hz\" circle readings)");
+}
+
+VerticalKind readVerticalKind(const JsonField& field)
+{
+    const std::string id = field.string();
+    if (id == "phi")
+        return VerticalKind::Elevation;
+    if (id == "zenith")
+        return VerticalKind::Zenith;
+    field.fail("unknown vertical angle '" + id + "' (use \"phi\" elevation or \"zenith\")");
+}
+
+AngleUnit readUnit(const JsonField& field)
+{
+    const std::string id = field.string();
+    if (id == "deg")
+        return AngleUnit::Degree;
+    if (id == "gon")
+        return AngleUnit::Gon;
+    field.fail("unknown angle unit '" + id + "' (use \"deg\" for decimal degrees or D M S, or \"gon\")");
 }
 
 } // namespace
@@ -92,98 +118,13 @@ std::string distributionId(Distribution distribution)
     return distribution == Distribution::Normal ? "normal" : "uniform";
 }
 
-std::vector<MeasuredAngle> parseMeasuredAnglesCsv(const std::string& text, const std::string& source)
-{
-    static const char* const columns[] = {"point", "station", "A_deg", "phi_deg"};
-    std::vector<MeasuredAngle> rows;
-    std::istringstream in(text);
-    std::string line;
-    int lineNumber = 0;
-    char delimiter = 0;     // fixed by the first row: ';', tab or ','
-    bool firstRow = true;
-    while (std::getline(in, line))
-    {
-        ++lineNumber;
-        if (lineNumber == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0)
-            line.erase(0, 3); // UTF-8 byte order mark
-        const std::string where = source + ":" + std::to_string(lineNumber);
-        const std::string content = trim(line);
-        if (content.empty() || content[0] == '#')
-            continue;
-        if (!delimiter)
-            delimiter = content.find(';') != std::string::npos    ? ';'
-                        : content.find('\t') != std::string::npos ? '\t'
-                                                                  : ',';
-        std::vector<std::string> cells;
-        std::size_t from = 0;
-        for (;;)
-        {
-            const std::size_t at = content.find(delimiter, from);
-            cells.push_back(trim(content.substr(from, at == std::string::npos ? std::string::npos : at - from)));
-            if (at == std::string::npos)
-                break;
-            from = at + 1;
-        }
-        const bool header = firstRow && !cells.empty() && lowercase(cells[0]) == "point";
-        firstRow = false;
-        const std::string separator = delimiter == '\t' ? "tab" : std::string(1, delimiter);
-        if (cells.size() != 4)
-            throw InputError(where, "expected 4 columns (point, station, A_deg, phi_deg) separated by " +
-                                        (delimiter == '\t' ? separator : "'" + separator + "'") + ", found " +
-                                        std::to_string(cells.size()) +
-                                        (delimiter == ',' && cells.size() > 4
-                                             ? " (with decimal commas, separate the columns by ';' or tab)"
-                                             : ""));
-        if (header)
-        {
-            for (std::size_t c = 0; c < 4; ++c)
-                if (lowercase(cells[c]) != lowercase(columns[c]))
-                    throw InputError(where, "header column " + std::to_string(c + 1) + ": expected '" + columns[c] +
-                                                "', found '" + cells[c] + "'");
-            continue;
-        }
-        MeasuredAngle row;
-        row.line = lineNumber;
-        row.point = cells[0];
-        row.station = cells[1];
-        if (row.point.empty() || row.station.empty())
-            throw InputError(where, std::string(row.point.empty() ? "point" : "station") + ": empty name");
-        double values[2] = {0, 0};
-        for (std::size_t c = 0; c < 2; ++c)
-        {
-            std::string number = cells[2 + c];
-            // A decimal comma is unambiguous once the columns are not comma-separated.
-            if (delimiter != ',')
-                std::replace(number.begin(), number.end(), ',', '.');
-            const char* begin = number.data() + (number.size() > 1 && number[0] == '+' ? 1 : 0);
-            const char* end = number.data() + number.size();
-            double value = 0.0;
-            const auto [stop, error] = std::from_chars(begin, end, value);
-            if (number.empty() || error != std::errc() || stop != end || !std::isfinite(value))
-                throw InputError(where, std::string(columns[2 + c]) + ": expected a number in degrees, found '" +
-                                            cells[2 + c] + "'");
-            values[c] = value;
-        }
-        if (std::abs(values[1]) > 90.0)
-            throw InputError(where, "phi_deg: elevation must be within ±90°, found " + formatNumber(values[1]));
-        row.angles = {values[0] * kDegree, values[1] * kDegree};
-        rows.push_back(std::move(row));
-    }
-    return rows;
-}
+namespace {
 
-Study parseStudy(const Json& json, const std::string& source)
+void parseDock(const JsonField& root, Study& study)
 {
-    checkStudyHeader(json, source, "dock");
-    const JsonField root = JsonField::root(json, source);
-    rejectUnknownFields(root, {"verstak", "domain", "name", "description", "dock", "pose", "approach", "stations",
-                               "blocks", "common_points", "instrument", "station_error", "pose_error",
-                               "drawing_error", "measured_angles", "monte_carlo", "heat_map", "analysis_point",
-                               "ellipsoid_magnification"});
-    Study study;
-    study.name = root.stringOr("name", "dock study");
-    study.description = root.stringOr("description", "");
-
+    study.hasDock = root.has("dock");
+    if (!study.hasDock)
+        return;
     const JsonField dock = root["dock"];
     rejectUnknownFields(dock, {"length_m", "width_m", "depth_m", "predock"});
     study.dockLength = dock["length_m"].number();
@@ -202,25 +143,24 @@ Study parseStudy(const Json& json, const std::string& source)
         predock["x_max_m"].fail("must be greater than x_min_m");
     if (!(study.predockYMax > study.predockYMin))
         predock["y_max_m"].fail("must be greater than y_min_m");
+}
 
-    const JsonField pose = root["pose"];
-    rejectUnknownFields(pose, {"a_m", "b_m", "c_m", "psi_deg", "theta_deg", "gamma_deg"});
-    study.pose.offset = {pose["a_m"].number(), pose["b_m"].number(), pose["c_m"].number()};
-    study.pose.yaw = pose.numberOr("psi_deg", 0.0) * kDegree;
-    study.pose.pitch = pose.numberOr("theta_deg", 0.0) * kDegree;
-    study.pose.roll = pose.numberOr("gamma_deg", 0.0) * kDegree;
-    if (std::abs(study.pose.pitch) >= 89.0 * kDegree)
+Pose readPose(const JsonField& pose, bool offsetRequired)
+{
+    Pose result;
+    result.offset = offsetRequired ? Vec3(pose["a_m"].number(), pose["b_m"].number(), pose["c_m"].number())
+                                   : Vec3(pose.numberOr("a_m", 0.0), pose.numberOr("b_m", 0.0), pose.numberOr("c_m", 0.0));
+    result.yaw = pose.numberOr("psi_deg", 0.0) * kDegree;
+    result.pitch = pose.numberOr("theta_deg", 0.0) * kDegree;
+    result.roll = pose.numberOr("gamma_deg", 0.0) * kDegree;
+    if (std::abs(result.pitch) >= 89.0 * kDegree)
         pose["theta_deg"].fail("pitch must be within ±89°");
+    return result;
+}
 
-    const std::string approach = root.stringOr("approach", "network");
-    if (approach == "network")
-        study.approach = Approach::Network;
-    else if (approach == "isolated")
-        study.approach = Approach::Isolated;
-    else
-        root["approach"].fail("unknown approach '" + approach + "' (use \"network\" or \"isolated\")");
+void parseStations(const JsonField& root, Study& study)
+{
     const bool isolated = study.approach == Approach::Isolated;
-
     const JsonField stations = root["stations"];
     if (stations.size() < 2)
         stations.fail("at least 2 stations are needed for a forward intersection, found " +
@@ -236,8 +176,8 @@ Study parseStudy(const Json& json, const std::string& source)
             s["name"].fail(station.name.empty() ? "empty name" : "duplicate station name '" + station.name + "'");
         station.position = readVec3(s["position_m"]);
         station.base = s.integerOr("base", 0);
-        if (station.base < 0)
-            s["base"].fail("must not be negative");
+        if (station.base < 0 || station.base > 64)
+            s["base"].fail("expected 0…64, found " + std::to_string(station.base));
         if (!isolated && station.base != 0)
             s["base"].fail("bases belong to the isolated approach (set \"approach\": \"isolated\")");
         study.bases = std::max(study.bases, station.base + 1);
@@ -245,27 +185,52 @@ Study parseStudy(const Json& json, const std::string& source)
     }
     for (int b = 0; b < study.bases; ++b)
     {
-        int count = 0;
-        for (const auto& s : study.stations)
-            count += s.base == b ? 1 : 0;
+        const std::size_t count = baseStations(study, b).size();
         if (count < 2)
             stations.fail("base " + std::to_string(b) + " has " + std::to_string(count) +
                           " stations; a base needs at least 2 for a forward intersection");
     }
+    // Base j's frame in the dock frame, a priori (the measured tie replaces it in a run).
+    study.baseFrames.assign(static_cast<std::size_t>(study.bases), Similarity{});
+    if (root.has("base_frames"))
+    {
+        const JsonField frames = root["base_frames"];
+        if (!isolated)
+            frames.fail("base frames belong to the isolated approach");
+        for (std::size_t i = 0; i < frames.size(); ++i)
+        {
+            const JsonField f = frames[i];
+            rejectUnknownFields(f, {"base", "origin_m", "psi_deg", "theta_deg", "gamma_deg"});
+            const int base = f["base"].integer();
+            if (base < 1 || base >= study.bases)
+                f["base"].fail("no base " + std::to_string(base) + " to place (bases 1.." +
+                               std::to_string(study.bases - 1) + "; base 0 is the dock frame)");
+            Pose pose;
+            pose.offset = readVec3(f["origin_m"]);
+            pose.yaw = f.numberOr("psi_deg", 0.0) * kDegree;
+            pose.pitch = f.numberOr("theta_deg", 0.0) * kDegree;
+            pose.roll = f.numberOr("gamma_deg", 0.0) * kDegree;
+            study.baseFrames[static_cast<std::size_t>(base)].rotation = rotation(pose);
+            study.baseFrames[static_cast<std::size_t>(base)].translation = pose.offset;
+        }
+    }
+}
 
+void parseBlocks(const JsonField& root, Study& study, std::vector<std::string>& pointFields)
+{
+    const bool isolated = study.approach == Approach::Isolated;
     const JsonField blocks = root["blocks"];
     if (blocks.size() == 0)
         blocks.fail("at least one block is needed");
     std::set<std::string> pointNames;
-    std::vector<std::string> pointFields;
     for (std::size_t b = 0; b < blocks.size(); ++b)
     {
         const JsonField blockField = blocks[b];
         rejectUnknownFields(blockField, {"name", "corner_m", "size_m", "points"});
         Block block;
         block.name = blockField["name"].string();
-        block.corner = readVec3(blockField["corner_m"]);
-        block.size = nonNegativeVec3(blockField["size_m"]);
+        block.corner = blockField.has("corner_m") ? readVec3(blockField["corner_m"]) : Vec3::Zero();
+        block.size = blockField.has("size_m") ? nonNegativeVec3(blockField["size_m"]) : Vec3::Zero();
         const JsonField points = blockField["points"];
         if (points.size() == 0)
             points.fail("a block needs at least one characteristic point");
@@ -277,6 +242,8 @@ Study parseStudy(const Json& json, const std::string& source)
             point.name = p["name"].string();
             if (point.name.empty() || !pointNames.insert(point.name).second)
                 p["name"].fail(point.name.empty() ? "empty name" : "duplicate point name '" + point.name + "'");
+            if (findStationIndex(study, point.name) != kNone)
+                p["name"].fail("'" + point.name + "' is a station's name (a row naming it would be a backsight)");
             point.block = block.name;
             point.drawing = readVec3(p["drawing_m"]);
             point.base = p.integerOr("base", 0);
@@ -292,44 +259,46 @@ Study parseStudy(const Json& json, const std::string& source)
                     const std::size_t index = findStation(study.stations, names[k], list[k]);
                     if (isolated && study.stations[index].base != point.base)
                         list[k].fail("station '" + names[k] + "' is not in base " + std::to_string(point.base));
+                    if (std::find(point.stations.begin(), point.stations.end(), index) != point.stations.end())
+                        list[k].fail("station '" + names[k] + "' is listed twice");
                     point.stations.push_back(index);
                 }
                 if (point.stations.size() < 2)
                     list.fail("at least 2 stations must sight the point, found " + std::to_string(names.size()));
             }
             else
-                for (std::size_t k = 0; k < study.stations.size(); ++k)
-                    if (!isolated || study.stations[k].base == point.base)
-                        point.stations.push_back(k);
+                point.stations = baseStations(study, isolated ? point.base : 0);
             pointFields.push_back(p.path());
             study.points.push_back(std::move(point));
         }
         study.blocks.push_back(std::move(block));
     }
+}
 
-    // Geometry every sighting needs: the point off the station's vertical, and lines of
-    // sight that meet at an angle (a parallel pair gives no intersection).
-    auto checkSightings = [&](const Vec3& target, const std::vector<std::size_t>& seen, const std::string& where,
-                              const std::string& what) {
-        std::vector<Ray> rays;
-        for (const std::size_t k : seen)
-        {
-            const Vec3 d = target - study.stations[k].position;
-            if (std::hypot(d.x(), d.y()) < kMinimumHorizontalDistance)
-                throw InputError(where, "station '" + study.stations[k].name + "' stands on top of " + what +
-                                            " (horizontal distance " + formatNumber(std::hypot(d.x(), d.y()) * 1e3, 3) +
-                                            " mm): its azimuth is undefined");
-            rays.push_back({study.stations[k].position, sightDirection(sightAngles(study.stations[k].position, target))});
-        }
-        if (!intersect(rays))
-            throw InputError(where, "the lines of sight to " + what + " are parallel (stations " +
-                                        study.stations[seen[0]].name + " and " + study.stations[seen[1]].name +
-                                        "): no intersection");
-    };
-    for (std::size_t i = 0; i < study.points.size(); ++i)
-        checkSightings(toDock(study.pose, study.points[i].drawing), study.points[i].stations,
-                       source + ": " + pointFields[i], "point '" + study.points[i].name + "'");
+/// Geometry every sighting needs: the point off the station's vertical, and lines of
+/// sight that meet at an angle (a parallel pair gives no intersection). `target` is in the
+/// dock frame; the stations sight it in their base's frame.
+void checkSightings(const Study& study, const Vec3& target, const std::vector<std::size_t>& seen,
+                    const std::string& where, const std::string& what)
+{
+    std::vector<Ray> rays;
+    for (const std::size_t k : seen)
+    {
+        const Vec3 d = target - stationInDock(study, k);
+        if (std::hypot(d.x(), d.y()) < kMinimumHorizontalDistance)
+            throw InputError(where, "station '" + study.stations[k].name + "' stands on top of " + what +
+                                        " (horizontal distance " + formatNumber(std::hypot(d.x(), d.y()) * 1e3, 3) +
+                                        " mm): its azimuth is undefined");
+        rays.push_back({stationInDock(study, k), d.normalized()});
+    }
+    if (!intersect(rays))
+        throw InputError(where, "the lines of sight to " + what + " are parallel (stations " +
+                                    study.stations[seen[0]].name + " and " + study.stations[seen[1]].name +
+                                    "): no intersection");
+}
 
+void parseCommonPoints(const JsonField& root, Study& study, const std::string& source)
+{
     if (root.has("common_points"))
     {
         const JsonField common = root["common_points"];
@@ -339,33 +308,33 @@ Study parseStudy(const Json& json, const std::string& source)
             const JsonField c = common[i];
             rejectUnknownFields(c, {"name", "position_m"});
             CommonPoint point{c["name"].string(), readVec3(c["position_m"])};
-            if (!names.insert(point.name).second)
-                c["name"].fail("duplicate common point name '" + point.name + "'");
+            if (point.name.empty() || !names.insert(point.name).second)
+                c["name"].fail(point.name.empty() ? "empty name" : "duplicate common point name '" + point.name + "'");
+            if (findStationIndex(study, point.name) != kNone || findPointIndex(study, point.name) != kNone)
+                c["name"].fail("'" + point.name + "' is already the name of a station or a characteristic point");
             for (int b = 0; b < study.bases; ++b)
-            {
-                std::vector<std::size_t> seen;
-                for (std::size_t k = 0; k < study.stations.size(); ++k)
-                    if (study.stations[k].base == b)
-                        seen.push_back(k);
-                checkSightings(point.position, seen, source + ": " + c.path(), "common point '" + point.name + "'");
-            }
+                checkSightings(study, point.position, baseStations(study, b), source + ": " + c.path(),
+                               "common point '" + point.name + "'");
             study.commonPoints.push_back(std::move(point));
         }
     }
-    if (isolated && study.bases > 1)
+    if (study.approach == Approach::Isolated && study.bases > 1)
     {
         std::vector<Vec3> positions;
         for (const auto& c : study.commonPoints)
             positions.push_back(c.position);
         if (positions.size() < 3 || !fitSimilarity(positions, positions))
-            throw InputError(source + ": common_points",
-                             "the isolated approach ties bases by a Helmert transform: at least 3 non-collinear "
-                             "common points are needed, found " + std::to_string(positions.size()));
+            root.fail("common_points: the isolated approach ties bases by a Helmert transform: at least 3 "
+                      "non-collinear common points are needed, found " + std::to_string(positions.size()));
     }
+}
 
+void parseErrors(const JsonField& root, Study& study)
+{
+    const bool isolated = study.approach == Approach::Isolated;
     const JsonField instrument = root["instrument"];
     rejectUnknownFields(instrument, {"delta_T_arcsec", "distribution"});
-    study.errors.angle = nonNegative(instrument["delta_T_arcsec"]) * kArcSecond;
+    study.errors.angle = numberWithin(instrument["delta_T_arcsec"], 0.0, 3600.0) * kArcSecond;
     study.errors.angleDistribution = readDistribution(instrument);
     if (root.has("station_error"))
     {
@@ -392,62 +361,150 @@ Study parseStudy(const Json& json, const std::string& source)
         study.errors.drawing = nonNegativeVec3(f["limit_mm"]) * kMillimetre;
         study.errors.drawingDistribution = readDistribution(f);
     }
+}
 
-    if (root.has("measured_angles"))
+void parseSolution(const JsonField& root, Study& study)
+{
+    if (!root.has("solution"))
+        return;
+    const JsonField f = root["solution"];
+    rejectUnknownFields(f, {"method", "ray_weighting", "global_test_alpha", "snooping_alpha", "refraction"});
+    SolutionSettings& s = study.solution;
+    if (f.has("method"))
     {
-        const JsonField f = root["measured_angles"];
-        rejectUnknownFields(f, {"csv", "csv_file"});
-        if (f.has("csv") == f.has("csv_file"))
-            f.fail("give exactly one of csv (the text) and csv_file (a path relative to the study)");
-        // Rows are named "<csv source>:<line>" in every message, as the CSV parser names them.
-        std::string csvSource = source + ": " + (f.has("csv") ? f["csv"].path() : f["csv_file"].path());
-        if (f.has("csv"))
-            study.measured = parseMeasuredAnglesCsv(f["csv"].string(), csvSource);
+        const std::string id = f["method"].string();
+        if (id == "adjustment")
+            s.method = SolutionMethod::Adjustment;
+        else if (id == "min_distance")
+            s.method = SolutionMethod::MinDistance;
+        else if (id == "plane_trig")
+            s.method = SolutionMethod::PlaneTrig;
         else
-        {
-            std::filesystem::path path = f["csv_file"].string();
-            if (path.is_relative())
-                path = std::filesystem::path(source).parent_path() / path;
-            std::ifstream file(path);
-            if (!file)
-                f["csv_file"].fail("cannot read '" + path.string() + "'");
-            std::stringstream text;
-            text << file.rdbuf();
-            csvSource = path.string();
-            study.measured = parseMeasuredAnglesCsv(text.str(), csvSource);
-        }
-        std::set<std::pair<std::string, std::string>> seen;
-        for (const auto& row : study.measured)
-        {
-            const std::string where = csvSource + ":" + std::to_string(row.line);
-            const CharacteristicPoint* point = nullptr;
-            for (const auto& p : study.points)
-                if (p.name == row.point)
-                    point = &p;
-            const bool common = std::any_of(study.commonPoints.begin(), study.commonPoints.end(),
-                                            [&](const CommonPoint& c) { return c.name == row.point; });
-            if (!point && !common)
-                throw InputError(where, "point: unknown point '" + row.point + "'");
-            bool sights = false;
-            if (point)
-                for (const std::size_t k : point->stations)
-                    sights = sights || study.stations[k].name == row.station;
-            else // every base sights every common point
-                for (const auto& station : study.stations)
-                    sights = sights || station.name == row.station;
-            if (!sights)
-                throw InputError(where, "station: '" + row.station + "' does not sight point '" + row.point + "'");
-            if (!seen.insert({row.point, row.station}).second)
-                throw InputError(where, "a second measurement of " + row.point + " from " + row.station);
-        }
+            f["method"].fail("unknown method '" + id +
+                             "' (use \"adjustment\", \"min_distance\" or \"plane_trig\")");
     }
+    if (f.has("ray_weighting"))
+    {
+        const std::string id = f["ray_weighting"].string();
+        if (id == "equal")
+            s.rayWeighting = RayWeighting::Equal;
+        else if (id == "1/d")
+            s.rayWeighting = RayWeighting::InverseDistance;
+        else if (id == "1/d2")
+            s.rayWeighting = RayWeighting::InverseDistanceSquared;
+        else
+            f["ray_weighting"].fail("unknown weighting '" + id + "' (use \"equal\", \"1/d\" or \"1/d2\")");
+    }
+    if (f.has("global_test_alpha"))
+        s.globalTestAlpha = numberWithin(f["global_test_alpha"], 1e-6, 0.5);
+    if (f.has("snooping_alpha"))
+        s.snoopingAlpha = numberWithin(f["snooping_alpha"], 1e-9, 0.5);
+    if (f.has("refraction"))
+    {
+        const JsonField r = f["refraction"];
+        rejectUnknownFields(r, {"enabled", "k", "earth_radius_m"});
+        s.refraction.enabled = r.booleanOr("enabled", true);
+        if (r.has("k"))
+            s.refraction.k = numberWithin(r["k"], -2.0, 2.0);
+        if (r.has("earth_radius_m"))
+            s.refraction.earthRadius = numberWithin(r["earth_radius_m"], 6.3e6, 6.4e6);
+    }
+}
 
+/// The rows against the study: known points and stations, backsights to known points, one
+/// row per (point, station), a backsight for every station read by its circle.
+void checkMeasured(const Study& study)
+{
+    std::set<std::pair<std::string, std::string>> seen;
+    std::set<std::string> circleStations, backsighted;
+    for (const auto& row : study.measured)
+    {
+        const std::string where = study.measuredSource + ":" + std::to_string(row.line);
+        const std::size_t station = findStationIndex(study, row.station);
+        if (station == kNone)
+        {
+            std::string names;
+            for (const auto& s : study.stations)
+                names += (names.empty() ? "" : ", ") + s.name;
+            throw InputError(where, "station: no station '" + row.station + "' (the study has " + names + ")");
+        }
+        const std::size_t point = findPointIndex(study, row.point);
+        const bool common = std::any_of(study.commonPoints.begin(), study.commonPoints.end(),
+                                        [&](const CommonPoint& c) { return c.name == row.point; });
+        const std::size_t target = findStationIndex(study, row.point);
+        if (point == kNone && !common && target == kNone)
+            throw InputError(where, "point: no point '" + row.point + "' (neither a characteristic point, a common "
+                                    "point nor a station to backsight)");
+        if (target == station)
+            throw InputError(where, "station " + row.station + " cannot sight itself");
+        if (target != kNone && study.stations[target].base != study.stations[station].base)
+            throw InputError(where, "backsight from " + row.station + " to " + row.point +
+                                        ": the stations are in different bases (their frames differ)");
+        if (point != kNone && study.approach == Approach::Isolated &&
+            study.stations[station].base != study.points[point].base)
+            throw InputError(where, "station " + row.station + " is in base " +
+                                        std::to_string(study.stations[station].base) + ", point " + row.point +
+                                        " is measured by base " + std::to_string(study.points[point].base));
+        if (!seen.insert({row.point, row.station}).second)
+            throw InputError(where, "a second measurement of " + row.point + " from " + row.station);
+        if (row.horizontalKind == HorizontalKind::Circle)
+            circleStations.insert(row.station);
+        // A backsight: a station of its base, or (network) a common point of known position.
+        if (target != kNone || (common && study.approach == Approach::Network))
+            backsighted.insert(row.station);
+    }
+    for (const auto& name : circleStations)
+        if (!backsighted.count(name))
+            throw InputError(study.measuredSource,
+                             "station " + name + ": horizontal circle readings need a backsight to a known point "
+                             "(a row from " + name + " to another station" +
+                                 (study.approach == Approach::Network ? " or a common point" : " of its base") +
+                                 ") to solve its orientation");
+}
+
+void parseMeasured(const JsonField& root, Study& study, const std::string& source)
+{
+    if (!root.has("measured_angles"))
+        return;
+    const JsonField f = root["measured_angles"];
+    rejectUnknownFields(f, {"csv", "csv_file", "horizontal", "vertical", "horizontal_unit", "vertical_unit"});
+    if (f.has("csv") == f.has("csv_file"))
+        f.fail("give exactly one of csv (the text) and csv_file (a path relative to the study)");
+    if (f.has("horizontal"))
+        study.measuredFormat.horizontal = readHorizontalKind(f["horizontal"]);
+    if (f.has("vertical"))
+        study.measuredFormat.vertical = readVerticalKind(f["vertical"]);
+    if (f.has("horizontal_unit"))
+        study.measuredFormat.horizontalUnit = readUnit(f["horizontal_unit"]);
+    if (f.has("vertical_unit"))
+        study.measuredFormat.verticalUnit = readUnit(f["vertical_unit"]);
+    // Rows are named "<csv source>:<line>" in every message, as the CSV parser names them.
+    study.measuredSource = source + ": " + (f.has("csv") ? f["csv"].path() : f["csv_file"].path());
+    if (f.has("csv"))
+        study.measured = parseMeasuredAnglesCsv(f["csv"].string(), study.measuredSource, study.measuredFormat);
+    else
+    {
+        std::filesystem::path path = f["csv_file"].string();
+        if (path.is_relative())
+            path = std::filesystem::path(source).parent_path() / path;
+        std::ifstream file(path);
+        if (!file)
+            f["csv_file"].fail("cannot read '" + path.string() + "'");
+        std::stringstream text;
+        text << file.rdbuf();
+        study.measuredSource = path.string();
+        study.measured = parseMeasuredAnglesCsv(text.str(), study.measuredSource, study.measuredFormat);
+    }
+    checkMeasured(study);
+}
+
+void parseSettings(const JsonField& root, Study& study)
+{
     auto findPoint = [&](const JsonField& field) {
-        const std::string name = field.string();
-        for (std::size_t i = 0; i < study.points.size(); ++i)
-            if (study.points[i].name == name)
-                return i;
-        field.fail("unknown point '" + name + "'");
+        const std::size_t index = findPointIndex(study, field.string());
+        if (index == kNone)
+            field.fail("no point '" + field.string() + "'");
+        return index;
     };
     if (root.has("monte_carlo"))
     {
@@ -490,6 +547,8 @@ Study parseStudy(const Json& json, const std::string& source)
     {
         const JsonField f = root["heat_map"];
         rejectUnknownFields(f, {"point", "moving_station", "nx", "ny"});
+        if (!study.hasDock)
+            f.fail("the heat map covers the pre-dock area: it needs \"dock\" with its \"predock\"");
         HeatMapSettings heat;
         heat.point = findPoint(f["point"]);
         const std::size_t moving = findStation(study.stations, f["moving_station"].string(), f["moving_station"]);
@@ -508,6 +567,96 @@ Study parseStudy(const Json& json, const std::string& source)
         if (!root.has("analysis_point"))
             study.analysisPoint = heat.point;
     }
+}
+
+} // namespace
+
+Vec3 stationInDock(const Study& study, std::size_t k)
+{
+    const Station& station = study.stations[k];
+    const auto base = static_cast<std::size_t>(station.base);
+    return base == 0 || base >= study.baseFrames.size() ? station.position : study.baseFrames[base].apply(station.position);
+}
+
+std::vector<std::size_t> baseStations(const Study& study, int base)
+{
+    std::vector<std::size_t> list;
+    for (std::size_t k = 0; k < study.stations.size(); ++k)
+        if (study.stations[k].base == base)
+            list.push_back(k);
+    return list;
+}
+
+std::size_t findPointIndex(const Study& study, const std::string& name)
+{
+    for (std::size_t i = 0; i < study.points.size(); ++i)
+        if (study.points[i].name == name)
+            return i;
+    return kNone;
+}
+
+std::size_t findStationIndex(const Study& study, const std::string& name)
+{
+    for (std::size_t k = 0; k < study.stations.size(); ++k)
+        if (study.stations[k].name == name)
+            return k;
+    return kNone;
+}
+
+std::string solutionMethodId(SolutionMethod method)
+{
+    switch (method)
+    {
+    case SolutionMethod::Adjustment:
+        return "adjustment";
+    case SolutionMethod::MinDistance:
+        return "min_distance";
+    case SolutionMethod::PlaneTrig:
+        return "plane_trig";
+    }
+    return "adjustment";
+}
+
+Study parseStudy(const Json& json, const std::string& source)
+{
+    checkStudyHeader(json, source, "dock");
+    const JsonField root = JsonField::root(json, source);
+    rejectUnknownFields(root, {"verstak", "domain", "name", "description", "dock", "pose", "approach", "stations",
+                               "base_frames", "blocks", "common_points", "instrument", "station_error", "pose_error",
+                               "drawing_error", "measured_angles", "solution", "monte_carlo", "heat_map",
+                               "analysis_point", "ellipsoid_magnification"});
+    Study study;
+    study.name = root.stringOr("name", "dock study");
+    study.description = root.stringOr("description", "");
+    parseDock(root, study);
+    if (root.has("pose"))
+    {
+        const JsonField pose = root["pose"];
+        rejectUnknownFields(pose, {"a_m", "b_m", "c_m", "psi_deg", "theta_deg", "gamma_deg"});
+        study.pose = readPose(pose, study.hasDock);
+    }
+    else if (study.hasDock)
+        root["pose"].fail("missing (the ship's pose in the dock)");
+
+    const std::string approach = root.stringOr("approach", "network");
+    if (approach == "network")
+        study.approach = Approach::Network;
+    else if (approach == "isolated")
+        study.approach = Approach::Isolated;
+    else
+        root["approach"].fail("unknown approach '" + approach + "' (use \"network\" or \"isolated\")");
+
+    parseStations(root, study);
+    std::vector<std::string> pointFields;
+    parseBlocks(root, study, pointFields);
+    for (std::size_t i = 0; i < study.points.size(); ++i)
+        checkSightings(study, toDock(study.pose, study.points[i].drawing), study.points[i].stations,
+                       source + ": " + pointFields[i], "point '" + study.points[i].name + "'");
+    parseCommonPoints(root, study, source);
+    parseErrors(root, study);
+    parseSolution(root, study);
+    parseMeasured(root, study, source);
+    parseSettings(root, study);
     return study;
 }
 

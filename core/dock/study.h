@@ -4,6 +4,7 @@
 // analysis settings. parseStudy() validates everything with field-named errors.
 #pragma once
 
+#include "dock/angles.h"
 #include "dock/geometry.h"
 #include "io/json.h"
 
@@ -12,6 +13,9 @@
 #include <vector>
 
 namespace verstak::dock {
+
+/// "No such index" of the find functions.
+inline constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
 enum class Approach
 {
@@ -29,7 +33,7 @@ enum class Distribution
 struct Station
 {
     std::string name;
-    Vec3 position = Vec3::Zero(); ///< dock frame, m
+    Vec3 position = Vec3::Zero(); ///< m, in its base's frame (the dock frame for the network and base 0)
     int base = 0;                 ///< isolated approach: the base it belongs to (0 = tied to the dock)
 };
 
@@ -38,7 +42,9 @@ struct CharacteristicPoint
     std::string name;
     std::string block;
     Vec3 drawing = Vec3::Zero();         ///< ship frame, m
-    std::vector<std::size_t> stations;   ///< indices into Study::stations that sight it
+    /// Indices into Study::stations whose sightings of it are used (its station subset;
+    /// rows of other stations in the measured angles are kept but not used).
+    std::vector<std::size_t> stations;
     int base = 0;                        ///< isolated approach: the measuring base
 };
 
@@ -53,15 +59,6 @@ struct CommonPoint
 {
     std::string name;
     Vec3 position = Vec3::Zero(); ///< dock frame, m (a mark seen by the bases it ties)
-};
-
-/// One measured-angle record: point (characteristic or common), station, A, φ (radians).
-struct MeasuredAngle
-{
-    std::string point;
-    std::string station;
-    SightAngles angles;
-    int line = 0; ///< line in the CSV text (for messages)
 };
 
 struct ErrorLimits
@@ -95,10 +92,47 @@ struct HeatMapSettings
     int ny = 200;
 };
 
+/// Which of the three usual answers the deviations, the pose fit and the 3D view use.
+enum class SolutionMethod
+{
+    Adjustment,  ///< rigorous least squares in angle space (Gauss–Markov)
+    MinDistance, ///< the point closest to the lines of sight
+    PlaneTrig,   ///< 2D intersection of the horizontal angles + trigonometric heights
+};
+
+/// Weights of the lines of sight in the minimum-distance solution.
+enum class RayWeighting
+{
+    Equal,
+    InverseDistance,        ///< 1/d
+    InverseDistanceSquared, ///< 1/d²: to first order the angle-space solution
+};
+
+/// Earth curvature and refraction of vertical angles: a sighting over the horizontal
+/// distance ρ reads φ with tan φ = (Δz − (1 − k) ρ² / 2R) / ρ.
+struct Refraction
+{
+    bool enabled = false;
+    double k = 0.13;
+    double earthRadius = 6'371'000.0; ///< m
+    /// (1 − k) / 2R, 1/m; 0 when disabled.
+    double coefficient() const { return enabled ? (1.0 - k) / (2.0 * earthRadius) : 0.0; }
+};
+
+struct SolutionSettings
+{
+    SolutionMethod method = SolutionMethod::Adjustment;
+    RayWeighting rayWeighting = RayWeighting::Equal;
+    double globalTestAlpha = 0.05;   ///< two-sided χ² test of σ0²
+    double snoopingAlpha = 0.001;    ///< Baarda's w-test per observation (3.29)
+    Refraction refraction;
+};
+
 struct Study
 {
     std::string name;
     std::string description;
+    bool hasDock = true;          ///< false: a plain intersection study, no dock outline or heat map
     double dockLength = 0, dockWidth = 0, dockDepth = 0; ///< m; the dock floor is at z = −depth
     double predockXMin = 0, predockXMax = 0, predockYMin = 0, predockYMax = 0, predockZ = 0;
     Pose pose;
@@ -108,7 +142,13 @@ struct Study
     std::vector<CharacteristicPoint> points;
     std::vector<CommonPoint> commonPoints;
     ErrorLimits errors;
+    /// Base j's frame → dock frame (identity for base 0): as given a priori in
+    /// "base_frames", replaced by the measured Helmert tie once the common points are measured.
+    std::vector<Similarity> baseFrames;
     std::vector<MeasuredAngle> measured;
+    AngleFormat measuredFormat;           ///< how a CSV without a header is read
+    std::string measuredSource;           ///< "<file>" or "<study>: measured_angles.csv", for messages
+    SolutionSettings solution;
     MonteCarloSettings monteCarlo;
     std::optional<HeatMapSettings> heatMap;
     std::size_t analysisPoint = 0;        ///< the point of the figures (error vs angle, vs common points)
@@ -120,13 +160,15 @@ struct Study
 /// `source` is the file (measured_angles.csv_file is relative to its folder).
 Study parseStudy(const Json& study, const std::string& source);
 
-/// Read measured angles: rows "point, station, A_deg, phi_deg" separated by ',', ';' or tab
-/// (the first row decides; with ';' or tab a decimal comma is accepted), an optional
-/// header row naming those four columns, '#' comments and blank lines skipped, a UTF-8
-/// BOM ignored. Angles in degrees, A from the x axis towards y, φ up from the horizon.
-/// InputError names "<source>:<line>" and the column.
-std::vector<MeasuredAngle> parseMeasuredAnglesCsv(const std::string& text, const std::string& source);
+/// Station k's position in the dock frame (its base's frame carried by baseFrames).
+Vec3 stationInDock(const Study& study, std::size_t k);
+/// The indices of the stations of a base.
+std::vector<std::size_t> baseStations(const Study& study, int base);
+/// Index of a characteristic point by name, or npos.
+std::size_t findPointIndex(const Study& study, const std::string& name);
+std::size_t findStationIndex(const Study& study, const std::string& name);
 
 std::string distributionId(Distribution distribution);
+std::string solutionMethodId(SolutionMethod method);
 
 } // namespace verstak::dock

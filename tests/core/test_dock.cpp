@@ -1,6 +1,8 @@
 // Dock domain: frames, setting-out/intersection round trip, the three error analyses
 // against each other, the textbook intersection geometry, the Helmert tie, bad input with
 // field-named errors, thread-count independence of the Monte Carlo, the shipped studies.
+#include "dock_synthetic.h"
+
 #include "common/error.h"
 #include "dock/analysis.h"
 #include "dock/geometry.h"
@@ -464,22 +466,7 @@ TEST(DockInput, MeasuredAnglesFromACsvFileNextToTheStudy)
     std::filesystem::remove_all(dir);
 }
 
-namespace {
-
-std::string csvError(const std::string& text)
-{
-    try
-    {
-        parseMeasuredAnglesCsv(text, "angles.csv");
-    }
-    catch (const InputError& error)
-    {
-        return error.what();
-    }
-    return "(no error)";
-}
-
-} // namespace
+using dock_test::csvError;
 
 TEST(DockInput, MeasuredAnglesCsvDialects)
 {
@@ -518,7 +505,7 @@ TEST(DockInput, MalformedMeasuredAnglesCsvNamesLineAndColumn)
         {"P1,T1,12,5,-3,1\n", {"angles.csv:1", "found 6", "';' or tab"}},
         {"P1;T1;12.5\n", {"angles.csv:1", "4 columns", "';'"}},
         {"P1,T1,12.5,-3.1\nP2;T1;12.5;-3.1\n", {"angles.csv:2", "found 1"}}, // the first row fixed the delimiter
-        {"point,station,azimuth,phi_deg\nP1,T1,1,2\n", {"angles.csv:1", "header column 3", "A_deg", "azimuth"}},
+        {"point,station,azimut,phi_deg\nP1,T1,1,2\n", {"angles.csv:1", "header column 3", "azimut", "A/azimuth/hz"}},
         {"P1,,12.5,-3.1\n", {"angles.csv:1", "station: empty name"}},
         {"P1,T1,12.5,-91\n", {"angles.csv:1", "phi_deg", "±90°"}},
         {"P1,T1,nan,1\n", {"angles.csv:1", "A_deg", "nan"}},
