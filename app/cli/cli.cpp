@@ -402,6 +402,13 @@ int main(int argc, char** argv)
         return code;
     }
 
+    // A run's warnings (result.json "warnings": implausible data, fallbacks) are said on
+    // stderr too, also with --quiet: they are about the numbers, not the progress.
+    if (output.result.is_object() && output.result.contains("warnings") && output.result["warnings"].is_array())
+        for (const auto& warning : output.result["warnings"])
+            if (warning.is_string())
+                std::cerr << "verstak-cli: warning: " << warning.get<std::string>() << "\n";
+
     const QString dir = a.outDir.empty()
                             ? QStringLiteral("%1-%2").arg(QFileInfo(QString::fromStdString(a.input)).completeBaseName(),
                                                           QString::fromStdString(a.domain))

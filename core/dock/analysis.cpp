@@ -102,17 +102,19 @@ Vec3 MeasurementChain::evaluate(const double* errors) const
     const Vec3 actual = toDock(pose, point_.drawing + Vec3(errors[6], errors[7], errors[8]));
     const double* cursor = errors + 9;
     const bool network = study_.approach == Approach::Network;
-    Vec3 measured = measure(point_.stations, actual, cursor, network);
+    // A base j ≥ 1 sees the dock through its own frame (its stations' coordinates are in
+    // it); the tie back to the dock is estimated from the (erroneous) common-point
+    // measurements of both bases.
+    const Similarity frame = tied_ ? study_.baseFrames.at(static_cast<std::size_t>(point_.base)) : Similarity{};
+    Vec3 measured = measure(point_.stations, frame.applyInverse(actual), cursor, network);
     if (tied_)
     {
-        // The base's own frame coincides with the dock frame in the simulation; the tie is
-        // still estimated from the (erroneous) common-point measurements of both bases.
         std::vector<Vec3> local, reference;
         for (std::size_t i = 0; i < commonPoints_; ++i)
         {
             const Vec3& mark = study_.commonPoints[i].position;
             reference.push_back(measure(referenceStations_, mark, cursor, false));
-            local.push_back(measure(point_.stations, mark, cursor, false));
+            local.push_back(measure(point_.stations, frame.applyInverse(mark), cursor, false));
         }
         const auto tie = fitSimilarity(local, reference);
         if (!tie)

@@ -35,8 +35,9 @@ struct ErrorSource
 /// Each theodolite actually stands at T + ΔT (network approach) and reads the angles to
 /// that point with its own error δT; the point is then computed by forward intersection
 /// from the nominal station positions. In the isolated approach a point measured by base
-/// j ≥ 1 is carried into the frame of base 0 by the Helmert transform fitted to the common
-/// points, each measured (with its own angle errors) by both bases.
+/// j ≥ 1 is read in that base's own frame (Study::baseFrames) and carried into the frame of
+/// base 0 by the Helmert transform fitted to the common points, each measured (with its
+/// own angle errors) by both bases.
 class MeasurementChain
 {
 public:

@@ -46,13 +46,24 @@ Vec3 sightDirection(const SightAngles& angles)
 
 std::optional<Intersection> intersect(const std::vector<Ray>& rays)
 {
-    if (rays.size() < 2)
+    return intersect(rays, std::vector<double>(rays.size(), 1.0));
+}
+
+std::optional<Intersection> intersect(const std::vector<Ray>& rays, const std::vector<double>& weights)
+{
+    if (rays.size() < 2 || weights.size() != rays.size())
+        return std::nullopt;
+    double meanWeight = 0.0;
+    for (const double w : weights)
+        meanWeight += w / static_cast<double>(weights.size());
+    if (!(meanWeight > 0.0))
         return std::nullopt;
     Mat3 normal = Mat3::Zero();
     Vec3 rhs = Vec3::Zero();
-    for (const Ray& ray : rays)
+    for (std::size_t i = 0; i < rays.size(); ++i)
     {
-        const Mat3 projector = Mat3::Identity() - ray.direction * ray.direction.transpose();
+        const Ray& ray = rays[i];
+        const Mat3 projector = (weights[i] / meanWeight) * (Mat3::Identity() - ray.direction * ray.direction.transpose());
         normal += projector;
         rhs += projector * ray.origin;
     }

@@ -61,6 +61,8 @@ struct Intersection
 /// Σ (I − u uᵀ)(S − T) = 0; for two lines, the midpoint of the common perpendicular.
 /// Empty when the lines are (numerically) parallel.
 std::optional<Intersection> intersect(const std::vector<Ray>& rays);
+/// The same with a weight per line: Σ w (I − u uᵀ)(S − T) = 0 (the miss stays unweighted).
+std::optional<Intersection> intersect(const std::vector<Ray>& rays, const std::vector<double>& weights);
 
 /// Angle between two lines of sight at the point they meet, radians in [0, π].
 double intersectionAngle(const Vec3& stationA, const Vec3& stationB, const Vec3& point);
@@ -73,6 +75,7 @@ struct Similarity
     Mat3 rotation = Mat3::Identity();
     Vec3 translation = Vec3::Zero();
     Vec3 apply(const Vec3& p) const { return scale * rotation * p + translation; }
+    Vec3 applyInverse(const Vec3& p) const { return rotation.transpose() * (p - translation) / scale; }
 };
 
 /// Empty when fewer than 3 points or the points are (nearly) collinear.

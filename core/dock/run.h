@@ -7,7 +7,11 @@
 #include "common/domain.h"
 #include "common/output.h"
 #include "common/progress.h"
+#include "dock/adjustment.h"
 #include "dock/analysis.h"
+#include "dock/plausibility.h"
+#include "dock/posefit.h"
+#include "dock/sightings.h"
 #include "dock/study.h"
 
 #include <optional>
@@ -21,12 +25,22 @@ struct PointResult
     std::string block;
     Vec3 drawing = Vec3::Zero();                  ///< ship frame, m
     Vec3 nominal = Vec3::Zero();                  ///< dock frame, m
-    std::vector<std::size_t> stations;            ///< sighting stations
-    std::vector<SightAngles> settingOut;          ///< per sighting station
-    bool measured = false;                        ///< intersection from measured angles (else the setting-out ones)
+    std::vector<std::size_t> stations;            ///< its station subset
+    std::vector<SightAngles> settingOut;          ///< per subset station, in the station's frame
+    /// Measured: at least 2 measured lines of sight from its subset. Otherwise it is "not
+    /// measured": intersection, deviations and solutions below are not set.
+    bool measured = false;
+    std::size_t sightings = 0;                    ///< measured lines of sight used
+    std::vector<std::size_t> excludedRows;        ///< its rows from stations outside the subset
+    SolutionMethod method = SolutionMethod::Adjustment; ///< the solution `intersection` holds
     Intersection intersection;                    ///< dock frame
-    double intersectionAngle = 0.0;               ///< rad, the pair of lines closest to 90°
+    std::optional<PointSolution> minDistance;     ///< dock frame
+    std::optional<PointSolution> planeTrig;       ///< dock frame
+    std::optional<std::size_t> adjusted;          ///< index into Result::adjustment->points
+    double intersectionAngle = 0.0;               ///< rad, 3D: the pair of lines closest to 90°
+    double horizontalAngle = 0.0;                 ///< rad, in plan (the textbook's γ), same pair
     Vec3 deviation = Vec3::Zero();                ///< measured − drawing, ship frame, m
+    std::optional<Vec3> deviationFitted;          ///< measured − drawing in the fitted pose's ship frame, m
     WorstCase worstCase;                          ///< dock frame, m
     LinearPropagation linear;                     ///< dock frame, m²
     MonteCarloResult monteCarlo;                  ///< dock frame, m
@@ -51,9 +65,10 @@ struct AngleCurves
 {
     std::vector<double> angleDeg;
     std::vector<double> fixedDistance;            ///< m, S1 = S2 fixed, first-order propagation
-    std::vector<double> textbook;                 ///< m, m_β √(S1² + S2²)/(ρ″ sin γ)
+    std::vector<double> textbook;                 ///< m, m_β √(S1² + S2²)/(ρ″ sin γ), S and γ horizontal
     std::vector<double> fixedBase;                ///< m, base b fixed, S = b / (2 sin(γ/2))
-    double distance = 0.0, base = 0.0;            ///< m
+    double distance = 0.0, base = 0.0;            ///< m, horizontal (the textbook's S and b)
+    double slantDistance = 0.0;                   ///< m, mean slant distance, for comparison
     double sigmaAngle = 0.0;                      ///< rad (1σ of δT)
 };
 
@@ -65,20 +80,16 @@ struct CommonPointCurve
     std::vector<double> worst;                    ///< max |worst case| over the axes, m
 };
 
-/// The measured tie of an isolated base j ≥ 1 to base 0: the Helmert transform fitted to
-/// the common points whose measured angles are given for every station of both bases.
-struct BaseTie
-{
-    int base = 0;
-    std::vector<std::string> commonPoints;        ///< names of the points used
-    Similarity transform;                          ///< base j frame → base 0 (dock) frame
-    double rmsResidual = 0.0;                      ///< m, over the common points
-};
-
 struct Result
 {
     std::vector<PointResult> points;
     std::vector<BaseTie> ties;
+    std::vector<Similarity> baseFrames;            ///< used: measured ties, else a priori
+    std::vector<std::optional<double>> orientations; ///< circle-reading stations, from the backsights
+    std::optional<Adjustment> adjustment;
+    std::optional<PoseFit> poseFit;
+    std::vector<std::string> poseFitPoints;        ///< the points it was fitted to
+    std::vector<PlausibilityIssue> plausibility;
     std::optional<HeatMap> heatMap;
     AngleCurves angles;
     std::optional<CommonPointCurve> commonPoints;
@@ -89,7 +100,10 @@ struct Result
 /// the pre-dock area (first-order closed form, all cores).
 HeatMap heatMap(const Study& study, const HeatMapSettings& settings, int threads = 0);
 
+/// Run a study; the stations of isolated bases are placed by the measured ties (else the
+/// a-priori base frames) for the setting-out angles, the error chain and the heat map.
 Result runStudy(const Study& study, Progress& progress);
+/// `study` as parsed; its base frames are taken from the result.
 RunOutput makeRunOutput(const Study& study, const Result& result);
 
 /// The "dock" entry of the domain registry (commands: run).

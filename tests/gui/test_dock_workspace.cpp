@@ -1,6 +1,6 @@
 // GUI test of the Dock tab under Xvfb: open the network example in the main window, let
-// it run, check the 3D view draws the scene (pixels off the background, one translucent
-// ellipsoid per point whose size is the core's covariance), the tables carry the core's
+// it run, check the 3D view draws the scene (pixels off the background, two translucent
+// ellipsoids per point sized by the core's covariances), the tables carry the core's
 // numbers (and the setting-out angles are the spec's azimuth/elevation of the geometry),
 // a click on a point shows its numbers, a CSV with a bad row is refused naming the line,
 // a good one is imported and undone, and the PDF report is written. The isolated example
@@ -132,7 +132,8 @@ private slots:
         QVERIFY2(drawn > pixels / 10, "the 3D view shows little but background");
         QVERIFY2(heat > pixels / 50, "no heat map or coloured points in the 3D view");
 
-        // ---- ellipsoids: one translucent actor per point, sized by the core's covariance ----
+        // ---- ellipsoids: two translucent actors per point (a priori and a posteriori), sized
+        // by the core's covariances ----
         // A 95 % ellipsoid xᵀC⁻¹x = k² reaches k·√C_jj along axis j (k = √χ²₃(0.95)), an
         // independent route from the eigen-decomposition the core draws it from.
         const double magnification = dock->study()["ellipsoid_magnification"].get<double>();
@@ -142,32 +143,35 @@ private slots:
         while (vtkActor* actor = actors->GetNextActor())
             if (actor->GetProperty()->GetOpacity() < 1.0)
                 ellipsoids.push_back(actor);
-        QCOMPARE(ellipsoids.size(), std::size_t(6));
+        QCOMPARE(ellipsoids.size(), std::size_t(12));
         for (const auto& p : result["points"])
         {
             const double centre[3] = {p["intersection"]["x_m"].get<double>(), p["intersection"]["y_m"].get<double>(),
                                       p["intersection"]["z_m"].get<double>()};
-            vtkActor* found = nullptr;
-            for (vtkActor* actor : ellipsoids)
+            for (const verstak::Json* covariance :
+                 {&p["covariance"]["matrix_mm2"], &p["adjustment"]["a_posteriori"]["matrix_mm2"]})
             {
-                const double* b = actor->GetBounds();
-                if (std::abs((b[0] + b[1]) / 2 - centre[0]) < 1e-3 && std::abs((b[2] + b[3]) / 2 - centre[1]) < 1e-3)
-                    found = actor;
-            }
-            QVERIFY2(found, p["name"].get<std::string>().c_str());
-            const double* b = found->GetBounds();
-            for (int axis = 0; axis < 3; ++axis)
-            {
-                const double expected = 2.7954834829151074 * magnification *
-                                        std::sqrt(p["covariance"]["matrix_mm2"][axis][axis].get<double>()) * 1e-3;
-                const double half = (b[2 * axis + 1] - b[2 * axis]) / 2;
-                // The tessellated sphere lies inside the true one by at most 1 − cos(π/24).
-                QVERIFY2(half <= expected * 1.0001 && half >= expected * 0.985,
-                         qPrintable(QStringLiteral("%1 axis %2: %3 vs %4")
-                                        .arg(QString::fromStdString(p["name"].get<std::string>()))
-                                        .arg(axis)
-                                        .arg(half)
-                                        .arg(expected)));
+                // The actor at the point whose extent is this covariance's.
+                bool found = false;
+                QString sizes;
+                for (vtkActor* actor : ellipsoids)
+                {
+                    const double* b = actor->GetBounds();
+                    if (std::abs((b[0] + b[1]) / 2 - centre[0]) > 1e-3 || std::abs((b[2] + b[3]) / 2 - centre[1]) > 1e-3)
+                        continue;
+                    bool matches = true;
+                    for (int axis = 0; axis < 3; ++axis)
+                    {
+                        const double expected = 2.7954834829151074 * magnification *
+                                                std::sqrt((*covariance)[axis][axis].get<double>()) * 1e-3;
+                        const double half = (b[2 * axis + 1] - b[2 * axis]) / 2;
+                        sizes += QStringLiteral(" %1/%2").arg(half).arg(expected);
+                        // The tessellated sphere lies inside the true one by at most 1 − cos(π/24).
+                        matches = matches && half <= expected * 1.0001 && half >= expected * 0.985;
+                    }
+                    found = found || matches;
+                }
+                QVERIFY2(found, qPrintable(QString::fromStdString(p["name"].get<std::string>()) + sizes));
             }
         }
 
@@ -196,14 +200,16 @@ private slots:
             QVERIFY2(std::abs(setting->item(row, 3)->text().toDouble() - phi) < 1e-6, qPrintable(setting->item(row, 3)->text()));
         }
         QTableWidget* results = dock->results()->table(QStringLiteral("results"));
-        QVERIFY(results);
+        QTableWidget* deviations = dock->results()->table(QStringLiteral("deviations"));
+        QVERIFY(results && deviations);
         QCOMPARE(results->rowCount(), 6);
         for (int row = 0; row < results->rowCount(); ++row)
         {
             const verstak::Json* p = findPoint(result, results->item(row, 0)->text().toStdString());
             QVERIFY(p);
-            QCOMPARE(results->item(row, 1)->text().toDouble(), std::stod(verstak::formatNumber((*p)["intersection"]["x_m"].get<double>(), 9)));
-            QCOMPARE(results->item(row, 6)->text(),
+            // 0.1 mm kept: four decimals of the metre.
+            QCOMPARE(results->item(row, 1)->text(), QString::number((*p)["intersection"]["x_m"].get<double>(), 'f', 4));
+            QCOMPARE(deviations->item(row, 1)->text(),
                      QString::fromStdString(verstak::formatNumber((*p)["deviation"]["d_mm"][0].get<double>(), 3)));
         }
         for (const char* id : {"error_vs_angle", "heat_map"})
