@@ -375,8 +375,6 @@ Result runStudy(const Study& input, Progress& progress)
         study.baseFrames[static_cast<std::size_t>(tie.base)] = tie.transform;
     result.baseFrames = study.baseFrames;
     result.adjustment = adjustMeasured(study, targets, result.orientations, result.ties, result.warnings);
-    if (!result.adjustment && study.solution.method == SolutionMethod::Adjustment && !study.measured.empty())
-        result.warnings.push_back("the adjustment is not available: the points are the minimum-distance intersections");
 
     const double steps = static_cast<double>(study.points.size()) + 2.0;
     for (std::size_t i = 0; i < study.points.size(); ++i)

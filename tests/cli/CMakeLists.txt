@@ -12,3 +12,10 @@ add_test(NAME cli.cluster_mpi
          COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py cluster_mpi $<TARGET_FILE:verstak-cli>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-cluster_mpi)
 set_tests_properties(cli.cluster_mpi PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
+# Dock: plausibility warnings, the adjustment's residuals, points not measured.
+foreach(case dock_plausibility dock_adjustment dock_not_measured)
+  add_test(NAME cli.${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_dock.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 600)
+endforeach()
