@@ -5,6 +5,8 @@
 #include "SceneRenderer.h"
 #include "VtkView.h"
 #include "common/error.h"
+#include "dock/AngleImportDialog.h"
+#include "dock/MeasuredAnglesBox.h"
 #include "dock/PointDetailsPanel.h"
 #include "dock/study.h"
 
@@ -296,34 +298,38 @@ QWidget* DockWorkspace::buildEditor()
     column->addWidget(passportBox);
 
     // ---- measured angles ----
-    auto* measuredBox = new QGroupBox(tr("Measured angles"), panel);
-    auto* measuredLayout = new QVBoxLayout(measuredBox);
-    measuredStatus_ = new QLabel(measuredBox);
-    measuredStatus_->setObjectName(QStringLiteral("measuredStatus"));
-    measuredStatus_->setWordWrap(true);
-    measuredStatus_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    measuredTable_ = new QTableWidget(measuredBox);
-    measuredTable_->setObjectName(QStringLiteral("measuredAngles"));
-    measuredTable_->setColumnCount(4);
-    measuredTable_->setHorizontalHeaderLabels({tr("point"), tr("station"), tr("A, °"), tr("φ, °")});
-    measuredTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    measuredTable_->verticalHeader()->hide();
-    measuredTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    measuredTable_->setMaximumHeight(170);
-    importButton_ = new QPushButton(tr("Import CSV…"), measuredBox);
-    importButton_->setToolTip(tr("Columns point, station, A_deg, phi_deg separated by ',', ';' or tab (decimal "
-                                 "comma with ';' or tab); a header line and # comments are allowed"));
-    clearButton_ = new QPushButton(tr("Clear"), measuredBox);
-    connect(importButton_, &QPushButton::clicked, this, &DockWorkspace::importDialog);
-    connect(clearButton_, &QPushButton::clicked, this, &DockWorkspace::clearMeasuredAngles);
-    auto* measuredButtons = new QHBoxLayout;
-    measuredButtons->addWidget(importButton_);
-    measuredButtons->addWidget(clearButton_);
-    measuredButtons->addStretch(1);
-    measuredLayout->addWidget(measuredStatus_);
-    measuredLayout->addWidget(measuredTable_);
-    measuredLayout->addLayout(measuredButtons);
-    column->addWidget(measuredBox);
+    measured_ = new MeasuredAnglesBox(panel);
+    connect(measured_, &MeasuredAnglesBox::importRequested, this, &DockWorkspace::importDialog);
+    connect(measured_, &MeasuredAnglesBox::clearRequested, this, &DockWorkspace::clearMeasuredAngles);
+    column->addWidget(measured_);
+
+    // ---- solution ----
+    auto* solutionBox = new QGroupBox(tr("Solution"), panel);
+    auto* solution = new QFormLayout(solutionBox);
+    method_ = new QComboBox(solutionBox);
+    method_->setObjectName(QStringLiteral("solutionMethod"));
+    method_->addItem(tr("least-squares adjustment (angle space)"), QStringLiteral("adjustment"));
+    method_->addItem(tr("minimum distance between the lines of sight"), QStringLiteral("min_distance"));
+    method_->addItem(tr("plane intersection + trigonometric heights"), QStringLiteral("plane_trig"));
+    method_->setToolTip(tr("The answer the deviations, the pose fit and the 3D view use; all three are computed and "
+                           "compared in the Solutions table"));
+    solution->addRow(tr("Points from"), method_);
+    weighting_ = new QComboBox(solutionBox);
+    weighting_->addItem(tr("equal"), QStringLiteral("equal"));
+    weighting_->addItem(tr("1/d"), QStringLiteral("1/d"));
+    weighting_->addItem(tr("1/d² (angle space to first order)"), QStringLiteral("1/d2"));
+    weighting_->setToolTip(tr("Weights of the lines of sight in the minimum-distance solution, d the distance to the point"));
+    solution->addRow(tr("minimum distance weights"), weighting_);
+    refraction_ = new QCheckBox(tr("correct vertical angles for Earth curvature and refraction"), solutionBox);
+    refraction_->setObjectName(QStringLiteral("refraction"));
+    refractionK_ = numberBox(-1.0, 1.0, 3);
+    refractionK_->setToolTip(tr("Refraction coefficient k: tan φ = (Δz − (1 − k) ρ² / 2R) / ρ, R = 6371 km"));
+    solution->addRow(refraction_);
+    solution->addRow(tr("   refraction coefficient k"), refractionK_);
+    alpha_ = numberBox(0.001, 0.5, 3);
+    alpha_->setToolTip(tr("Level of the two-sided χ² test of the variance factor σ̂0²"));
+    solution->addRow(tr("global test level α"), alpha_);
+    column->addWidget(solutionBox);
 
     // ---- analysis ----
     auto* analysisBox = new QGroupBox(tr("Analysis"), panel);
@@ -390,6 +396,11 @@ QWidget* DockWorkspace::buildEditor()
     for (QComboBox* box : {analysisPoint_, heatMapPoint_, heatMapStation_})
         connect(box, &QComboBox::activated, this, [this] { editorsChanged(tr("Change analysis")); });
     connect(heatMapOn_, &QCheckBox::toggled, this, [this] { editorsChanged(tr("Change analysis")); });
+    for (QComboBox* box : {method_, weighting_})
+        connect(box, &QComboBox::activated, this, [this] { editorsChanged(tr("Change solution")); });
+    connect(refraction_, &QCheckBox::toggled, this, [this] { editorsChanged(tr("Change solution")); });
+    for (QDoubleSpinBox* box : {refractionK_, alpha_})
+        onValue(box, tr("Change solution"));
     for (QSpinBox* box : {heatMapNx_, heatMapNy_, seed_, maxTrials_})
         connect(box, &QSpinBox::valueChanged, this, [this] { editorsChanged(tr("Change analysis")); });
     return panel;
@@ -402,6 +413,21 @@ QWidget* DockWorkspace::buildResults()
     auto* sceneLayout = new QVBoxLayout(sceneArea);
     sceneLayout->setContentsMargins(0, 0, 0, 0);
     sceneLayout->setSpacing(2);
+
+    // Implausible data are said loudly, above everything the run shows.
+    plausibility_ = new QLabel(sceneArea);
+    plausibility_->setObjectName(QStringLiteral("plausibilityWarning"));
+    plausibility_->setWordWrap(true);
+    plausibility_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    plausibility_->setStyleSheet(QStringLiteral("QLabel { background: #fdecea; color: #8e0000; border: 2px solid #d32f2f; "
+                                                "padding: 6px; font-weight: bold; }"));
+    plausibility_->hide();
+    sceneLayout->addWidget(plausibility_);
+    adjustmentSummary_ = new QLabel(sceneArea);
+    adjustmentSummary_->setObjectName(QStringLiteral("adjustmentSummary"));
+    adjustmentSummary_->setWordWrap(true);
+    adjustmentSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    sceneLayout->addWidget(adjustmentSummary_);
 
     toolBar_ = new QToolBar(tr("3D view"), sceneArea);
     toolBar_->setObjectName(QStringLiteral("dockViewToolBar"));
@@ -609,9 +635,17 @@ void DockWorkspace::showStudy()
     coverage_->setValue(numberAt(mc, "coverage", 0.95));
     maxTrials_->setValue(static_cast<int>(std::clamp(numberAt(mc, "max_trials", 2e6), 1e4, 1e8)));
     magnification_->setValue(numberAt(s, "ellipsoid_magnification", 1000));
+    const Json solution = s.value("solution", Json::object());
+    method_->setCurrentIndex(std::max(0, method_->findData(QString::fromStdString(solution.value("method", std::string("adjustment"))))));
+    weighting_->setCurrentIndex(std::max(0, weighting_->findData(QString::fromStdString(solution.value("ray_weighting", std::string("equal"))))));
+    const Json refraction = solution.value("refraction", Json::object());
+    refraction_->setChecked(!refraction.empty() && refraction.value("enabled", true));
+    refractionK_->setValue(numberAt(refraction, "k", 0.13));
+    refractionK_->setEnabled(refraction_->isChecked());
+    alpha_->setValue(numberAt(solution, "global_test_alpha", 0.05));
     updating_ = false;
     updateApproach();
-    showMeasuredAngles();
+    measured_->showStudy(study(), source());
     updateValidation();
 }
 
@@ -735,6 +769,15 @@ Json DockWorkspace::studyFromEditors() const
     s["monte_carlo"]["coverage"] = coverage_->value();
     s["monte_carlo"]["max_trials"] = maxTrials_->value();
     s["ellipsoid_magnification"] = magnification_->value();
+    Json solution = s.value("solution", Json::object());
+    solution["method"] = method_->currentData().toString().toStdString();
+    solution["ray_weighting"] = weighting_->currentData().toString().toStdString();
+    solution["global_test_alpha"] = alpha_->value();
+    if (refraction_->isChecked())
+        solution["refraction"] = {{"enabled", true}, {"k", refractionK_->value()}};
+    else
+        solution.erase("refraction");
+    s["solution"] = solution;
     return s;
 }
 
@@ -760,35 +803,40 @@ void DockWorkspace::importDialog()
     QSettings settings;
     const QString studyDir = source().startsWith(QLatin1Char(':')) ? QDir::homePath() : QFileInfo(source()).absolutePath();
     const QString dir = settings.value(QStringLiteral("files/measuredAnglesDir"), studyDir).toString();
-    const QString path = QFileDialog::getOpenFileName(this, tr("Import measured angles"), dir,
-                                                      tr("Measured angles (*.csv *.tsv *.txt);;All files (*)"));
-    if (path.isEmpty())
+    AngleImportDialog dialog(dir, study().value("measured_angles", Json::object()), this);
+    if (dialog.exec() != QDialog::Accepted || dialog.path().isEmpty())
         return;
-    settings.setValue(QStringLiteral("files/measuredAnglesDir"), QFileInfo(path).absolutePath());
-    importMeasuredAngles(path);
+    settings.setValue(QStringLiteral("files/measuredAnglesDir"), QFileInfo(dialog.path()).absolutePath());
+    importMeasuredAngles(dialog.path(), dialog.format());
 }
 
-bool DockWorkspace::importMeasuredAngles(const QString& path)
+bool DockWorkspace::importMeasuredAngles(const QString& path, const Json& format)
 {
     auto refuse = [this](const QString& why) {
-        measuredStatus_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        measuredStatus_->setText(tr("Not imported: %1").arg(why));
+        measured_->setMessage(tr("Not imported: %1").arg(why), true);
         return false;
     };
     QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return refuse(tr("cannot read %1: %2").arg(QDir::toNativeSeparators(path), file.errorString()));
+    if (!QFileInfo(path).isFile() || !file.open(QIODevice::ReadOnly))
+        return refuse(tr("cannot read %1: %2").arg(QDir::toNativeSeparators(path),
+                                                    QFileInfo(path).isFile() ? file.errorString() : tr("not a file")));
     const std::string text = file.readAll().toStdString();
     const QString fileName = QFileInfo(path).fileName();
+    Json reading = {{"csv", text}};
+    for (const char* key : {"horizontal", "vertical", "horizontal_unit", "vertical_unit"})
+        if (format.contains(key))
+            reading[key] = format[key];
     try
     {
-        if (verstak::dock::parseMeasuredAnglesCsv(text, fileName.toStdString()).empty())
-            return refuse(tr("%1 has no measured angles").arg(fileName));
-        // The rows against the study (known points, stations that sight them), with the
-        // file's own lines in the messages.
+        // The rows against the study (known points, stations, backsights), with the file's
+        // own lines in the messages.
         Json check = study();
-        check["measured_angles"] = {{"csv_file", QFileInfo(path).absoluteFilePath().toStdString()}};
+        check["measured_angles"] = reading;
+        check["measured_angles"].erase("csv");
+        check["measured_angles"]["csv_file"] = QFileInfo(path).absoluteFilePath().toStdString();
         validateStudy(check, source());
+        if (verstak::dock::parseStudy(check, source().toStdString()).measured.empty())
+            return refuse(tr("%1 has no measured angles").arg(fileName));
     }
     catch (const std::exception& e)
     {
@@ -796,10 +844,9 @@ bool DockWorkspace::importMeasuredAngles(const QString& path)
     }
     // The study keeps the text itself, so it stays complete when the file moves.
     Json edited = study();
-    edited["measured_angles"] = {{"csv", text}};
+    edited["measured_angles"] = reading;
     commitStudy(edited, tr("Import measured angles from %1").arg(fileName));
-    measuredStatus_->setStyleSheet(QString());
-    measuredStatus_->setText(tr("Imported %n measured angle(s) from %1.", nullptr, measuredTable_->rowCount()).arg(fileName));
+    measured_->setMessage(tr("Imported %n measured angle(s) from %1.", nullptr, measured_->rowCount()).arg(fileName), false);
     return true;
 }
 
@@ -815,51 +862,7 @@ bool DockWorkspace::clearMeasuredAngles()
 
 QString DockWorkspace::measuredMessage() const
 {
-    return measuredStatus_->text();
-}
-
-void DockWorkspace::showMeasuredAngles()
-{
-    measuredTable_->setRowCount(0);
-    measuredStatus_->setStyleSheet(QString());
-    const Json measured = study().value("measured_angles", Json::object());
-    if (measured.empty())
-    {
-        measuredStatus_->setText(tr("No measured angles: the intersections use the setting-out angles. Import a CSV "
-                                    "file of the angles read on the instruments."));
-        clearButton_->setEnabled(false);
-        return;
-    }
-    clearButton_->setEnabled(true);
-    std::vector<verstak::dock::MeasuredAngle> rows;
-    try
-    {
-        rows = verstak::dock::parseStudy(study(), source().toStdString()).measured;
-    }
-    catch (const std::exception&)
-    {
-        measuredStatus_->setText(tr("The measured angles cannot be read until the study is valid (see below)."));
-        return;
-    }
-    measuredTable_->setRowCount(static_cast<int>(rows.size()));
-    for (std::size_t i = 0; i < rows.size(); ++i)
-    {
-        const auto& r = rows[i];
-        const QString cells[] = {QString::fromStdString(r.point), QString::fromStdString(r.station),
-                                 QString::number(r.angles.azimuth * kDegreesPerRadian, 'f', 8),
-                                 QString::number(r.angles.elevation * kDegreesPerRadian, 'f', 8)};
-        for (int k = 0; k < 4; ++k)
-        {
-            auto* item = new QTableWidgetItem(cells[k]);
-            if (k >= 2)
-                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            measuredTable_->setItem(static_cast<int>(i), k, item);
-        }
-    }
-    measuredStatus_->setText(measured.contains("csv_file")
-                                 ? tr("%n measured angle(s) from %1.", nullptr, static_cast<int>(rows.size()))
-                                       .arg(QString::fromStdString(measured["csv_file"].get<std::string>()))
-                                 : tr("%n measured angle(s), kept in the study.", nullptr, static_cast<int>(rows.size())));
+    return measured_->message();
 }
 
 void DockWorkspace::frameWorkingArea()
@@ -915,4 +918,60 @@ void DockWorkspace::showOutput(const verstak::RunOutput& output)
         keepCamera_ = true;
     }
     details_->setResult(output.result);
+    showVerdicts(output.result);
+}
+
+void DockWorkspace::showVerdicts(const Json& result)
+{
+    QStringList issues;
+    for (const auto& issue : result.value("plausibility", Json::array()))
+    {
+        const QString subject = QString::fromStdString(issue.value("subject", std::string()));
+        const QString cause = QString::fromStdString(issue.value("likely_cause", std::string()));
+        issues << (subject.isEmpty() ? tr("Measured angles") : subject) + QStringLiteral(": ") +
+                      QString::fromStdString(issue.value("problem", std::string())) +
+                      (cause.isEmpty() ? QString() : QStringLiteral("\n    ") + tr("Likely cause: %1").arg(cause));
+    }
+    plausibility_->setVisible(!issues.isEmpty());
+    plausibility_->setText(issues.isEmpty() ? QString()
+                                            : tr("⚠ Implausible measurements — do not trust these points:\n%1")
+                                                  .arg(issues.join(QLatin1Char('\n'))));
+    const Json adjustment = result.value("adjustment", Json::object());
+    if (adjustment.empty())
+    {
+        adjustmentSummary_->setText(result.value("points", Json::array()).empty() ? QString()
+                                                                                 : tr("No adjustment: no point is measured "
+                                                                                      "from two stations."));
+        adjustmentSummary_->setStyleSheet(QString());
+        return;
+    }
+    const Json test = adjustment.value("global_test", Json::object());
+    const int redundancy = adjustment.value("redundancy", 0);
+    QString text;
+    if (redundancy <= 0 || !test.value("applicable", false))
+        text = tr("Adjustment: no redundancy, nothing is checked.");
+    else
+        text = tr("Adjustment: σ̂0² = %1 (r = %2); global test %3 at α = %4 (χ² in [%5, %6]).")
+                   .arg(QString::number(adjustment.value("sigma0_squared", 0.0), 'g', 3))
+                   .arg(redundancy)
+                   .arg(test.value("passed", false) ? tr("passed") : tr("FAILED"))
+                   .arg(test.value("alpha", 0.05))
+                   .arg(QString::number(test.value("chi2_low", 0.0), 'g', 4),
+                        QString::number(test.value("chi2_high", 0.0), 'g', 4));
+    const Json suspect = adjustment.value("suspect", Json());
+    text += suspect.is_string() ? QStringLiteral(" ") + tr("Suspect (w-test): %1.").arg(QString::fromStdString(suspect.get<std::string>()))
+                                : QStringLiteral(" ") + tr("No suspect observation (w-test).");
+    const bool bad = suspect.is_string() || !test.value("passed", true);
+    adjustmentSummary_->setStyleSheet(bad ? QStringLiteral("color: #b35c00; font-weight: bold;") : QString());
+    adjustmentSummary_->setText(text);
+}
+
+QString DockWorkspace::plausibilityWarning() const
+{
+    return plausibility_->isVisible() ? plausibility_->text() : QString();
+}
+
+QString DockWorkspace::adjustmentSummary() const
+{
+    return adjustmentSummary_->text();
 }

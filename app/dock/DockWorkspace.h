@@ -9,6 +9,7 @@
 #include "shell/Workspace.h"
 
 class MatrixEditor;
+class MeasuredAnglesBox;
 class PointDetailsPanel;
 class QComboBox;
 class QDoubleSpinBox;
@@ -37,16 +38,22 @@ public:
     PointDetailsPanel* pointDetails() const { return details_; }
     QToolBar* viewToolBar() const { return toolBar_; }
 
-    /// Replace the study's measured angles by those of a CSV file (one undoable edit).
-    /// Returns false and leaves the study as it is if a row is bad; measuredMessage()
-    /// then names the file, the line and the column.
-    bool importMeasuredAngles(const QString& path);
+    /// Replace the study's measured angles by those of a CSV file (one undoable edit),
+    /// read as `format` says where the file has no header ({"horizontal": "azimuth",
+    /// "vertical": "zenith", "horizontal_unit": "gon", …}; empty: the workbench's A, φ in
+    /// degrees). Returns false and leaves the study as it is if a row is bad;
+    /// measuredMessage() then names the file, the line and the column.
+    bool importMeasuredAngles(const QString& path, const verstak::Json& format = verstak::Json::object());
     bool clearMeasuredAngles();
     QString measuredMessage() const;
     /// Draw the error ellipsoids this many times larger (a study edit: the core scales them).
     bool setEllipsoidMagnification(double factor);
     /// Frame the stations and points (the working area) instead of the whole dock.
     void frameWorkingArea();
+    /// The plausibility warning shown above the results ("" when the data are plausible).
+    QString plausibilityWarning() const;
+    /// The adjustment's verdict line: σ̂0², the global test, the suspect observation.
+    QString adjustmentSummary() const;
 
 protected:
     bool runsOnLoad() const override { return true; }
@@ -62,10 +69,10 @@ private:
     /// Compose the study from the editors and record it as one undoable edit.
     void editorsChanged(const QString& description);
     verstak::Json studyFromEditors() const;
-    void showMeasuredAngles();
     void updateApproach();
     void updateNameLists();
     void importDialog();
+    void showVerdicts(const verstak::Json& result);
 
     // Dock and pre-dock area
     QDoubleSpinBox* dockLength_;
@@ -91,11 +98,13 @@ private:
     QComboBox* poseErrorDistribution_;
     QDoubleSpinBox* drawingError_[3];
     QComboBox* drawingErrorDistribution_;
-    // Measured angles
-    QLabel* measuredStatus_;
-    QTableWidget* measuredTable_;
-    QPushButton* importButton_;
-    QPushButton* clearButton_;
+    MeasuredAnglesBox* measured_;
+    // Solution
+    QComboBox* method_;
+    QComboBox* weighting_;
+    QCheckBox* refraction_;
+    QDoubleSpinBox* refractionK_;
+    QDoubleSpinBox* alpha_;
     // Analysis
     QComboBox* analysisPoint_;
     QCheckBox* heatMapOn_;
@@ -107,6 +116,8 @@ private:
     QDoubleSpinBox* coverage_;
     QSpinBox* maxTrials_;
 
+    QLabel* plausibility_;
+    QLabel* adjustmentSummary_;
     QToolBar* toolBar_;
     QDoubleSpinBox* magnification_;
     VtkView* view_;

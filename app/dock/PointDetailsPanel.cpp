@@ -26,6 +26,12 @@ QString triple(const verstak::Json& values, int digits = 4)
            number(values[2], digits);
 }
 
+/// A coordinate with 0.1 mm kept (grid eastings of 150 000 m).
+QString fixed(const verstak::Json& value)
+{
+    return value.is_number() ? QString::number(value.get<double>(), 'f', 4) : QStringLiteral("—");
+}
+
 QString row(const QString& label, const QString& value)
 {
     return QStringLiteral("<tr><td>%1</td><td align=\"right\">%2</td></tr>").arg(label, value);
@@ -89,8 +95,10 @@ void PointDetailsPanel::setResult(const verstak::Json& result)
         showItem(chooser_->count() > 0 ? chooser_->itemData(0).toString() : QString());
 }
 
-bool PointDetailsPanel::showItem(const QString& label)
+bool PointDetailsPanel::showItem(const QString& picked)
 {
+    // The 3D view labels a point nobody measured "P2 (not measured)".
+    const QString label = picked.section(QStringLiteral(" ("), 0, 0);
     QString html;
     for (const auto& p : result_.value("points", verstak::Json::array()))
         if (QString::fromStdString(p.value("name", std::string())) == label)
@@ -120,7 +128,11 @@ QString PointDetailsPanel::pointHtml(const verstak::Json& p) const
     QString html = QStringLiteral("<h3>%1</h3><p>%2</p><table cellspacing=\"2\" cellpadding=\"1\" width=\"100%\">")
                        .arg(tr("Point %1").arg(name), tr("block %1").arg(QString::fromStdString(p.value("block", std::string()))));
     html += row(tr("drawing x1, y1, z1, m"), triple(p["drawing_m"], 6));
-    html += row(tr("nominal x, y, z (dock), m"), triple(p["nominal_dock_m"], 7));
+    const verstak::Json& nominal = p["nominal_dock_m"];
+    html += row(tr("nominal x, y, z (dock), m"),
+                nominal.is_array() && nominal.size() == 3
+                    ? fixed(nominal[0]) + QStringLiteral(", ") + fixed(nominal[1]) + QStringLiteral(", ") + fixed(nominal[2])
+                    : QStringLiteral("—"));
 
     html += heading(tr("Setting-out angles"));
     for (const auto& s : p.value("setting_out", verstak::Json::array()))
@@ -128,16 +140,43 @@ QString PointDetailsPanel::pointHtml(const verstak::Json& p) const
                     number(s["A_deg"], 9) + QStringLiteral(", ") + number(s["phi_deg"], 9));
 
     const verstak::Json& hit = p["intersection"];
-    html += heading(hit.value("from_measured_angles", false) ? tr("Intersection of the measured lines of sight")
-                                                             : tr("Intersection (setting-out angles: not measured)"));
-    html += row(tr("x, y, z, m"), number(hit["x_m"], 9) + QStringLiteral(", ") + number(hit["y_m"], 9) +
-                                      QStringLiteral(", ") + number(hit["z_m"], 9));
-    html += row(tr("miss distance, mm"), number(hit["miss_mm"], 3));
-    html += row(tr("intersection angle γ, °"), number(hit["angle_deg"], 4));
+    if (!p.value("measured", false))
+    {
+        html += heading(tr("Not measured"));
+        html += row(tr("measured lines of sight"), QString::number(p.value("sightings", 0)) + tr(" (2 needed)"));
+        html += row(tr("intersection angle γ (plan), °"),
+                    number(hit["angle_deg"], 4) + QStringLiteral(" (") + number(hit["horizontal_angle_deg"], 4) +
+                        QStringLiteral(")"));
+    }
+    else
+    {
+        html += heading(tr("Measured point (%1)").arg(QString::fromStdString(hit.value("method", std::string()))));
+        html += row(tr("x, y, z, m"), fixed(hit["x_m"]) + QStringLiteral(", ") + fixed(hit["y_m"]) +
+                                          QStringLiteral(", ") + fixed(hit["z_m"]));
+        html += row(tr("miss distance, mm"), number(hit["miss_mm"], 3));
+        html += row(tr("intersection angle γ (plan), °"),
+                    number(hit["angle_deg"], 4) + QStringLiteral(" (") + number(hit["horizontal_angle_deg"], 4) +
+                        QStringLiteral(")"));
+        const verstak::Json solutions = p.value("solutions", verstak::Json::object());
+        for (const auto& [key, label] : {std::pair{"min_distance", tr("minimum distance − adjustment, mm")},
+                                         std::pair{"plane_trig", tr("plane + trig. heights − adjustment, mm")}})
+            if (solutions.contains(key) && solutions[key].contains("minus_adjustment_mm"))
+                html += row(label, triple(solutions[key]["minus_adjustment_mm"], 3));
+        if (p.contains("adjustment"))
+        {
+            html += row(tr("σ a priori x, y, z, mm"), triple(p["adjustment"]["a_priori"]["std_mm"], 3));
+            html += row(tr("σ a posteriori x, y, z, mm"), triple(p["adjustment"]["a_posteriori"]["std_mm"], 3));
+        }
 
-    html += heading(tr("Deviation from the drawing (ship frame)"));
-    html += row(tr("dx1, dy1, dz1, mm"), triple(p["deviation"]["d_mm"], 3));
-    html += row(tr("|d|, mm"), number(p["deviation"]["norm_mm"], 3));
+        html += heading(tr("Deviation from the drawing (ship frame)"));
+        html += row(tr("dx1, dy1, dz1, mm"), triple(p["deviation"]["d_mm"], 3));
+        html += row(tr("|d|, mm"), number(p["deviation"]["norm_mm"], 3));
+        if (p.contains("deviation_fitted_pose"))
+        {
+            html += row(tr("to the fitted pose dx1, dy1, dz1, mm"), triple(p["deviation_fitted_pose"]["d_mm"], 3));
+            html += row(tr("to the fitted pose |d|, mm"), number(p["deviation_fitted_pose"]["norm_mm"], 3));
+        }
+    }
 
     const verstak::Json& worst = p["worst_case"];
     html += heading(tr("Worst case of (7), all sign combinations (dock frame)"));

@@ -67,7 +67,7 @@ def case_dock_adjustment(cli, src, work):
     """The adjustment's residual table: one row per angle and station coordinate, the
     redundancy numbers summing to n − u, residuals in arc-seconds; the three solutions."""
     out = os.path.join(work, "out")
-    run(cli, "dock", "run", variant(src, work, "network", lambda s: None), "--out", out, "--quiet")
+    run(cli, "dock", "run", variant(src, work, "network", lambda s: None), "--out", out, "--quiet", "--no-figures")
     with open(os.path.join(out, "result.json"), encoding="utf-8") as f:
         result = json.load(f)
     adjustment = result["adjustment"]
@@ -93,7 +93,8 @@ def case_dock_not_measured(cli, src, work):
     """Without measured angles no point has a deviation: 'not measured' in the results table and
     in result.json, never 0 mm."""
     out = os.path.join(work, "out")
-    run(cli, "dock", "run", variant(src, work, "planning", lambda s: s.pop("measured_angles")), "--out", out, "--quiet")
+    run(cli, "dock", "run", variant(src, work, "planning", lambda s: s.pop("measured_angles")), "--out", out, "--quiet",
+        "--no-figures")
     with open(os.path.join(out, "result.json"), encoding="utf-8") as f:
         result = json.load(f)
     for p in result["points"]:

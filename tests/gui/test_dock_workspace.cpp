@@ -15,6 +15,7 @@
 #include "shell/MainWindow.h"
 
 #include <QFile>
+#include <QLabel>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -26,6 +27,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace {
 
@@ -251,6 +253,9 @@ private slots:
         QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, QPoint(5, view->height() / 2));
         QCOMPARE(dock->pointDetails()->currentItem(), QStringLiteral("P3"));
 
+        if (const QByteArray shot = qgetenv("VERSTAK_SCREENSHOT"); !shot.isEmpty())
+            QVERIFY(window.grab().save(QString::fromLocal8Bit(shot)));
+
         // ---- report ----
         QVERIFY2(dock->writeReport(dir.filePath("report.pdf"), &error), qPrintable(error));
         QCOMPARE(fileStart(dir.filePath("report.pdf"), 5), QByteArray("%PDF-"));
@@ -315,6 +320,118 @@ private slots:
         dock->undoStack()->undo();
         QCOMPARE(dock->study(), original);
         QTRY_VERIFY_WITH_TIMEOUT(!dock->taskRunner()->isRunning(), 120000);
+    }
+
+    void adjustmentResidualsAndPlausibility()
+    {
+        MainWindow window;
+        window.resize(1500, 950);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        DockWorkspace* dock = openAndRun(window, "network.json");
+        QVERIFY(dock);
+        const verstak::Json result = dock->lastOutput().result;
+
+        // The residuals table: one row per angle and per given station coordinate, the
+        // core's residuals in arc-seconds and its w-tests.
+        QTableWidget* residuals = dock->results()->table(QStringLiteral("residuals"));
+        QVERIFY(residuals);
+        const verstak::Json& observations = result["adjustment"]["observations"];
+        QCOMPARE(residuals->rowCount(), static_cast<int>(observations.size()));
+        QCOMPARE(residuals->rowCount(), 12 * 2 + 2 * 3);
+        for (int row = 0; row < residuals->rowCount(); ++row)
+        {
+            const verstak::Json& o = observations[static_cast<std::size_t>(row)];
+            if (!o.contains("residual_arcsec"))
+                continue;
+            QCOMPARE(residuals->item(row, 0)->text().toInt(), o["line"].get<int>());
+            QCOMPARE(residuals->item(row, 4)->text(),
+                     QString::fromStdString(verstak::formatNumber(o["residual_arcsec"].get<double>(), 3)));
+            QCOMPARE(residuals->item(row, 7)->text(),
+                     QString::fromStdString(verstak::formatNumber(o["w"].get<double>(), 3)));
+        }
+        QVERIFY2(dock->adjustmentSummary().contains(QStringLiteral("σ̂0²")), qPrintable(dock->adjustmentSummary()));
+        QVERIFY2(dock->adjustmentSummary().contains(QStringLiteral("passed")), qPrintable(dock->adjustmentSummary()));
+        QVERIFY(dock->plausibilityWarning().isEmpty());
+        QVERIFY(dock->results()->table(QStringLiteral("solutions")));
+        QVERIFY(dock->results()->table(QStringLiteral("pose_fit")));
+        QVERIFY(dock->results()->plot(QStringLiteral("w_tests")));
+
+        // A deliberately unconverted file: surveying azimuths (α = 90° − A) imported as the
+        // workbench's A. The run still shows its numbers, and says loudly they are wrong.
+        QTemporaryDir dir;
+        QByteArray text = "# angles from the total station, azimuth from north\n";
+        // The shipped measurements as a surveyor's azimuths.
+        const std::string csv = dock->study()["measured_angles"]["csv"].get<std::string>();
+        std::istringstream lines(csv);
+        std::string line;
+        std::getline(lines, line); // header
+        while (std::getline(lines, line))
+        {
+            const QStringList cells = QString::fromStdString(line).split(QLatin1Char(','));
+            const double alpha = std::fmod(90.0 - cells[2].toDouble() + 360.0, 360.0);
+            text += (cells[0] + QLatin1Char(',') + cells[1] + QLatin1Char(',') + QString::number(alpha, 'f', 8) +
+                     QLatin1Char(',') + cells[3] + QLatin1Char('\n')).toUtf8();
+        }
+        const QString path = writeFile(dir, QStringLiteral("azimuths.csv"), text);
+        QVERIFY2(dock->importMeasuredAngles(path), qPrintable(dock->measuredMessage()));
+        QTRY_VERIFY_WITH_TIMEOUT(!dock->taskRunner()->isRunning() && !dock->plausibilityWarning().isEmpty(), 120000);
+        const QString warning = dock->plausibilityWarning();
+        QVERIFY2(warning.contains(QStringLiteral("surveying azimuths")), qPrintable(warning));
+        QVERIFY(dock->findChild<QLabel*>(QStringLiteral("plausibilityWarning"))->isVisible());
+        QVERIFY(dock->results()->table(QStringLiteral("plausibility")));
+        // Read as what they are, they give the shipped points again and the warning goes.
+        QVERIFY2(dock->importMeasuredAngles(path, {{"horizontal", "azimuth"}}), qPrintable(dock->measuredMessage()));
+        QTRY_VERIFY_WITH_TIMEOUT(!dock->taskRunner()->isRunning() && dock->plausibilityWarning().isEmpty() &&
+                                     dock->lastOutput().result["points"][0]["measured"] == true,
+                                 120000);
+        const verstak::Json& again = dock->lastOutput().result["points"];
+        for (std::size_t i = 0; i < again.size(); ++i)
+            QVERIFY(std::abs(again[i]["intersection"]["x_m"].get<double>() -
+                             result["points"][i]["intersection"]["x_m"].get<double>()) < 1e-6);
+        QTRY_VERIFY_WITH_TIMEOUT(!dock->taskRunner()->isRunning(), 120000);
+    }
+
+    void notMeasuredPoints()
+    {
+        MainWindow window;
+        window.resize(1500, 950);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        DockWorkspace* dock = openAndRun(window, "network.json");
+        QVERIFY(dock);
+        QVERIFY(dock->clearMeasuredAngles());
+        QTRY_VERIFY_WITH_TIMEOUT(!dock->taskRunner()->isRunning() &&
+                                     dock->lastOutput().result["points"][0]["measured"] == false,
+                                 120000);
+        const verstak::Json& result = dock->lastOutput().result;
+        // Never a deviation of 0 mm: the tables say "not measured".
+        QTableWidget* results = dock->results()->table(QStringLiteral("results"));
+        QVERIFY(results);
+        for (int row = 0; row < results->rowCount(); ++row)
+        {
+            QCOMPARE(results->item(row, 1)->text(), QStringLiteral("not measured"));
+            QCOMPARE(results->item(row, 8)->text(), QStringLiteral("not measured"));
+        }
+        QVERIFY(!dock->results()->table(QStringLiteral("residuals")));
+        // The 3D view draws P3 grey at its drawing position, labelled so; a click shows it
+        // as not measured, with no deviation.
+        VtkView* view = dock->sceneView();
+        QTRY_VERIFY_WITH_TIMEOUT(view->renderedFrameCount() > 0, 20000);
+        const verstak::Json* p3 = findPoint(result, "P3");
+        QVERIFY(p3);
+        const QPointF at = view->widgetPosition({(*p3)["nominal_dock_m"][0].get<double>(),
+                                                 (*p3)["nominal_dock_m"][1].get<double>(),
+                                                 (*p3)["nominal_dock_m"][2].get<double>()});
+        QCOMPARE(view->pickAt(at.toPoint()), QStringLiteral("P3 (not measured)"));
+        QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, at.toPoint());
+        QCOMPARE(dock->pointDetails()->currentItem(), QStringLiteral("P3"));
+        const QString details = dock->pointDetails()->text();
+        QVERIFY2(details.contains(QStringLiteral("Not measured")), qPrintable(details));
+        QVERIFY2(!details.contains(QStringLiteral("Deviation")), qPrintable(details));
+        QVERIFY2(dock->adjustmentSummary().contains(QStringLiteral("No adjustment")), qPrintable(dock->adjustmentSummary()));
+        if (const QByteArray shot = qgetenv("VERSTAK_SCREENSHOT_PLANNING"); !shot.isEmpty())
+            QVERIFY(window.grab().save(QString::fromLocal8Bit(shot)));
     }
 
     void isolatedExampleTiesBases()
