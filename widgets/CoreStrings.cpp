@@ -69,37 +69,67 @@ namespace {
     QT_TRANSLATE_NOOP("core", "start, h"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "tag"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "time, h"), // core/column/run.cpp
-    QT_TRANSLATE_NOOP("core", "Dock — ship structure measurement with theodolites"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Dock, blocks, stations and lines of sight"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Horizontal intersection error vs intersection angle γ"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Intersection, deviation from the drawing (ship frame) and errors (dock frame)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Monte Carlo seed"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Placement heat map"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Setting-out angles"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "best position"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "cannot sight the point"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "common points"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "dock floor"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "dock walls"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "error, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "geodetic network"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "isolated bases (Helmert tie)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "lines of sight"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "miss, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "placement heat map"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "point"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "point error √tr C, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "pose a, b, c (m)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "pose ψ, ϑ, γ (°)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "pre-dock area"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "station"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "station error limits (mm)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst case max |Δ|"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst x, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst y, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst z, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "σ x/y/z lin, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "√tr C (first order)"), // core/dock/run.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo seed"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "common points"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "curvature and refraction"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "geodetic network"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "isolated bases (Helmert tie)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "measured angles"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "no redundancy"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "pose a, b, c (m)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "pose ψ, ϑ, γ (°)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station error limits (mm)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station x"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station y"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station z"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "suspect observation (w-test)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "not measured"), // core/dock/output_parts.h
+    QT_TRANSLATE_NOOP("core", "Deviations from the drawing (ship frame): entered pose and fitted pose"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Hz to set, °"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Implausible measurements"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Measured points (dock frame) and their intersection geometry"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Placement heat map"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Setting-out angles (each station in its own frame)"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Three answers on the same data: adjustment, minimum distance, plane intersection + trigonometric heights"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "adjusted x, m"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "adjusted y, m"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "adjusted z, m"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "angle"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "azimuth α (from north)"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "error, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "fitted |d|, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "fitted − entered"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "height spread, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "lateral, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "likely cause"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "line"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "min. distance − adj. x/y/z, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "miss, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "none of the usual mistakes explains it"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "not used (station subset)"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "plane + trig. − adj. x/y/z, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "point"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "problem"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "station"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "test"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "worst x, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "worst y, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "worst z, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "zenith z"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "γ plan, °"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "σ x/y/z lin, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Data snooping: |w| of every observation (Baarda)"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "Dock, blocks, stations and lines of sight"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "Horizontal intersection error vs intersection angle γ in plan"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "a posteriori (adjustment)"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "best position"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "dock floor"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "dock walls"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "lines of sight"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "point error √tr C, mm"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "pre-dock area"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "worst case max |Δ|"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "√tr C (first order)"), // core/dock/output_views.cpp
     QT_TRANSLATE_NOOP("core", "Rhs,hj (rad)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' / C'ref (normalised)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' ref"), // core/lamps/figures.cpp
@@ -152,6 +182,37 @@ namespace {
     QT_TRANSLATE_NOOP("core", "flux, lm"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "life, h"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "note"), // core/lamps/run.cpp
+    QT_TRANSLATE_NOOP("core", "Amplitude spectrum of each state (its last record)"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Analysis time and latency per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Band powers per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Features per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Plasma — monitoring channel of low-temperature plasma hardening"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Process state per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "RMS in band, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Run summary"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Scripted state changes and their detection"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Spectral features per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "State changes (alarms)"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "alarm"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "amplitude, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "analysis per record, mean / max"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "centroid, kHz"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "delay, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "detected at, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "distance"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "dropped samples"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "frequency, Hz"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "from"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "latency per record, mean / max"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "mean current, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "missed"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "nearest"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "power, mA²"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "sample rate"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "scripted at, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "state"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "state index"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "yes"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "Accumulated cost J(t) = ½∫(xᵀQx + uᵀRu)dt"), // core/sdre/run.cpp
     QT_TRANSLATE_NOOP("core", "Closed-loop spectral abscissa max Re λ(A(x) − B(x)K(x))"), // core/sdre/run.cpp
     QT_TRANSLATE_NOOP("core", "Control u(t)"), // core/sdre/run.cpp

@@ -1,5 +1,7 @@
 #include "ResultsView.h"
 
+#include <algorithm>
+
 #include "CoreText.h"
 #include "FigureExport.h"
 #include "PlotView.h"
@@ -162,7 +164,10 @@ void ResultsView::fillTable(QTableWidget* view, const verstak::Table& table)
     for (std::size_t i = 0; i < table.rows.size(); ++i)
         for (std::size_t k = 0; k < table.rows[i].size() && k < table.columns.size(); ++k)
         {
-            auto* item = new QTableWidgetItem(QString::fromStdString(table.rows[i][k]));
+            // Words without numbers ("not measured") are the core's text too; numbers pass as they are.
+            const std::string& cell = table.rows[i][k];
+            const bool words = std::none_of(cell.begin(), cell.end(), [](char c) { return c >= '0' && c <= '9'; });
+            auto* item = new QTableWidgetItem(words ? coreText(cell) : QString::fromStdString(cell));
             if (k > 0)
                 item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             view->setItem(static_cast<int>(i), static_cast<int>(k), item);

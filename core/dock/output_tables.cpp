@@ -17,8 +17,8 @@ Table settingOutTable(const Study& study, const Result& result)
 {
     const bool circle = std::any_of(result.orientations.begin(), result.orientations.end(),
                                     [](const auto& w) { return w.has_value(); });
-    Table t{"setting_out", "Setting-out angles (each station in its own frame)",
-            {"point", "station", "A, °", "φ, °", "azimuth α (from north)", "zenith z"}, {}, true};
+    Table t{"setting_out", "Setting-out angles (each station in its own frame)", {}, {}, true};
+    t.columns = {"point", "station", "A, °", "φ, °", "azimuth α (from north)", "zenith z"};
     if (circle)
         t.columns.push_back("Hz to set, °");
     for (const auto& p : result.points)
@@ -133,9 +133,10 @@ Table residualsTable(const Study& study, const Result& result)
     Table t{"residuals",
             "Residuals of the adjustment (v = adjusted − observed), redundancy numbers and w-tests (|w| > " +
                 formatNumber(a.wCritical, 3) + " rejected)",
-            {"line", "point", "station", "angle", "v, ″", "lateral, mm", "r", "w", "test"},
+            {},
             {},
             true};
+    t.columns = {"line", "point", "station", "angle", "v, ″", "lateral, mm", "r", "w", "test"};
     for (std::size_t i = 0; i < a.observations.size(); ++i)
     {
         const AdjustedObservation& o = a.observations[i];
@@ -144,7 +145,7 @@ Table residualsTable(const Study& study, const Result& result)
         if (!o.w)
             verdict = "not checked (r ≈ 0)";
         else if (std::abs(*o.w) > a.wCritical)
-            verdict = a.suspect && *a.suspect == i ? "SUSPECT" : "rejected";
+            verdict = a.suspect && *a.suspect == i ? "suspect" : "rejected";
         t.rows.push_back({angle ? std::to_string(study.measured[o.row].line) : "",
                           o.backsight ? o.target + " (backsight)" : o.target, study.stations[o.station].name,
                           observationKindId(o.kind),

@@ -2,6 +2,77 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ru" sourcelanguage="en">
 <context>
+    <name>AngleImportDialog</name>
+    <message>
+        <source>Import measured angles</source>
+        <translation>Импорт измеренных углов</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <source>A: from +x towards +y (counter-clockwise)</source>
+        <translation>A: от оси +x к +y (против часовой стрелки)</translation>
+    </message>
+    <message>
+        <source>surveying azimuth α: from north (+y) clockwise</source>
+        <translation>дирекционный угол (азимут) α: от севера (+y) по часовой стрелке</translation>
+    </message>
+    <message>
+        <source>Hz: raw horizontal-circle readings (clockwise) with backsights</source>
+        <translation>Hz: отсчёты по горизонтальному кругу (по часовой стрелке) с ориентированием на известные пункты</translation>
+    </message>
+    <message>
+        <source>φ: elevation above the horizon</source>
+        <translation>φ: угол наклона над горизонтом</translation>
+    </message>
+    <message>
+        <source>z: zenith angle</source>
+        <translation>z: зенитное расстояние</translation>
+    </message>
+    <message>
+        <source>degrees (41.9476 or 41°56&apos;51.4&quot; or 41 56 51.4)</source>
+        <translation>градусы (41.9476, или 41°56&apos;51.4&quot;, или 41 56 51.4)</translation>
+    </message>
+    <message>
+        <source>gon (400 to the circle)</source>
+        <translation>гоны (400 на окружность)</translation>
+    </message>
+    <message>
+        <source>Horizontal angle</source>
+        <translation>Горизонтальный угол</translation>
+    </message>
+    <message>
+        <source>   in</source>
+        <translation>   в</translation>
+    </message>
+    <message>
+        <source>Vertical angle</source>
+        <translation>Вертикальный угол</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Rows: &lt;b&gt;point, station, horizontal, vertical&lt;/b&gt;, separated by &apos;,&apos;, &apos;;&apos; or tab (with &apos;;&apos; or tab a decimal comma is fine); &apos;#&apos; starts a comment. The workbench&apos;s own convention is A from the +x axis towards +y and φ up from the horizon; a surveying azimuth α counts from north (+y) clockwise, so A = 90° − α, and the zenith angle z = 90° − φ. Circle readings Hz need a backsight from every station to a known point (a row whose point is another station, or a common point on the network): the station&apos;s orientation is solved in the adjustment.&lt;/p&gt;&lt;p&gt;A header line names the columns in any order and overrides the choice above: point, station, A / azimuth / hz and phi / zenith, each with _deg, _dms or _gon (e.g. &lt;tt&gt;point,station,hz_gon,zenith_gon&lt;/tt&gt;).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Строки: &lt;b&gt;точка, станция, горизонтальный, вертикальный угол&lt;/b&gt;, через &apos;,&apos;, &apos;;&apos; или табуляцию (с &apos;;&apos; или табуляцией допустима десятичная запятая); &apos;#&apos; начинает комментарий. Собственное соглашение программы: азимут A от оси +x к +y и угол наклона φ вверх от горизонта; дирекционный угол α отсчитывается от севера (+y) по часовой стрелке, поэтому A = 90° − α, а зенитное расстояние z = 90° − φ. Для отсчётов по кругу Hz с каждой станции нужно визирование на известный пункт (строка, где точка — другая станция или общая точка сети): ориентирование станции находится в уравнивании.&lt;/p&gt;&lt;p&gt;Строка заголовка называет столбцы в любом порядке и имеет приоритет над выбором выше: point, station, A / azimuth / hz и phi / zenith, каждый с _deg, _dms или _gon (например, &lt;tt&gt;point,station,hz_gon,zenith_gon&lt;/tt&gt;).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>The first lines of the file appear here.</source>
+        <translation>Здесь показываются первые строки файла.</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Импортировать</translation>
+    </message>
+    <message>
+        <source>Measured angles (*.csv *.tsv *.txt);;All files (*)</source>
+        <translation>Измеренные углы (*.csv *.tsv *.txt);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>(cannot read %1)</source>
+        <translation>(не удаётся прочитать %1)</translation>
+    </message>
+</context>
+<context>
     <name>DockWorkspace</name>
     <message>
         <source>uniform on ±limit</source>
@@ -186,26 +257,6 @@
     <message>
         <source>Measured angles</source>
         <translation>Измеренные углы</translation>
-    </message>
-    <message>
-        <source>A, °</source>
-        <translation>A, °</translation>
-    </message>
-    <message>
-        <source>φ, °</source>
-        <translation>φ, °</translation>
-    </message>
-    <message>
-        <source>Import CSV…</source>
-        <translation>Импорт CSV…</translation>
-    </message>
-    <message>
-        <source>Columns point, station, A_deg, phi_deg separated by &apos;,&apos;, &apos;;&apos; or tab (decimal comma with &apos;;&apos; or tab); a header line and # comments are allowed</source>
-        <translation>Столбцы point, station, A_deg, phi_deg через «,», «;» или табуляцию (десятичная запятая — при «;» или табуляции); допускаются строка заголовка и комментарии #</translation>
-    </message>
-    <message>
-        <source>Clear</source>
-        <translation>Очистить</translation>
     </message>
     <message>
         <source>Analysis</source>
@@ -396,14 +447,6 @@
         <translation>Эллипсоиды ×%1</translation>
     </message>
     <message>
-        <source>Import measured angles</source>
-        <translation>Импорт измеренных углов</translation>
-    </message>
-    <message>
-        <source>Measured angles (*.csv *.tsv *.txt);;All files (*)</source>
-        <translation>Измеренные углы (*.csv *.tsv *.txt);;Все файлы (*)</translation>
-    </message>
-    <message>
         <source>Not imported: %1</source>
         <translation>Не импортировано: %1</translation>
     </message>
@@ -432,12 +475,205 @@
         <translation>очистка измеренных углов</translation>
     </message>
     <message>
-        <source>No measured angles: the intersections use the setting-out angles. Import a CSV file of the angles read on the instruments.</source>
-        <translation>Измеренных углов нет: засечки строятся по разбивочным углам. Импортируйте CSV-файл с отсчётами углов на приборах.</translation>
+        <source>Dock</source>
+        <translation>Док</translation>
+    </message>
+    <message>
+        <source>Solution</source>
+        <translation>Решение</translation>
+    </message>
+    <message>
+        <source>least-squares adjustment (angle space)</source>
+        <translation>уравнивание по МНК (по углам)</translation>
+    </message>
+    <message>
+        <source>minimum distance between the lines of sight</source>
+        <translation>минимум расстояний до визирных лучей</translation>
+    </message>
+    <message>
+        <source>plane intersection + trigonometric heights</source>
+        <translation>плановая засечка + тригонометрическое нивелирование</translation>
+    </message>
+    <message>
+        <source>The answer the deviations, the pose fit and the 3D view use; all three are computed and compared in the Solutions table</source>
+        <translation>Решение, по которому считаются отклонения, подбор положения и 3D-вид; вычисляются все три и сравниваются в таблице решений</translation>
+    </message>
+    <message>
+        <source>Points from</source>
+        <translation>Точки по</translation>
+    </message>
+    <message>
+        <source>equal</source>
+        <translation>равные</translation>
+    </message>
+    <message>
+        <source>1/d</source>
+        <translation>1/d</translation>
+    </message>
+    <message>
+        <source>1/d² (angle space to first order)</source>
+        <translation>1/d² (в первом порядке как по углам)</translation>
+    </message>
+    <message>
+        <source>Weights of the lines of sight in the minimum-distance solution, d the distance to the point</source>
+        <translation>Веса визирных лучей в решении по минимуму расстояний, d — расстояние до точки</translation>
+    </message>
+    <message>
+        <source>minimum distance weights</source>
+        <translation>веса минимума расстояний</translation>
+    </message>
+    <message>
+        <source>correct vertical angles for Earth curvature and refraction</source>
+        <translation>поправки вертикальных углов за кривизну Земли и рефракцию</translation>
+    </message>
+    <message>
+        <source>Refraction coefficient k: tan φ = (Δz − (1 − k) ρ² / 2R) / ρ, R = 6371 km</source>
+        <translation>Коэффициент рефракции k: tg φ = (Δz − (1 − k) ρ² / 2R) / ρ, R = 6371 км</translation>
+    </message>
+    <message>
+        <source>   refraction coefficient k</source>
+        <translation>   коэффициент рефракции k</translation>
+    </message>
+    <message>
+        <source>Level of the two-sided χ² test of the variance factor σ̂0²</source>
+        <translation>Уровень двустороннего критерия χ² для коэффициента дисперсии σ̂0²</translation>
+    </message>
+    <message>
+        <source>global test level α</source>
+        <translation>уровень глобального теста α</translation>
+    </message>
+    <message>
+        <source>Change solution</source>
+        <translation>изменение решения</translation>
+    </message>
+    <message>
+        <source>not a file</source>
+        <translation>не файл</translation>
+    </message>
+    <message>
+        <source>Likely cause: %1</source>
+        <translation>Вероятная причина: %1</translation>
+    </message>
+    <message>
+        <source>⚠ Implausible measurements — do not trust these points:
+%1</source>
+        <translation>⚠ Неправдоподобные измерения — этим точкам доверять нельзя:
+%1</translation>
+    </message>
+    <message>
+        <source>No adjustment: no point is measured from two stations.</source>
+        <translation>Уравнивания нет: ни одна точка не измерена с двух станций.</translation>
+    </message>
+    <message>
+        <source>Adjustment: no redundancy, nothing is checked.</source>
+        <translation>Уравнивание: избыточных измерений нет, ничего не проверяется.</translation>
+    </message>
+    <message>
+        <source>Adjustment: σ̂0² = %1 (r = %2); global test %3 at α = %4 (χ² in [%5, %6]).</source>
+        <translation>Уравнивание: σ̂0² = %1 (r = %2); глобальный тест %3 при α = %4 (χ² в [%5, %6]).</translation>
+    </message>
+    <message>
+        <source>passed</source>
+        <translation>пройден</translation>
+    </message>
+    <message>
+        <source>FAILED</source>
+        <translation>НЕ ПРОЙДЕН</translation>
+    </message>
+    <message>
+        <source>Suspect (w-test): %1.</source>
+        <translation>Подозрительное измерение (w-тест): %1.</translation>
+    </message>
+    <message>
+        <source>No suspect observation (w-test).</source>
+        <translation>Подозрительных измерений нет (w-тест).</translation>
+    </message>
+</context>
+<context>
+    <name>MeasuredAnglesBox</name>
+    <message>
+        <source>Measured angles</source>
+        <translation>Измеренные углы</translation>
+    </message>
+    <message>
+        <source>Import CSV…</source>
+        <translation>Импорт CSV…</translation>
+    </message>
+    <message>
+        <source>Rows point, station, horizontal, vertical separated by &apos;,&apos;, &apos;;&apos; or tab; choose how the angles are given (A or azimuth or circle readings, elevation or zenith, degrees or gon)</source>
+        <translation>Строки: точка, станция, горизонтальный, вертикальный угол через &apos;,&apos;, &apos;;&apos; или табуляцию; выберите, как заданы углы (A, азимут или отсчёты по кругу; угол наклона или зенитное расстояние; градусы или гоны)</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Очистить</translation>
+    </message>
+    <message>
+        <source>line</source>
+        <translation>строка</translation>
+    </message>
+    <message>
+        <source>point</source>
+        <translation>точка</translation>
+    </message>
+    <message>
+        <source>station</source>
+        <translation>станция</translation>
+    </message>
+    <message>
+        <source>horizontal, °</source>
+        <translation>горизонтальный, °</translation>
+    </message>
+    <message>
+        <source>vertical, °</source>
+        <translation>вертикальный, °</translation>
+    </message>
+    <message>
+        <source>No measured angles: the points are not measured (the error analysis is the plan). Import a CSV file of the angles read on the instruments.</source>
+        <translation>Измеренных углов нет: точки не измерены (анализ ошибок — это план). Импортируйте CSV-файл с углами, снятыми с приборов.</translation>
     </message>
     <message>
         <source>The measured angles cannot be read until the study is valid (see below).</source>
         <translation>Измеренные углы нельзя прочитать, пока исследование некорректно (см. ниже).</translation>
+    </message>
+    <message>
+        <source>A, °</source>
+        <translation>A, °</translation>
+    </message>
+    <message>
+        <source>azimuth α, °</source>
+        <translation>азимут α, °</translation>
+    </message>
+    <message>
+        <source>circle Hz, °</source>
+        <translation>отсчёт Hz, °</translation>
+    </message>
+    <message>
+        <source>φ, °</source>
+        <translation>φ, °</translation>
+    </message>
+    <message>
+        <source>zenith z, °</source>
+        <translation>зенитное z, °</translation>
+    </message>
+    <message>
+        <source>Read as A (from +x towards +y) and %1.</source>
+        <translation>Прочитаны как A (от +x к +y) и %1.</translation>
+    </message>
+    <message>
+        <source>φ (elevation)</source>
+        <translation>φ (угол наклона)</translation>
+    </message>
+    <message>
+        <source>z (zenith angle)</source>
+        <translation>z (зенитное расстояние)</translation>
+    </message>
+    <message>
+        <source>Read as surveying azimuths α (from north = +y, clockwise; A = 90° − α) and %1.</source>
+        <translation>Прочитаны как азимуты α (от севера = +y по часовой стрелке; A = 90° − α) и %1.</translation>
+    </message>
+    <message>
+        <source>Read as horizontal-circle readings Hz (A = ω − Hz, ω from the backsights) and %1.</source>
+        <translation>Прочитаны как отсчёты по горизонтальному кругу Hz (A = ω − Hz, ω по ориентирным направлениям) и %1.</translation>
     </message>
     <message numerus="yes">
         <source>%n measured angle(s) from %1.</source>
@@ -454,10 +690,6 @@
             <numerusform>%n измеренных угла, хранятся в исследовании.</numerusform>
             <numerusform>%n измеренных углов, хранятся в исследовании.</numerusform>
         </translation>
-    </message>
-    <message>
-        <source>Dock</source>
-        <translation>Док</translation>
     </message>
 </context>
 <context>
@@ -499,24 +731,12 @@
         <translation>%1: A, φ, °</translation>
     </message>
     <message>
-        <source>Intersection of the measured lines of sight</source>
-        <translation>Засечка по измеренным визирным лучам</translation>
-    </message>
-    <message>
-        <source>Intersection (setting-out angles: not measured)</source>
-        <translation>Засечка (по разбивочным углам: не измерено)</translation>
-    </message>
-    <message>
         <source>x, y, z, m</source>
         <translation>x, y, z, м</translation>
     </message>
     <message>
         <source>miss distance, mm</source>
         <translation>расхождение лучей, мм</translation>
-    </message>
-    <message>
-        <source>intersection angle γ, °</source>
-        <translation>угол засечки γ, °</translation>
     </message>
     <message>
         <source>Deviation from the drawing (ship frame)</source>
@@ -585,6 +805,50 @@
     <message>
         <source>Common point %1</source>
         <translation>Общая точка %1</translation>
+    </message>
+    <message>
+        <source>Not measured</source>
+        <translation>Не измерена</translation>
+    </message>
+    <message>
+        <source>measured lines of sight</source>
+        <translation>измеренных визирных лучей</translation>
+    </message>
+    <message>
+        <source> (2 needed)</source>
+        <translation> (нужно 2)</translation>
+    </message>
+    <message>
+        <source>intersection angle γ (plan), °</source>
+        <translation>угол засечки γ (в плане), °</translation>
+    </message>
+    <message>
+        <source>Measured point (%1)</source>
+        <translation>Измеренная точка (%1)</translation>
+    </message>
+    <message>
+        <source>minimum distance − adjustment, mm</source>
+        <translation>минимум расстояний − уравнивание, мм</translation>
+    </message>
+    <message>
+        <source>plane + trig. heights − adjustment, mm</source>
+        <translation>плановая + тригоном. высоты − уравнивание, мм</translation>
+    </message>
+    <message>
+        <source>σ a priori x, y, z, mm</source>
+        <translation>σ априорная x, y, z, мм</translation>
+    </message>
+    <message>
+        <source>σ a posteriori x, y, z, mm</source>
+        <translation>σ апостериорная x, y, z, мм</translation>
+    </message>
+    <message>
+        <source>to the fitted pose dx1, dy1, dz1, mm</source>
+        <translation>к подобранному положению dx1, dy1, dz1, мм</translation>
+    </message>
+    <message>
+        <source>to the fitted pose |d|, mm</source>
+        <translation>к подобранному положению |d|, мм</translation>
     </message>
 </context>
 </TS>

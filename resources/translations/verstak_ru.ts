@@ -668,20 +668,8 @@
         <translation>время, ч</translation>
     </message>
     <message>
-        <source>Dock — ship structure measurement with theodolites</source>
-        <translation>Док — измерение корпусных конструкций теодолитами</translation>
-    </message>
-    <message>
         <source>Dock, blocks, stations and lines of sight</source>
         <translation>Док, секции, станции и визирные лучи</translation>
-    </message>
-    <message>
-        <source>Horizontal intersection error vs intersection angle γ</source>
-        <translation>Горизонтальная погрешность засечки в зависимости от угла засечки γ</translation>
-    </message>
-    <message>
-        <source>Intersection, deviation from the drawing (ship frame) and errors (dock frame)</source>
-        <translation>Засечка, отклонение от чертежа (судовая система) и погрешности (доковая система)</translation>
     </message>
     <message>
         <source>Monte Carlo seed</source>
@@ -692,16 +680,8 @@
         <translation>Тепловая карта расстановки</translation>
     </message>
     <message>
-        <source>Setting-out angles</source>
-        <translation>Разбивочные углы</translation>
-    </message>
-    <message>
         <source>best position</source>
         <translation>лучшее положение</translation>
-    </message>
-    <message>
-        <source>cannot sight the point</source>
-        <translation>точка не видна</translation>
     </message>
     <message>
         <source>common points</source>
@@ -734,10 +714,6 @@
     <message>
         <source>miss, mm</source>
         <translation>промах, мм</translation>
-    </message>
-    <message>
-        <source>placement heat map</source>
-        <translation>тепловая карта расстановки</translation>
     </message>
     <message>
         <source>point error √tr C, mm</source>
@@ -1098,6 +1074,274 @@
     <message>
         <source>warning</source>
         <translation>предупреждение</translation>
+    </message>
+    <message>
+        <source>curvature and refraction</source>
+        <translation>кривизна Земли и рефракция</translation>
+    </message>
+    <message>
+        <source>measured angles</source>
+        <translation>измеренные углы</translation>
+    </message>
+    <message>
+        <source>no redundancy</source>
+        <translation>нет избыточных измерений</translation>
+    </message>
+    <message>
+        <source>station x</source>
+        <translation>станция x</translation>
+    </message>
+    <message>
+        <source>station y</source>
+        <translation>станция y</translation>
+    </message>
+    <message>
+        <source>station z</source>
+        <translation>станция z</translation>
+    </message>
+    <message>
+        <source>suspect observation (w-test)</source>
+        <translation>подозрительное измерение (w-тест)</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>не измерена</translation>
+    </message>
+    <message>
+        <source>Deviations from the drawing (ship frame): entered pose and fitted pose</source>
+        <translation>Отклонения от чертежа (система судна): при заданном и при подобранном положении</translation>
+    </message>
+    <message>
+        <source>Hz to set, °</source>
+        <translation>Hz для установки, °</translation>
+    </message>
+    <message>
+        <source>Implausible measurements</source>
+        <translation>Неправдоподобные измерения</translation>
+    </message>
+    <message>
+        <source>Measured points (dock frame) and their intersection geometry</source>
+        <translation>Измеренные точки (система дока) и геометрия засечки</translation>
+    </message>
+    <message>
+        <source>Setting-out angles (each station in its own frame)</source>
+        <translation>Углы разбивки (каждая станция в своей системе)</translation>
+    </message>
+    <message>
+        <source>Three answers on the same data: adjustment, minimum distance, plane intersection + trigonometric heights</source>
+        <translation>Три решения по одним данным: уравнивание, минимум расстояний, плановая засечка + тригонометрические высоты</translation>
+    </message>
+    <message>
+        <source>adjusted x, m</source>
+        <translation>уравненная x, м</translation>
+    </message>
+    <message>
+        <source>adjusted y, m</source>
+        <translation>уравненная y, м</translation>
+    </message>
+    <message>
+        <source>adjusted z, m</source>
+        <translation>уравненная z, м</translation>
+    </message>
+    <message>
+        <source>angle</source>
+        <translation>угол</translation>
+    </message>
+    <message>
+        <source>azimuth α (from north)</source>
+        <translation>азимут α (от севера)</translation>
+    </message>
+    <message>
+        <source>fitted |d|, mm</source>
+        <translation>подобр. |d|, мм</translation>
+    </message>
+    <message>
+        <source>fitted − entered</source>
+        <translation>подобранное − заданное</translation>
+    </message>
+    <message>
+        <source>height spread, mm</source>
+        <translation>разброс высот, мм</translation>
+    </message>
+    <message>
+        <source>lateral, mm</source>
+        <translation>поперечное, мм</translation>
+    </message>
+    <message>
+        <source>likely cause</source>
+        <translation>вероятная причина</translation>
+    </message>
+    <message>
+        <source>line</source>
+        <translation>строка</translation>
+    </message>
+    <message>
+        <source>min. distance − adj. x/y/z, mm</source>
+        <translation>мин. расст. − уравн. x/y/z, мм</translation>
+    </message>
+    <message>
+        <source>none of the usual mistakes explains it</source>
+        <translation>ни одна из обычных ошибок этого не объясняет</translation>
+    </message>
+    <message>
+        <source>not used (station subset)</source>
+        <translation>не используется (набор станций точки)</translation>
+    </message>
+    <message>
+        <source>plane + trig. − adj. x/y/z, mm</source>
+        <translation>план + тригон. − уравн. x/y/z, мм</translation>
+    </message>
+    <message>
+        <source>problem</source>
+        <translation>проблема</translation>
+    </message>
+    <message>
+        <source>test</source>
+        <translation>тест</translation>
+    </message>
+    <message>
+        <source>zenith z</source>
+        <translation>зенитное z</translation>
+    </message>
+    <message>
+        <source>γ plan, °</source>
+        <translation>γ в плане, °</translation>
+    </message>
+    <message>
+        <source>Data snooping: |w| of every observation (Baarda)</source>
+        <translation>Поиск грубых ошибок: |w| каждого измерения (Баарда)</translation>
+    </message>
+    <message>
+        <source>Horizontal intersection error vs intersection angle γ in plan</source>
+        <translation>Плановая ошибка засечки в зависимости от угла засечки γ в плане</translation>
+    </message>
+    <message>
+        <source>a posteriori (adjustment)</source>
+        <translation>апостериорные (уравнивание)</translation>
+    </message>
+    <message>
+        <source>Amplitude spectrum of each state (its last record)</source>
+        <translation>Амплитудный спектр каждого состояния (его последняя запись)</translation>
+    </message>
+    <message>
+        <source>Analysis time and latency per record</source>
+        <translation>Время анализа и задержка на запись</translation>
+    </message>
+    <message>
+        <source>Band powers per record</source>
+        <translation>Мощности в полосах по записям</translation>
+    </message>
+    <message>
+        <source>Features per record</source>
+        <translation>Признаки по записям</translation>
+    </message>
+    <message>
+        <source>Plasma — monitoring channel of low-temperature plasma hardening</source>
+        <translation>Плазма — канал контроля низкотемпературного плазменного упрочнения</translation>
+    </message>
+    <message>
+        <source>Process state per record</source>
+        <translation>Состояние процесса по записям</translation>
+    </message>
+    <message>
+        <source>RMS in band, mA</source>
+        <translation>СКЗ в полосе, мА</translation>
+    </message>
+    <message>
+        <source>Run summary</source>
+        <translation>Сводка прогона</translation>
+    </message>
+    <message>
+        <source>Scripted state changes and their detection</source>
+        <translation>Заданные смены состояния и их обнаружение</translation>
+    </message>
+    <message>
+        <source>Spectral features per record</source>
+        <translation>Спектральные признаки по записям</translation>
+    </message>
+    <message>
+        <source>State changes (alarms)</source>
+        <translation>Смены состояния (тревоги)</translation>
+    </message>
+    <message>
+        <source>alarm</source>
+        <translation>тревога</translation>
+    </message>
+    <message>
+        <source>amplitude, mA</source>
+        <translation>амплитуда, мА</translation>
+    </message>
+    <message>
+        <source>analysis per record, mean / max</source>
+        <translation>анализ записи, среднее / макс.</translation>
+    </message>
+    <message>
+        <source>centroid, kHz</source>
+        <translation>центроид, кГц</translation>
+    </message>
+    <message>
+        <source>delay, s</source>
+        <translation>задержка, с</translation>
+    </message>
+    <message>
+        <source>detected at, s</source>
+        <translation>обнаружено в, с</translation>
+    </message>
+    <message>
+        <source>distance</source>
+        <translation>расстояние</translation>
+    </message>
+    <message>
+        <source>dropped samples</source>
+        <translation>потерянные отсчёты</translation>
+    </message>
+    <message>
+        <source>frequency, Hz</source>
+        <translation>частота, Гц</translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation>из</translation>
+    </message>
+    <message>
+        <source>latency per record, mean / max</source>
+        <translation>задержка записи, среднее / макс.</translation>
+    </message>
+    <message>
+        <source>mean current, mA</source>
+        <translation>средний ток, мА</translation>
+    </message>
+    <message>
+        <source>missed</source>
+        <translation>пропущено</translation>
+    </message>
+    <message>
+        <source>nearest</source>
+        <translation>ближайшее</translation>
+    </message>
+    <message>
+        <source>power, mA²</source>
+        <translation>мощность, мА²</translation>
+    </message>
+    <message>
+        <source>sample rate</source>
+        <translation>частота дискретизации</translation>
+    </message>
+    <message>
+        <source>scripted at, s</source>
+        <translation>задано в, с</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>состояние</translation>
+    </message>
+    <message>
+        <source>state index</source>
+        <translation>номер состояния</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>да</translation>
     </message>
 </context>
 <context>
