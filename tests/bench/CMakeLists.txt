@@ -19,6 +19,11 @@ add_executable(bench_dock bench_dock.cpp)
 target_link_libraries(bench_dock PRIVATE verstak_core verstak_warnings)
 target_compile_definitions(bench_dock PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# Dock: the least-squares adjustment of a 200-point, 6-station network (observations/s) next
+# to the minimum-distance and plane + trigonometric-height solutions.
+add_executable(bench_dock_adjustment bench_dock_adjustment.cpp)
+target_link_libraries(bench_dock_adjustment PRIVATE verstak_core verstak_warnings)
+
 # Cluster: simulated lots per second and the 6435-order exhaustive search of the article's lot.
 add_executable(bench_cluster bench_cluster.cpp)
 target_link_libraries(bench_cluster PRIVATE verstak_core verstak_warnings)
