@@ -1213,7 +1213,7 @@
     </message>
     <message>
         <source>Horizontal intersection error vs intersection angle γ in plan</source>
-        <translation>Плановая ошибка засечки в зависимости от угла засечки γ в плане</translation>
+        <translation>Горизонтальная погрешность засечки в зависимости от угла засечки γ в плане</translation>
     </message>
     <message>
         <source>a posteriori (adjustment)</source>

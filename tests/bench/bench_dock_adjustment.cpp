@@ -2,14 +2,14 @@
 // (2400 angles + 18 given station coordinates, 618 unknowns; Gauss–Newton to 1e-10 m,
 // cofactors, residuals, redundancy numbers, w-tests), in observations per second, next to
 // the minimum-distance solution and the plane + trigonometric-height solution of the same
-// points in the same run.
+// points in the same run (thread CPU time, best of several).
 //
 //   bench_dock_adjustment [--points N] [--stations K] [--repeat R]
 #include "../core/dock_synthetic.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <string>
 
@@ -17,7 +17,14 @@ using namespace dock_test;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+/// The thread's CPU time, s: on a machine shared with builds the wall clock mostly measures
+/// the others (both solutions run on one thread).
+double cpuSeconds()
+{
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 std::string fixed(double value, int decimals)
 {
@@ -33,9 +40,9 @@ double best(int repeat, Work&& work)
     double seconds = 1e30;
     for (int r = 0; r < repeat; ++r)
     {
-        const auto start = Clock::now();
+        const double start = cpuSeconds();
         work();
-        seconds = std::min(seconds, std::chrono::duration<double>(Clock::now() - start).count());
+        seconds = std::min(seconds, cpuSeconds() - start);
     }
     return seconds;
 }

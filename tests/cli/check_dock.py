@@ -7,10 +7,22 @@ import csv
 import json
 import math
 import os
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_cli import PDF, check_file, run  # noqa: E402
+from check_cli import PDF, check_file  # noqa: E402
+
+
+def run(cli, *args, expect=0):
+    """verstak-cli without a display: these cases need no 3D image (the report is written
+    without it), and a display shared by parallel test runs is not to be relied on."""
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    proc = subprocess.run([cli, *args], capture_output=True, text=True, timeout=600, env=env)
+    if proc.returncode != expect:
+        sys.exit(f"FAIL: {' '.join(args)} exited {proc.returncode}, expected {expect}\n"
+                 f"stdout: {proc.stdout[-2000:]}\nstderr: {proc.stderr[-2000:]}")
+    return proc
 
 
 def variant(src, work, name, edit):

@@ -34,8 +34,8 @@ private:
 namespace {
 
 // Strings of the catalogue (widgets/CoreStrings.cpp) and their Russian in verstak_ru.ts.
-const std::string kTitle = "Horizontal intersection error vs intersection angle γ";
-const QString kTitleRu = QStringLiteral("Горизонтальная погрешность засечки в зависимости от угла засечки γ");
+const std::string kTitle = "Horizontal intersection error vs intersection angle γ in plan";
+const QString kTitleRu = QStringLiteral("Горизонтальная погрешность засечки в зависимости от угла засечки γ в плане");
 const std::string kXLabel = "wavelength λ, nm";
 const QString kXLabelRu = QStringLiteral("длина волны λ, нм");
 const std::string kSeries = "best position";
