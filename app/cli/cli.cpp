@@ -433,6 +433,8 @@ int main(int argc, char** argv)
         return code;
     }
 
+    // A run's warnings (implausible data, fallbacks) are said on stderr, also with --quiet:
+    // they are about the numbers, not the progress.
     for (const auto& warning : output.warnings)
         std::cerr << "verstak-cli: warning: " << verstak::clipQuotedValues(warning) << "\n";
     OutputDir out(a.outDir.empty() ? defaultOutDir(a) : a.outDir);
