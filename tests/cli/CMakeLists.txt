@@ -18,6 +18,7 @@ foreach(case utf8 numbers files messages help limits threads signals warnings)
            COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_hardening.py ${case} $<TARGET_FILE:verstak-cli>
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-hardening-${case})
   set_tests_properties(cli.hardening_${case} PROPERTIES LABELS "cli;hardening" TIMEOUT 600)
+endforeach()
 # Dock: plausibility warnings, the adjustment's residuals, points not measured.
 foreach(case dock_plausibility dock_adjustment dock_not_measured)
   add_test(NAME cli.${case}
