@@ -24,6 +24,7 @@ namespace {
     QT_TRANSLATE_NOOP("core", "best lot time, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "best order"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "bottleneck of the bound"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "bytes of memory"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "field"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "index"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "its lower bound, s"), // core/cluster/run.cpp
@@ -130,6 +131,47 @@ namespace {
     QT_TRANSLATE_NOOP("core", "pre-dock area"), // core/dock/output_views.cpp
     QT_TRANSLATE_NOOP("core", "worst case max |Δ|"), // core/dock/output_views.cpp
     QT_TRANSLATE_NOOP("core", "√tr C (first order)"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "GMDH models built (every renewal)"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GMDH-NKF model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GMDH-corrected"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS outage"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS outages"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "INS study"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Model switches of the GMDH-NKF"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo runs"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS velocity error, m/s"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Time series"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Trajectory (GNSS outages in red)"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "accelerometer bias B"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "component"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "criterion"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "divergence events"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "driftE"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "driftH"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "driftN"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "duration, step"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "east, km"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "error model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "estimator / model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "filter's gyro model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "gyro drift ε"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "model rebuilds"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "north, km"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / model rebuild"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / prediction"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / update"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "platform tilt Φ"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "reason"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "runs"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "terms"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "tiltE"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "tiltN"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true accelerometer bias"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true error"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true gyro drift"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true − estimate"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "velocity error δV"), // core/ins/figures.cpp
     QT_TRANSLATE_NOOP("core", "Rhs,hj (rad)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' / C'ref (normalised)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' ref"), // core/lamps/figures.cpp

@@ -543,10 +543,6 @@
         <translation>изменение решения</translation>
     </message>
     <message>
-        <source>not a file</source>
-        <translation>не файл</translation>
-    </message>
-    <message>
         <source>Likely cause: %1</source>
         <translation>Вероятная причина: %1</translation>
     </message>

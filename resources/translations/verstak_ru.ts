@@ -1351,6 +1351,174 @@
         <source>yes</source>
         <translation>да</translation>
     </message>
+    <message>
+        <source>bytes of memory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GMDH models built (every renewal)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GMDH-NKF model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GMDH-corrected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GNSS outage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GNSS outages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>INS study</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model switches of the GMDH-NKF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS velocity error, m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time series</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trajectory (GNSS outages in red)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>accelerometer bias B</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>component</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>criterion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>divergence events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>driftE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>driftH</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>driftN</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>duration, step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>east, km</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>error model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>estimator / model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>filter&apos;s gyro model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gyro drift ε</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>model rebuilds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>north, km</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ns / model rebuild</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ns / prediction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ns / update</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>platform tilt Φ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reason</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>terms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tiltE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tiltN</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>true accelerometer bias</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>true error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>true gyro drift</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>true − estimate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>velocity error δV</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>main</name>
