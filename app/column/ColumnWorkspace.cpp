@@ -397,8 +397,8 @@ QWidget* ColumnWorkspace::buildEditor()
     scenarioLayout->addWidget(formHost);
     numberField(scenarioForm, tr("Duration"), 0, 60, 1e7, [](Study& s) -> double& { return s.scenario.duration_s; }, tr("s"));
     numberField(scenarioForm, tr("Feed flow"), 3, 0.001, 1e4, [](Study& s) -> double& { return s.scenario.feed_kmol_h; }, tr("kmol/h"));
-    numberField(scenarioForm, tr("Feed MEA"), 4, 0, 1, [](Study& s) -> double& { return s.scenario.feedMEA; }, tr("mol/mol"));
-    numberField(scenarioForm, tr("Feed DEA"), 4, 0, 1, [](Study& s) -> double& { return s.scenario.feedDEA; }, tr("mol/mol"));
+    numberField(scenarioForm, tr("Feed MEA"), 4, 0, 1, [](Study& s) -> double& { return s.scenario.feed[0]; }, tr("mol/mol"));
+    numberField(scenarioForm, tr("Feed DEA"), 4, 0, 1, [](Study& s) -> double& { return s.scenario.feed[1]; }, tr("mol/mol"));
     for (int stage = 0; stage < 2; ++stage) {
         auto* targets = new QGroupBox(tr("Stage %1 targets").arg(stage + 1), scenarioPage);
         auto* form = new QFormLayout(targets);
@@ -644,7 +644,7 @@ void ColumnWorkspace::showStudy()
     if (!run_) {
         // The instruments at once on a first study; its design point after the edits settle.
         if (pidShows_.isEmpty())
-            drawPid(tagCatalogue(), LiveFrame());
+            drawPid(tagCatalogue(study), LiveFrame());
         previewDelay_->start();
     }
 }
@@ -820,7 +820,7 @@ void ColumnWorkspace::startDesignPreview(const Study& study)
     // The instruments at once (from the core's catalogue, values "—"), so the plant can be
     // looked at and clicked while its design point settles on the worker thread.
     pidLive_ = false;
-    drawPid(tagCatalogue(), LiveFrame());
+    drawPid(tagCatalogue(study), LiveFrame());
     pidStatus_->setText(tr("Design point of the study is being settled… Press Start (Live run) to simulate the plant."));
     preview_ = new LiveRun(study, Scheme(scheme_->currentData().toInt()), nullptr, archivePeriod_->value(), 0.0);
     previewThread_ = new QThread; // not parented: a retired preview may outlive a study change

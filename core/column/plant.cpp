@@ -1,5 +1,6 @@
 #include "column/plant.h"
 
+#include "column/thermo.h"
 #include "common/error.h"
 
 #include <algorithm>
@@ -14,55 +15,70 @@ constexpr double kJacketLag_s = 20.0;
 constexpr double kColumnPressureLag_s = 30.0;
 constexpr double kPumpFraction = 0.3;   // vacuum pump suction pressure / design column pressure
 constexpr double kWeirExponent = 1.5;   // Francis weir: flow ∝ crest height^1.5
+constexpr double kGasConstant = 8314.462618; // J/(kmol·K)
+constexpr double kFullFraction = 2.0;   // a vessel is full (100 %) at twice its design (50 %) holdup
 
-/// 1 at normal holdups, → 0 as a vessel empties: a pump cannot draw from an empty vessel.
+/// Overflow (kmol/h) of a vessel with holdup M, capacity Mmax and net inflow `net`: none
+/// below 99.5 %, all of the excess inflow at 100 % (blended smoothly in between, so the
+/// right-hand side stays continuous), and a pull-back if the integrator stepped past full.
+double overflow(double M, double Mmax, double net)
+{
+    const double r = std::clamp((M / Mmax - 0.995) / 0.005, 0.0, 1.0);
+    const double blend = r * r * (3.0 - 2.0 * r);
+    return std::max(net, 0.0) * blend + std::max(M - Mmax, 0.0) * 3600.0 / 10.0;
+}
+
+} // namespace
+
 double drawFactor(double holdup, double design)
 {
     return holdup <= 0.0 ? 0.0 : 1.0 - std::exp(-holdup / (0.02 * design));
 }
 
-Composition fractions(const Eigen::VectorXd& y, int offset, double& total)
-{
-    Composition x{};
-    total = 0.0;
-    for (int i = 0; i < kComponents; ++i)
-        total += y[offset + i];
-    const double denominator = total > 1e-12 ? total : 1e-12;
-    for (int i = 0; i < kComponents; ++i)
-        x[i] = std::max(y[offset + i], 0.0) / denominator;
-    return x;
-}
-
-} // namespace
-
-Plant::Plant(const std::array<ColumnDesign, 2>& design, FeedFunction feed) : design_(design), feed_(std::move(feed))
+Plant::Plant(const Mixture& mixture, std::vector<ColumnDesign> design, FeedFunction feed, Actuation actuation)
+    : mixture_(mixture), design_(std::move(design)), feed_(std::move(feed)), actuation_(actuation), nc_(mixture.size())
 {
     int offset = 0;
-    for (int c = 0; c < 2; ++c) {
-        offset_[c] = offset;
-        offset += kComponents * (design_[c].stages + 2) + 2;
-        temperatureGuess_[c].assign(static_cast<std::size_t>(design_[c].stages + 2), 0.0);
+    for (const ColumnDesign& d : design_) {
+        offset_.push_back(offset);
+        offset += nc_ * (d.stages + 2);
+        Scratch s;
+        const auto units = static_cast<std::size_t>(d.stages + 2);
+        s.x.assign(units * static_cast<std::size_t>(nc_), 0.0);
+        s.vapour.assign(units * static_cast<std::size_t>(nc_), 0.0);
+        s.holdup.assign(units, 0.0);
+        s.temperature.assign(units, 0.0);
+        s.liquid.assign(units, 0.0);
+        scratch_.push_back(std::move(s));
     }
-    quadrature_ = offset;
-    size_ = offset + 14;
+    equipment_ = offset;
+    quadrature_ = equipment_ + 2 * columns();
+    size_ = quadrature_ + nc_ * (2 + 2 * columns()) + 2 * columns();
+    valves_.assign(design_.size(), {});
+    offsets_.assign(design_.size(), {});
+    feedX_.assign(static_cast<std::size_t>(nc_), 0.0);
 }
 
-Eigen::VectorXd Plant::initialState(const std::array<std::vector<Composition>, 2>& profiles,
-                                    const std::array<std::array<double, kValves>, 2>& valves,
-                                    const std::array<double, 2>& jacket_MPa)
+Eigen::VectorXd Plant::initialState(const Profiles& profiles, const std::vector<std::array<double, kValves>>& valves,
+                                    const std::vector<double>& jacket_MPa)
 {
     Eigen::VectorXd y = Eigen::VectorXd::Zero(size_);
-    for (int c = 0; c < 2; ++c) {
-        const ColumnDesign& d = design_[c];
+    for (int c = 0; c < columns(); ++c) {
+        const ColumnDesign& d = design_[static_cast<std::size_t>(c)];
         for (int u = 0; u < d.stages + 2; ++u) {
             const double holdup = u == 0 ? d.drumHoldup : u == d.stages + 1 ? d.reboilerHoldup : d.stageHoldup;
-            for (int i = 0; i < kComponents; ++i)
-                y[unitOffset(c, u) + i] = holdup * profiles[c][static_cast<std::size_t>(u)][i];
+            const auto& x = profiles[static_cast<std::size_t>(c)][static_cast<std::size_t>(u)];
+            for (int i = 0; i < nc_; ++i)
+                y[unitOffset(c, u) + i] = holdup * x[static_cast<std::size_t>(i)];
         }
-        for (int v = 0; v < kValves; ++v)
-            valves_[c][v] = {valves[c][v], valves[c][v], valves[c][v], 0.0};
-        y[pressureOffset(c)] = jacket_MPa[c];
-        y[pressureOffset(c) + 1] = d.pressure_Pa / 1000.0;
+        if (static_cast<std::size_t>(c) < valves.size())
+            for (int v = 0; v < kValves; ++v) {
+                const double p = valves[static_cast<std::size_t>(c)][static_cast<std::size_t>(v)];
+                valves_[static_cast<std::size_t>(c)][static_cast<std::size_t>(v)] = {p, p, p, 0.0};
+            }
+        y[jacketState(c)] = static_cast<std::size_t>(c) < jacket_MPa.size() ? jacket_MPa[static_cast<std::size_t>(c)]
+                                                                            : 0.0;
+        y[pressureState(c)] = d.pressure_Pa / 1000.0;
     }
     return y;
 }
@@ -77,7 +93,7 @@ double Plant::valvePosition(int column, int valve, double t) const
 {
     // First-order lag (τ) driven by a command ramp c0 + r·s over [0, T], then held at c1:
     // v(s) = c0 + r(s − τ) + (v0 − c0 + rτ) e^(−s/τ) for s ≤ T; then c1 + (v(T) − c1) e^(−(s−T)/τ).
-    const ValveMotion& m = valves_[column][valve];
+    const ValveMotion& m = valves_[static_cast<std::size_t>(column)][static_cast<std::size_t>(valve)];
     const double tau = kValveLag_s;
     const double r = (m.command - m.start) / ramp_;
     auto ramped = [&](double s) { return m.start + r * (s - tau) + (m.from - m.start + r * tau) * std::exp(-s / tau); };
@@ -89,179 +105,260 @@ double Plant::valvePosition(int column, int valve, double t) const
 
 void Plant::setValveCommand(int column, int valve, double fraction, double t)
 {
-    ValveMotion& m = valves_[column][valve];
+    ValveMotion& m = valves_[static_cast<std::size_t>(column)][static_cast<std::size_t>(valve)];
     const double from = valvePosition(column, valve, t);
     const double start = m.commandAt(t, ramp_);
     m = {from, start, std::clamp(fraction, 0.0, 1.0), t};
 }
 
-void Plant::columnRhs(int c, double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt, double F,
-                      const Composition& z, ColumnReading* reading) const
+void Plant::columnRhs(int c, double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt, double F, const double* z,
+                      Flows& out) const
 {
-    const ColumnDesign& d = design_[c];
+    const ColumnDesign& d = design_[static_cast<std::size_t>(c)];
+    Scratch& s = scratch_[static_cast<std::size_t>(c)];
     const int n = d.stages;
-    const int po = pressureOffset(c);
-    const double pJacket = std::clamp(y[po], 1e-3, 22.0);
-    const double pColumn_kPa = std::max(y[po + 1], 0.01);
-    const double P = pColumn_kPa * 1000.0;
+    const int nc = nc_;
+    const bool design = actuation_ == Actuation::Design;
+    const bool valves = actuation_ == Actuation::Valves;
+    const FlowOffsets& offset = offsets_[static_cast<std::size_t>(c)];
     auto valve = [&](int v) { return valvePosition(c, v, t); };
-    std::vector<double>& temperature = temperatureGuess_[c];
 
-    // Reboiler: bubble point, boil-up from the jacket duty.
-    double holdupB = 0.0;
-    const Composition xB = fractions(y, unitOffset(c, n + 1), holdupB);
-    const double tB = bubbleTemperature(xB, P, temperature[static_cast<std::size_t>(n + 1)]);
-    if (std::isfinite(tB))
-        temperature[static_cast<std::size_t>(n + 1)] = tB;
-    const Composition yB = equilibriumVapour(xB, tB, P);
-    const double hvap = mixtureHeatOfVaporisation(yB, tB);
-    const double tSteam = steamSaturationTemperature(pJacket);
-    const double duty = d.ua_W_per_K * std::max(tSteam - tB, 0.0) * drawFactor(holdupB, d.reboilerHoldup);
-    const double V = fixedFlows_ ? d.V : duty / hvap * 3600.0;   // kmol/h
-
-    double holdupD = 0.0;
-    const Composition xD = fractions(y, unitOffset(c, 0), holdupD);
-    const double drumDraw = drawFactor(holdupD, d.drumHoldup);
-    const double reflux = fixedFlows_ ? d.L : d.capacity[RefluxValve] * valve(RefluxValve) * drumDraw;
-    const double distillate = fixedFlows_ ? d.D : d.capacity[DistillateValve] * valve(DistillateValve) * drumDraw;
-    const double bottoms = fixedFlows_ ? d.W
-                                       : d.capacity[BottomsValve] * valve(BottomsValve) *
-                                             drawFactor(holdupB, d.reboilerHoldup);
-
-    // Stages from the bottom up, so that each knows the vapour rising into it.
-    Composition yBelow = yB;
-    double liquidIntoReboiler = 0.0;
-    Composition xIntoReboiler{};
-    Composition yTop{};
-    double tTop = tB;
-    double totalHoldup = holdupB + holdupD;
-    Composition componentHoldup{};
-    for (int i = 0; i < kComponents; ++i)
-        componentHoldup[i] = std::max(y[unitOffset(c, n + 1) + i], 0.0) + std::max(y[unitOffset(c, 0) + i], 0.0);
-    // Liquid outflows need the stage above's outflow, so first pass: compositions, T, y, L.
-    // The stage count is small (≤ 100): recompute instead of storing arrays.
-    for (int j = n; j >= 1; --j) {
-        double holdup = 0.0;
-        const int o = unitOffset(c, j);
-        const Composition x = fractions(y, o, holdup);
-        totalHoldup += holdup;
-        for (int i = 0; i < kComponents; ++i)
-            componentHoldup[i] += std::max(y[o + i], 0.0);
-        const double T = bubbleTemperature(x, P, temperature[static_cast<std::size_t>(j)]);
-        if (std::isfinite(T))
-            temperature[static_cast<std::size_t>(j)] = T;
-        const Composition yj = equilibriumVapour(x, T, P);
-        const double lDesign = d.L + (j >= d.feedStage ? d.F : 0.0);
-        const double lOut = fixedFlows_ ? lDesign
-                                        : lDesign * std::pow(std::max(holdup, 0.0) / d.stageHoldup, kWeirExponent);
-        // Liquid into stage j from above: reflux (j = 1) or the outflow of j − 1, which is
-        // computed from that stage's own holdup; evaluate it here.
-        double lIn = reflux;
-        Composition xIn = xD;
-        if (j > 1) {
-            double holdupAbove = 0.0;
-            xIn = fractions(y, unitOffset(c, j - 1), holdupAbove);
-            const double lDesignAbove = d.L + (j - 1 >= d.feedStage ? d.F : 0.0);
-            lIn = fixedFlows_ ? lDesignAbove
-                              : lDesignAbove * std::pow(std::max(holdupAbove, 0.0) / d.stageHoldup, kWeirExponent);
+    // Compositions of every unit, then bubble points and equilibrium vapours of the stages
+    // and the reboiler (the drum is a total condenser: no vapour).
+    for (int u = 0; u < n + 2; ++u) {
+        const int o = unitOffset(c, u);
+        double total = 0.0;
+        for (int i = 0; i < nc; ++i)
+            total += y[o + i];
+        s.holdup[static_cast<std::size_t>(u)] = total;
+        const double denominator = total > 1e-12 ? total : 1e-12;
+        double* x = s.x.data() + nc * u;
+        for (int i = 0; i < nc; ++i)
+            x[i] = std::max(y[o + i], 0.0) / denominator;
+    }
+    const bool raoult = mixture_.hasTemperatures();
+    const double P = raoult ? (valves ? std::max(y[pressureState(c)], 0.01) * 1000.0 : d.pressure_Pa) : 0.0;
+    for (int u = 1; u < n + 2; ++u) {
+        const double* x = s.x.data() + nc * u;
+        double T = 0.0;
+        if (raoult) {
+            double& guess = s.temperature[static_cast<std::size_t>(u)];
+            T = mixture_.bubbleTemperature(x, P, guess);
+            if (std::isfinite(T))
+                guess = T;
         }
-        for (int i = 0; i < kComponents; ++i) {
-            double rate = lIn * xIn[i] + V * yBelow[i] - lOut * x[i] - V * yj[i];
+        mixture_.vapour(x, T, P, s.vapour.data() + nc * u);
+    }
+    const double MB = s.holdup[static_cast<std::size_t>(n + 1)];
+    const double MD = s.holdup[0];
+    const double tB = s.temperature[static_cast<std::size_t>(n + 1)];
+    const double* xB = s.x.data() + nc * (n + 1);
+    const double* yB = s.vapour.data() + nc * (n + 1);
+    const double* xD = s.x.data();
+
+    // Boil-up.
+    double V = d.V;
+    out.duty = out.steam = 0.0;
+    const double reboilerDraw = drawFactor(MB, d.reboilerHoldup);
+    if (valves && d.heating == Heating::Steam) {
+        const double pJacket = std::clamp(y[jacketState(c)], 1e-3, 22.0);
+        const double tSteam = steamSaturationTemperature(pJacket);
+        out.duty = d.ua_W_per_K * std::max(tSteam - tB, 0.0) * reboilerDraw;
+        V = out.duty / mixture_.heatOfVaporisation(yB, tB) * 3600.0;
+        out.steam = out.duty / steamLatentHeat(tSteam);
+    } else if (valves) {
+        V = d.capacity[SteamValve] * valve(SteamValve) * reboilerDraw;
+    } else if (!design) {
+        V = std::max(d.V + offset.V, 0.0) * reboilerDraw;
+    }
+
+    // Liquid leaving each stage.
+    for (int j = 1; j <= n; ++j) {
+        const double lDesign = d.L + (j >= d.feedStage ? d.F : 0.0);
+        const double M = s.holdup[static_cast<std::size_t>(j)];
+        double l = lDesign;
+        if (!design) {
+            if (d.liquid == LiquidModel::Francis)
+                l = lDesign * std::pow(std::max(M, 0.0) / d.stageHoldup, kWeirExponent);
+            else
+                l = std::max(lDesign + (M - d.stageHoldup) / d.tauL_s * 3600.0 + d.lambda * (V - d.V), 0.0);
+        }
+        s.liquid[static_cast<std::size_t>(j)] = l;
+    }
+    const double liquidIntoReboiler = s.liquid[static_cast<std::size_t>(n)];
+
+    // Reflux, distillate, bottoms.
+    const double drumDraw = drawFactor(MD, d.drumHoldup);
+    double L = d.L, D = d.D, B = d.W;
+    if (valves) {
+        L = d.capacity[RefluxValve] * valve(RefluxValve) * drumDraw;
+        D = d.capacity[DistillateValve] * valve(DistillateValve) * drumDraw;
+        B = d.capacity[BottomsValve] * valve(BottomsValve) * reboilerDraw;
+    } else if (!design) {
+        L = std::max(d.L + offset.L, 0.0) * drumDraw;
+        if (d.level == LevelControl::Ideal) {
+            D = std::max(V - L, 0.0);
+            B = std::max(liquidIntoReboiler - V, 0.0);
+        } else {
+            D = std::max(d.D + d.drumGain_per_h * (MD - d.drumHoldup) + offset.D, 0.0) * drumDraw;
+            B = std::max(d.W + d.reboilerGain_per_h * (MB - d.reboilerHoldup) + offset.B, 0.0) * reboilerDraw;
+        }
+    }
+    out.overflowD = design ? 0.0 : overflow(MD, kFullFraction * d.drumHoldup, V - L - D);
+    out.overflowB = design ? 0.0 : overflow(MB, kFullFraction * d.reboilerHoldup, liquidIntoReboiler - V - B);
+
+    // Component balances, kmol/s.
+    for (int j = 1; j <= n; ++j) {
+        const int o = unitOffset(c, j);
+        const double* x = s.x.data() + nc * j;
+        const double* yj = s.vapour.data() + nc * j;
+        const double* xIn = s.x.data() + nc * (j - 1);          // reflux (drum) or the stage above
+        const double lIn = j == 1 ? L : s.liquid[static_cast<std::size_t>(j - 1)];
+        const double* yIn = s.vapour.data() + nc * (j + 1);     // the stage below or the reboiler
+        const double lOut = s.liquid[static_cast<std::size_t>(j)];
+        for (int i = 0; i < nc; ++i) {
+            double rate = lIn * xIn[i] + V * yIn[i] - lOut * x[i] - V * yj[i];
             if (j == d.feedStage)
                 rate += F * z[i];
             dydt[o + i] = rate / 3600.0;
         }
-        if (j == n) {
-            liquidIntoReboiler = lOut;
-            xIntoReboiler = x;
-        }
-        if (j == 1) {
-            yTop = yj;
-            tTop = T;
-        }
-        yBelow = yj;
     }
-    for (int i = 0; i < kComponents; ++i) {
-        dydt[unitOffset(c, n + 1) + i] = (liquidIntoReboiler * xIntoReboiler[i] - V * yB[i] - bottoms * xB[i]) / 3600.0;
-        dydt[unitOffset(c, 0) + i] = (V * yTop[i] - (reflux + distillate) * xD[i]) / 3600.0;
+    const double* xN = s.x.data() + nc * n;
+    const double* yTop = s.vapour.data() + nc;
+    for (int i = 0; i < nc; ++i) {
+        dydt[unitOffset(c, n + 1) + i] = (liquidIntoReboiler * xN[i] - V * yB[i] - (B + out.overflowB) * xB[i]) / 3600.0;
+        dydt[unitOffset(c, 0) + i] = (V * yTop[i] - (L + D + out.overflowD) * xD[i]) / 3600.0;
     }
 
     // Equipment lags.
-    if (fixedFlows_) {
-        dydt[po] = dydt[po + 1] = 0.0;
-    } else {
-        dydt[po] = (d.header_MPa * valve(SteamValve) - y[po]) / kJacketLag_s;
+    const int jacket = jacketState(c);
+    const int pressure = pressureState(c);
+    dydt[jacket] = valves && d.heating == Heating::Steam ? (d.header_MPa * valve(SteamValve) - y[jacket]) / kJacketLag_s
+                                                         : 0.0;
+    if (valves && raoult) {
         const double pDesign = d.pressure_Pa / 1000.0;
         const double pPump = kPumpFraction * pDesign;
         const double pEquilibrium = pPump + (pDesign - pPump) * (V / d.V) * (0.5 / std::max(valve(VacuumValve), 0.02));
-        dydt[po + 1] = (pEquilibrium - y[po + 1]) / kColumnPressureLag_s;
+        dydt[pressure] = (pEquilibrium - y[pressure]) / kColumnPressureLag_s;
+    } else {
+        dydt[pressure] = 0.0;
     }
-
-    const double steam = duty / steamLatentHeat(tSteam);   // kg/s
-    dydt[steamIntegral(c)] = fixedFlows_ ? 0.0 : steam;
-    if (reading) {
-        reading->feed = F;
-        reading->feedX = z;
-        reading->reflux = reflux;
-        reading->distillate = distillate;
-        reading->bottoms = bottoms;
-        reading->boilup = V;
-        reading->xD = xD;
-        reading->xB = xB;
-        reading->drumHoldup = holdupD;
-        reading->reboilerHoldup = holdupB;
-        reading->tTop = tTop;
-        reading->tBottom = tB;
-        reading->pColumn_kPa = pColumn_kPa;
-        reading->pJacket_MPa = y[po];
-        reading->duty_W = duty;
-        reading->steam_kg_s = steam;
-        reading->holdup = totalHoldup;
-        reading->holdupX = componentHoldup;
-    }
+    out.L = L;
+    out.D = D;
+    out.B = B;
+    out.V = V;
+    out.P = P;
 }
 
 void Plant::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) const
 {
     double F = design_[0].F;
-    Composition z = design_[0].feed;
-    if (!fixedFlows_)  // the design point is at the initial feed
+    std::vector<double>& z = feedX_;
+    if (actuation_ == Actuation::Design)  // the design point is at the initial feed
+        z = design_[0].feed;
+    else
         feed_(t, F, z);
-    ColumnReading first;
-    ColumnReading second;
-    columnRhs(0, t, y, dydt, F, z, &first);
-    columnRhs(1, t, y, dydt, first.bottoms, first.xB, &second);
-    // Integrals: stage 1 feed, products D1, D2, W2 (component kmol), steam (kg).
-    for (int i = 0; i < kComponents; ++i) {
-        dydt[feedIntegral(i)] = fixedFlows_ ? 0.0 : F * z[i] / 3600.0;
-        dydt[productIntegral(0, i)] = fixedFlows_ ? 0.0 : first.distillate * first.xD[i] / 3600.0;
-        dydt[productIntegral(1, i)] = fixedFlows_ ? 0.0 : second.distillate * second.xD[i] / 3600.0;
-        dydt[productIntegral(2, i)] = fixedFlows_ ? 0.0 : second.bottoms * second.xB[i] / 3600.0;
+    const bool integrate = actuation_ != Actuation::Design;
+    for (int i = 0; i < nc_; ++i)
+        dydt[feedIntegral(i)] = integrate ? F * z[static_cast<std::size_t>(i)] / 3600.0 : 0.0;
+    double feedFlow = F;
+    const double* feedX = z.data();
+    for (int c = 0; c < columns(); ++c) {
+        const ColumnDesign& d = design_[static_cast<std::size_t>(c)];
+        Flows flows;
+        columnRhs(c, t, y, dydt, feedFlow, feedX, flows);
+        const double* xD = unitX(c, 0);
+        const double* xB = unitX(c, d.stages + 1);
+        const bool last = c + 1 == columns();
+        for (int i = 0; i < nc_; ++i) {
+            dydt[productIntegral(c, i)] = integrate ? flows.D * xD[i] / 3600.0 : 0.0;
+            dydt[overflowIntegral(c, i)] =
+                integrate ? (flows.overflowD * xD[i] + flows.overflowB * xB[i]) / 3600.0 : 0.0;
+            if (last)
+                dydt[productIntegral(c + 1, i)] = integrate ? flows.B * xB[i] / 3600.0 : 0.0;
+        }
+        dydt[steamIntegral(c)] = integrate ? flows.steam : 0.0;
+        dydt[boilupIntegral(c)] = integrate ? flows.V / 3600.0 : 0.0;
+        feedFlow = flows.B;
+        feedX = xB;
     }
 }
 
 ColumnReading Plant::read(int column, double t, const Eigen::VectorXd& y) const
 {
     double F = design_[0].F;
-    Composition z = design_[0].feed;
-    if (!fixedFlows_)
+    std::vector<double> z = design_[0].feed;
+    if (actuation_ != Actuation::Design)
         feed_(t, F, z);
     Eigen::VectorXd scratch(y.size());
-    ColumnReading first;
-    columnRhs(0, t, y, scratch, F, z, &first);
-    if (column == 0)
-        return first;
-    ColumnReading second;
-    columnRhs(1, t, y, scratch, first.bottoms, first.xB, &second);
-    return second;
+    double feedFlow = F;
+    std::vector<double> feedX = z;
+    for (int c = 0;; ++c) {
+        const ColumnDesign& d = design_[static_cast<std::size_t>(c)];
+        Flows flows;
+        columnRhs(c, t, y, scratch, feedFlow, feedX.data(), flows);
+        const Scratch& s = scratch_[static_cast<std::size_t>(c)];
+        const int n = d.stages;
+        if (c < column) {
+            feedFlow = flows.B;
+            feedX.assign(s.x.begin() + nc_ * (n + 1), s.x.begin() + nc_ * (n + 2));
+            continue;
+        }
+        ColumnReading r;
+        r.feed = feedFlow;
+        r.feedX = feedX;
+        r.reflux = flows.L;
+        r.distillate = flows.D;
+        r.bottoms = flows.B;
+        r.boilup = flows.V;
+        r.drumOverflow = flows.overflowD;
+        r.sumpOverflow = flows.overflowB;
+        r.xD.assign(s.x.begin(), s.x.begin() + nc_);
+        r.xB.assign(s.x.begin() + nc_ * (n + 1), s.x.begin() + nc_ * (n + 2));
+        r.drumHoldup = s.holdup[0];
+        r.reboilerHoldup = s.holdup[static_cast<std::size_t>(n + 1)];
+        r.tTop = s.temperature[1];
+        r.tBottom = s.temperature[static_cast<std::size_t>(n + 1)];
+        r.pColumn_kPa = flows.P / 1000.0;
+        r.pJacket_MPa = d.heating == Heating::Steam ? y[jacketState(column)] : 0.0;
+        r.duty_W = flows.duty;
+        r.steam_kg_s = flows.steam;
+        r.holdupX.assign(static_cast<std::size_t>(nc_), 0.0);
+        for (int u = 0; u < n + 2; ++u) {
+            r.holdup += s.holdup[static_cast<std::size_t>(u)];
+            for (int i = 0; i < nc_; ++i)
+                r.holdupX[static_cast<std::size_t>(i)] += std::max(y[unitOffset(column, u) + i], 0.0);
+        }
+        if (d.diameter_m > 0.0 && flows.V > 0.0) {
+            // F-factor u·√ρ = ṁ / (A √ρ) at the top (lightest vapour) and the bottom; the larger counts.
+            const double area = 0.25 * 3.14159265358979 * d.diameter_m * d.diameter_m;
+            double worst = 0.0;
+            for (int u : {1, n + 1}) {
+                const double* yv = s.vapour.data() + nc_ * u;
+                const double molar = mixture_.molarMass(yv);
+                const double rho = d.vapourDensity > 0.0
+                                       ? d.vapourDensity
+                                       : flows.P * molar / (kGasConstant * s.temperature[static_cast<std::size_t>(u)]);
+                worst = std::max(worst, flows.V / 3600.0 * molar / (area * std::sqrt(rho)));
+            }
+            r.flooding = 100.0 * worst / d.capacityFactor;
+        }
+        return r;
+    }
 }
 
-std::vector<Composition> Plant::profile(int column, const Eigen::VectorXd& y) const
+std::vector<std::vector<double>> Plant::profile(int column, const Eigen::VectorXd& y) const
 {
-    std::vector<Composition> units;
-    for (int u = 0; u < design_[column].stages + 2; ++u) {
-        double holdup = 0.0;
-        units.push_back(fractions(y, unitOffset(column, u), holdup));
+    std::vector<std::vector<double>> units;
+    for (int u = 0; u < design_[static_cast<std::size_t>(column)].stages + 2; ++u) {
+        const int o = unitOffset(column, u);
+        double total = 0.0;
+        for (int i = 0; i < nc_; ++i)
+            total += y[o + i];
+        std::vector<double> x(static_cast<std::size_t>(nc_));
+        for (int i = 0; i < nc_; ++i)
+            x[static_cast<std::size_t>(i)] = std::max(y[o + i], 0.0) / std::max(total, 1e-12);
+        units.push_back(std::move(x));
     }
     return units;
 }

@@ -1,5 +1,7 @@
 #include "column/run.h"
 
+#include "column/openloop.h"
+#include "column/tags.h"
 #include "common/error.h"
 
 #include <chrono>
@@ -20,8 +22,11 @@ Json violationJson(const Violation& v)
             {"limit", v.limit}};
 }
 
-Json accountingJson(const Accounting& a)
+Json accountingJson(const Accounting& a, const Study& study)
 {
+    Json componentClosure = Json::object();
+    for (std::size_t i = 0; i < a.componentClosure.size(); ++i)
+        componentClosure[study.components[i].name] = a.componentClosure[i];
     Json products = Json::array();
     for (const ProductAccount& p : a.products)
         products.push_back({{"product", p.product},
@@ -29,20 +34,23 @@ Json accountingJson(const Accounting& a)
                             {"produced_t", p.produced_t},
                             {"purity_mean", number(p.purityMean)},
                             {"purity_end", number(p.purityNow)},
+                            {"produced_kmol", p.produced_kmol},
                             {"steam_t", p.steam_t},
                             {"steam_t_per_t", number(p.steamPerTonne)},
+                            {"boilup_kmol_per_kmol", number(p.boilupPerKmol)},
                             {"time_out_of_spec_s", p.timeOutOfSpec_s}});
     return {{"time_s", a.time_s},
             {"products", products},
-            {"steam_t", {a.steam_t[0], a.steam_t[1]}},
-            {"time_out_of_spec_s", {a.timeOutOfSpec_s[0], a.timeOutOfSpec_s[1]}},
+            {"steam_t", a.steam_t},
+            {"boilup_kmol", a.boilup_kmol},
+            {"time_out_of_spec_s", a.timeOutOfSpec_s},
             {"balance",
              {{"feed_kmol", a.feed_kmol},
               {"products_kmol", a.products_kmol},
+              {"overflow_kmol", a.overflow_kmol},
               {"holdup_change_kmol", a.holdupChange_kmol},
               {"closure", a.balanceClosure},
-              {"component_closure", {{"MEA", a.componentClosure[0]}, {"DEA", a.componentClosure[1]},
-                                     {"TEA", a.componentClosure[2]}}}}}};
+              {"component_closure", componentClosure}}}};
 }
 
 std::size_t tagPosition(const std::vector<TagInfo>& tags, const std::string& tag)
@@ -156,6 +164,14 @@ std::string hours(double seconds) { return formatNumber(seconds / 3600.0, 4) + "
 
 } // namespace
 
+std::string feedText(const Study& study)
+{
+    std::string text = formatNumber(study.scenario.feed_kmol_h) + " kmol/h";
+    for (std::size_t i = 0; i < study.components.size() && i < study.scenario.feed.size(); ++i)
+        text += (i ? ", " : "; ") + study.components[i].name + " " + formatNumber(study.scenario.feed[i]);
+    return text;
+}
+
 SchemeRun runScheme(const Study& study, Scheme scheme, Progress& progress, double progressFrom, double progressTo,
                     std::vector<TagInfo>* tags)
 {
@@ -205,16 +221,16 @@ RunOutput makeRunOutput(const Study& study, const RunResult& r)
     out.title = "Column: " + study.name;
     out.parameters = {{"study", study.name},
                       {"scenario duration", hours(study.scenario.duration_s)},
-                      {"feed", formatNumber(study.scenario.feed_kmol_h) + " kmol/h, MEA " +
-                                   formatNumber(study.scenario.feedMEA) + ", DEA " + formatNumber(study.scenario.feedDEA)},
+                      {"feed", feedText(study)},
                       {"disturbances", std::to_string(study.scenario.disturbances.size())},
                       {"controller sample", formatNumber(study.sample_s) + " s"}};
     for (std::size_t c = 0; c < study.columns.size(); ++c) {
         const ColumnSpec& s = study.columns[c];
         out.parameters.push_back(
-            {s.name, formatNumber(std::round(s.packingHeight_m / s.hetp_m)) + " stages, " + formatNumber(s.pressure_kPa) +
-                         " kPa, Xd ≥ " + formatNumber(s.xdTarget) + ", Xw ≤ " + formatNumber(s.xwTarget) +
-                         ", α " + formatNumber(s.refluxRatio)});
+            {s.name, std::to_string(s.stageCount()) + " stages, " +
+                         (study.vle == VleModel::Raoult ? formatNumber(s.pressure_kPa) + " kPa, " : std::string()) +
+                         "Xd ≥ " + formatNumber(s.xdTarget) + ", Xw ≤ " + formatNumber(s.xwTarget) + ", α " +
+                         formatNumber(s.refluxRatio)});
     }
 
     // ---- result.json --------------------------------------------------------------------------
@@ -234,7 +250,7 @@ RunOutput makeRunOutput(const Study& study, const RunResult& r)
                                          {"t_s", run.t_s},
                                          {"series", series},
                                          {"violations", violations},
-                                         {"accounting", accountingJson(run.accounting)},
+                                         {"accounting", accountingJson(run.accounting, study)},
                                          {"simulated_per_wall_second", run.accounting.time_s / std::max(run.wall_s, 1e-9)}};
     }
     out.result = {{"domain", "column"}, {"study", study.name}, {"record_s", study.record_s}, {"tags", tags},
@@ -249,31 +265,48 @@ RunOutput makeRunOutput(const Study& study, const RunResult& r)
         f.series.insert(f.series.end(), band.series.begin() + static_cast<long>(r.runs.size()), band.series.end());
         return f;
     };
-    out.figures.push_back(withBand("xd_stage1", "Stage 1: MEA in the distillate Xd (true)", "XI-105", "AT-105"));
-    out.figures.push_back(withBand("xw_stage1", "Stage 1: MEA in the bottoms Xw (true)", "XI-106", "AT-106"));
-    out.figures.push_back(withBand("xd_stage2", "Stage 2: DEA in the distillate Xd (true)", "XI-205", "AT-205"));
-    out.figures.push_back(withBand("xw_stage2", "Stage 2: DEA in the bottoms Xw (true)", "XI-206", "AT-206"));
-    {
-        Figure feed = tagFigure(r, "feed_flow", "Disturbance: feed flow F (transmitted)", "FT-101");
-        out.figures.push_back(feed);
-        out.figures.push_back(twoTagFigure(r, "feed_composition", "Disturbance: feed MEA fraction Xf (analyser)",
-                                           "mol/mol", {"AT-101"}));
+    const std::vector<ColumnFeatures> features = columnFeatures(study);
+    const int columns = static_cast<int>(study.columns.size());
+    const bool steam = features[0].steam;
+    for (int c = 0; c < columns; ++c) {
+        const std::string k = std::to_string(c + 1);
+        const std::string& lk = features[static_cast<std::size_t>(c)].lightKey;
+        out.figures.push_back(withBand("xd_stage" + k, "Stage " + k + ": " + lk + " in the distillate Xd (true)",
+                                       tagName("XI", c, 5), tagName("AT", c, 5)));
+        out.figures.push_back(withBand("xw_stage" + k, "Stage " + k + ": " + lk + " in the bottoms Xw (true)",
+                                       tagName("XI", c, 6), tagName("AT", c, 6)));
     }
-    out.figures.push_back(twoTagFigure(r, "distillate", "Distillate flows D (stage 1 solid, stage 2 dashed)", "kmol/h",
-                                       {"FT-104", "FT-204"}));
-    out.figures.push_back(twoTagFigure(r, "steam", "Heating steam (stage 1 solid, stage 2 dashed)", "t/h",
-                                       {"FT-108", "FT-208"}));
+    out.figures.push_back(tagFigure(r, "feed_flow", "Disturbance: feed flow F (transmitted)", "FT-101"));
+    out.figures.push_back(twoTagFigure(r, "feed_composition",
+                                       "Disturbance: feed " + features[0].lightKey + " fraction Xf (analyser)",
+                                       "mol/mol", {"AT-101"}));
+    std::vector<std::string> distillates, heating;
+    for (int c = 0; c < columns; ++c) {
+        distillates.push_back(tagName("FT", c, 4));
+        heating.push_back(tagName("FT", c, features[static_cast<std::size_t>(c)].steam ? 8 : 9));
+    }
+    const bool several = columns > 1;
+    out.figures.push_back(twoTagFigure(r, "distillate",
+                                       several ? "Distillate flows D (stage 1 solid, stage 2 dashed)" : "Distillate flow D",
+                                       "kmol/h", distillates));
+    out.figures.push_back(twoTagFigure(r, "steam",
+                                       steam ? (several ? "Heating steam (stage 1 solid, stage 2 dashed)" : "Heating steam")
+                                             : (several ? "Boil-up (stage 1 solid, stage 2 dashed)" : "Boil-up"),
+                                       steam ? "t/h" : "kmol/h", heating));
     // The same quantities once per scheme, for the side-by-side view (after the figures above,
     // whose order the report and the CLI keep).
     for (const SchemeRun& run : r.runs) {
-        out.figures.push_back(schemeFigure(r, run, "xd_stage1", "Xd stage 1", "mol/mol", {"XI-105"}, "AT-105"));
-        out.figures.push_back(schemeFigure(r, run, "xw_stage1", "Xw stage 1", "mol/mol", {"XI-106"}, "AT-106"));
-        out.figures.push_back(schemeFigure(r, run, "xd_stage2", "Xd stage 2", "mol/mol", {"XI-205"}, "AT-205"));
-        out.figures.push_back(schemeFigure(r, run, "xw_stage2", "Xw stage 2", "mol/mol", {"XI-206"}, "AT-206"));
-        out.figures.push_back(schemeFigure(r, run, "distillate", "D (2: dashed)", "kmol/h",
-                                           {"FT-104", "FT-204"}));
-        out.figures.push_back(schemeFigure(r, run, "steam", "steam (2: dashed)", "t/h",
-                                           {"FT-108", "FT-208"}));
+        for (int c = 0; c < columns; ++c) {
+            const std::string k = std::to_string(c + 1);
+            out.figures.push_back(schemeFigure(r, run, "xd_stage" + k, "Xd stage " + k, "mol/mol",
+                                               {tagName("XI", c, 5)}, tagName("AT", c, 5)));
+            out.figures.push_back(schemeFigure(r, run, "xw_stage" + k, "Xw stage " + k, "mol/mol",
+                                               {tagName("XI", c, 6)}, tagName("AT", c, 6)));
+        }
+        out.figures.push_back(schemeFigure(r, run, "distillate", several ? "D (2: dashed)" : "D", "kmol/h", distillates));
+        out.figures.push_back(schemeFigure(r, run, "steam", steam ? (several ? "steam (2: dashed)" : "steam")
+                                                                  : (several ? "boil-up (2: dashed)" : "boil-up"),
+                                           steam ? "t/h" : "kmol/h", heating));
     }
 
     // ---- tables ---------------------------------------------------------------------------------
@@ -289,22 +322,30 @@ RunOutput makeRunOutput(const Study& study, const RunResult& r)
             cells.push_back(get(run));
         cmp.rows.push_back(std::move(cells));
     };
-    for (std::size_t p = 0; p < 3; ++p) {
-        const std::string product = r.runs.empty() ? "" : r.runs[0].accounting.products[p].product;
-        row(product + " produced, t", [&](const SchemeRun& x) { return formatNumber(x.accounting.products[p].produced_t, 5); });
+    const bool tonnes = makeMixture(study).hasMolarMasses();
+    const std::size_t products = r.runs.empty() ? 0 : r.runs[0].accounting.products.size();
+    for (std::size_t p = 0; p < products; ++p) {
+        const std::string product = r.runs[0].accounting.products[p].product;
+        row(product + (tonnes ? " produced, t" : " produced, kmol"),
+            [&](const SchemeRun& x) { return formatNumber(x.accounting.products[p].produced_t, 5); });
         row(product + " mean purity, mol/mol",
             [&](const SchemeRun& x) { return formatNumber(x.accounting.products[p].purityMean, 6); });
-        row(product + " steam per tonne, t/t",
-            [&](const SchemeRun& x) { return formatNumber(x.accounting.products[p].steamPerTonne, 4); });
+        if (steam && tonnes)
+            row(product + " steam per tonne, t/t",
+                [&](const SchemeRun& x) { return formatNumber(x.accounting.products[p].steamPerTonne, 4); });
+        row(product + " boil-up per kmol, kmol/kmol",
+            [&](const SchemeRun& x) { return formatNumber(x.accounting.products[p].boilupPerKmol, 4); });
         row(product + " time out of spec, h",
             [&](const SchemeRun& x) { return formatNumber(x.accounting.products[p].timeOutOfSpec_s / 3600.0, 4); });
     }
-    for (std::size_t c = 0; c < 2; ++c) {
+    for (std::size_t c = 0; c < study.columns.size(); ++c) {
         row("stage " + std::to_string(c + 1) + " Xd or Xw out of spec, h",
             [&](const SchemeRun& x) { return formatNumber(x.accounting.timeOutOfSpec_s[c] / 3600.0, 4); });
-        row("stage " + std::to_string(c + 1) + " steam, t",
-            [&](const SchemeRun& x) { return formatNumber(x.accounting.steam_t[c], 5); });
+        if (features[c].steam)
+            row("stage " + std::to_string(c + 1) + " steam, t",
+                [&](const SchemeRun& x) { return formatNumber(x.accounting.steam_t[c], 5); });
     }
+    row("overflow to the slop tank, kmol", [](const SchemeRun& x) { return formatNumber(x.accounting.overflow_kmol, 5); });
     row("regulation violations", [](const SchemeRun& x) { return std::to_string(x.violations.size()); });
     row("material balance closure (relative)",
         [](const SchemeRun& x) { return formatNumber(x.accounting.balanceClosure, 3); });
@@ -348,16 +389,20 @@ Domain domain()
     Command run;
     run.name = "run";
     run.usage = "STUDY.json";
-    run.summary = "simulate the two-column MEA/DEA/TEA plant over the scenario with the combined (feed-forward M1–M4 "
-                  "+ fuzzy P4) and the plain feedback scheme: every tag's time series, regulation violations, "
-                  "purities, steam per tonne, time out of spec, material balance closure";
+    run.summary = "closed loop: simulate the column plant (the article's MEA/DEA/TEA pair by default) over the "
+                  "scenario with the combined (feed-forward M1–M4 + fuzzy P4) and the plain feedback scheme: every "
+                  "tag's time series, regulation violations, purities, steam per tonne, time out of spec, material "
+                  "balance closure. Open loop (scenario.kind open_loop): step/pulse/PRBS responses, the gain matrix "
+                  "by ± steps and the linearised model's eigenvalues";
     run.run = [](const CommandInput& in, Progress& progress) {
         const Study study = parseStudy(in.study, in.path);
+        if (study.scenario.kind == ScenarioKind::OpenLoop)
+            return makeOpenLoopOutput(study, runOpenLoop(study, progress));
         return makeRunOutput(study, runStudy(study, progress));
     };
     Domain column;
     column.id = "column";
-    column.title = "Column — ethanolamine rectification control";
+    column.title = "Column — rectification control (ethanolamines, benchmark column A)";
     column.commands = {run};
     column.validate = [](const Json& study, const std::string& source) { parseStudy(study, source); };
     return column;

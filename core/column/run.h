@@ -1,6 +1,7 @@
-// The batch "column run" command: the study's scenario under both control schemes, the
-// time series of every tag (decimated to study.record_s), violations, accounting, and
-// the comparison figures and tables.
+// The batch "column run" command: a closed-loop study's scenario under both control
+// schemes, the time series of every tag (decimated to study.record_s), violations,
+// accounting, and the comparison figures and tables; an open-loop study goes to
+// core/column/openloop.h.
 #pragma once
 
 #include "column/simulation.h"
@@ -34,6 +35,8 @@ SchemeRun runScheme(const Study& study, Scheme scheme, Progress& progress, doubl
 /// Both schemes (progress split evenly). Throws Cancelled, NumericError, InputError.
 RunResult runStudy(const Study& study, Progress& progress);
 RunOutput makeRunOutput(const Study& study, const RunResult& result);
+/// "20 kmol/h; MEA 0.6, DEA 0.3, TEA 0.1" for the report's parameters.
+std::string feedText(const Study& study);
 
 /// The "column" entry of the domain registry.
 Domain domain();

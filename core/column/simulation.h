@@ -1,47 +1,53 @@
-// Live simulation of the two-stage MEA/DEA/TEA plant with its control system: the API
-// the Column tab steps (column-contract.md §1) and the batch "column run" command uses.
+// Live simulation of a column plant with its control system: the API the Column tab
+// steps (column-contract.md §1) and the batch "column run" command uses.
 //
-// Plant (core/column/plant.h): per column N = round(packing height / HETP) equilibrium
-// stages + a partial reboiler + a total condenser with reflux drum; constant molar
-// overflow, Raoult VLE at the column pressure (ChemSep vapour pressures), liquid holdup
-// dynamics by a Francis-weir law, reboiler duty U·A·(T_sat(P_steam) − T_bottom) with
-// IAPWS-IF97 steam saturation, column pressure and jacket pressure as first-order lags,
-// valves with actuator lag. Integrated by CVODE (BDF) between controller samples.
-// Controllers run every study.sample_s on transmitted values (lag + seeded noise).
+// Plant (core/column/plant.h): per column N equilibrium stages + a partial reboiler + a
+// total condenser with reflux drum; constant molar overflow, Raoult VLE at the column
+// pressure (ChemSep vapour pressures) or constant relative volatility, liquid holdup
+// dynamics by a Francis-weir law or linearised, reboiler duty U·A·(T_sat(P_steam) − T_bottom)
+// with IAPWS-IF97 steam saturation (or the boil-up manipulated directly), column pressure
+// and jacket pressure as first-order lags, valves with actuator lag, drum and sump
+// overflow at 100 %. Integrated by CVODE (BDF) between controller samples. Controllers run
+// every study.sample_s on transmitted values (lag + seeded noise).
 //
-// ---- Tags (k = 1: stage 1, MEA overhead; k = 2: stage 2, DEA overhead / TEA bottoms) ----
-// "Light key" (LK): MEA in stage 1, DEA in stage 2. Transmitted (lag + noise):
-//   FT-k01  feed flow, kmol/h (stage 2 feed = stage 1 bottoms)
+// ---- Tags (k = 1 … number of columns; the article: 1 MEA overhead, 2 DEA overhead / TEA bottoms) ----
+// "Light key" (LK) of column k: component k (MEA in 1, DEA in 2). Transmitted (lag + noise):
+//   FT-k01  feed flow, kmol/h (column k + 1's feed = column k's bottoms)
 //   AT-k01  feed LK fraction, mol/mol
-//   PT-k01  reboiler jacket steam pressure, MPa            (PV of PC-k01, P1)
-//   PT-k02  column top pressure, kPa                       (PV of PC-k02, local)
+//   PT-k01  reboiler jacket steam pressure, MPa            (PV of PC-k01, P1)         [steam heating]
+//   PT-k02  column top pressure, kPa                       (PV of PC-k02, local)      [Raoult]
 //   FT-k03  reflux flow L, kmol/h                          (PV of FC-k03, P3)
 //   FT-k04  distillate flow D, kmol/h                      (PV of FC-k04, P6)
 //   AT-k05  distillate LK fraction Xd, mol/mol             (PV of XC-k05, P5; input of XY-k04)
 //   AT-k06  bottoms LK fraction Xw, mol/mol                (PV of XY-k04, P4; of AC-k06 in Feedback)
 //   FT-k07  bottoms flow W, kmol/h
-//   FT-k08  heating steam flow, t/h
-//   LT-k01  reboiler (bottoms) level, % = 50·holdup/design holdup, not clipped (flooding is not modelled)
+//   FT-k08  heating steam flow, t/h                                                    [steam heating]
+//   FT-k09  boil-up flow, kmol/h                           (PV of FC-k09, P1)         [boil-up heating]
+//   LT-k01  reboiler (bottoms) level, % = 50·holdup/design holdup, 0 … 100 (full: overflow)
 //   LT-k03  reflux drum level, %                           (PV of LC-k03, local)
-//   TT-k01  reboiler (bottom) temperature, K
-//   TT-k02  top stage temperature, K
+//   TT-k01  reboiler (bottom) temperature, K                                           [Raoult]
+//   TT-k02  top stage temperature, K                                                   [Raoult]
 // True plant values (no transmitter):
-//   FI-k09  boil-up G = duty / ΔHvap, kmol/h
-//   XI-k05  Xd, XI-k06 Xw (true LK fractions); XI-207 TEA fraction in stage 2 bottoms
-//   JI-k01  reboiler duty, kW
+//   FI-k09  boil-up G, kmol/h
+//   XI-k05  Xd, XI-k06 Xw (true LK fractions); XI-k07 heavy product fraction in the last column's bottoms
+//   JI-k01  reboiler duty, kW                                                          [steam heating]
+//   FI-k11  reboiler sump overflow, FI-k13 reflux drum overflow, kmol/h (alarm: any flow)
+//   LSLL-k01 1 while the reboiler is empty and its heating is tripped (below 5 %, reset at 15 %)
+//   FF-k10  vapour load, % of the packing's flooding F-factor (alarm above 100 %)     [flooding check]
 // Feed-forward models (Combined scheme; 0 in Feedback):
 //   FY-k04  M4: D by (1) from FT-k01, AT-k01 and the Xd, Xw set-points, kmol/h
 //   FY-k03  M1: reflux L = α·D_sp, kmol/h
 //   FY-k09  M2: boil-up G = (α+1)·D_sp + LC-k03 trim, kmol/h
-//   PY-k01  M3: jacket pressure giving G at TT-k01, MPa
+//   PY-k01  M3: jacket pressure giving G at TT-k01, MPa                                [steam heating]
 // Loops (faceplates in loops(); each has tags "<loop>.SP" and "<loop>.OP"):
 //   PC-k01  P1 steam pressure → steam valve %; SP from PY-k01 (Combined) or AC-k06 (Feedback) in Cascade
-//   PC-k02  column pressure → vacuum valve %; Auto
+//   FC-k09  P1 boil-up → heat input %; SP from FY-k09 (Combined) or AC-k06 (Feedback)  [boil-up heating]
+//   PC-k02  column pressure → vacuum valve %; Auto                                     [Raoult]
 //   FC-k03  P3 reflux → reflux valve %; SP from FY-k03 (Combined) or XC-k05 (Feedback)
 //   FC-k04  P6 distillate → distillate valve %; SP from FY-k04 + XY-k04 (Combined) or LC-k03 (Feedback)
 //   XC-k05  P5 Xd: Combined → α (coarse, OP in units of α); Feedback → reflux SP, kmol/h
 //   XY-k04  P4 fuzzy on (AT-k05, AT-k06) → ΔD, kmol/h; Combined only (tags read 0 in Feedback)
-//   AC-k06  Xw → steam pressure SP, MPa; Feedback only (tags read 0 in Combined)
+//   AC-k06  Xw → steam pressure SP, MPa (or boil-up SP, kmol/h); Feedback only (tags read 0 in Combined)
 //   LC-k01  reboiler level → bottoms valve %; Auto
 //   LC-k03  drum level: Combined → G trim kmol/h (added in M2); Feedback → distillate SP kmol/h
 // The tag list is the same for both schemes; loops() lists only the loops of the scheme.
@@ -106,34 +112,40 @@ struct Violation
 
 struct ProductAccount
 {
-    std::string product;           ///< "MEA", "DEA", "TEA"
+    std::string product;           ///< the product component: each column's light key, then the last bottoms'
     std::string purityTag;         ///< the true-purity tag ("XI-105", "XI-205", "XI-207")
-    double produced_t = 0.0;       ///< tonnes of product stream so far
+    double produced_t = 0.0;       ///< tonnes of product stream so far (kmol without molar masses)
+    double produced_kmol = 0.0;
     double purityMean = 0.0;       ///< flow-averaged mole fraction of the product component
     double purityNow = 0.0;
-    double steam_t = 0.0;          ///< steam charged to it (stage 1 → MEA; stage 2 split DEA/TEA by mass)
-    double steamPerTonne = 0.0;    ///< t steam / t product (NaN before any product)
+    double steam_t = 0.0;          ///< steam charged to it (column k → its distillate; the last column's split
+                                   ///< between its distillate and bottoms by mass)
+    double steamPerTonne = 0.0;    ///< t steam / t product (NaN before any product or without steam)
+    double boilupPerKmol = 0.0;    ///< kmol boil-up charged to it per kmol product, the same split (NaN before any)
     double timeOutOfSpec_s = 0.0;  ///< true purity outside the band of its AT tag
 };
 
 struct Accounting
 {
     double time_s = 0.0;
-    std::vector<ProductAccount> products;      ///< MEA, DEA, TEA
-    std::array<double, 2> steam_t{};           ///< per column
-    std::array<double, 2> timeOutOfSpec_s{};   ///< per column: true Xd below or Xw above its band
-    double feed_kmol = 0.0;                    ///< ∫ F dt (stage 1 feed)
-    double products_kmol = 0.0;                ///< ∫ (D1 + D2 + W2) dt
+    std::vector<ProductAccount> products;      ///< one per column's distillate, then the last bottoms
+    std::vector<double> steam_t;               ///< per column
+    std::vector<double> boilup_kmol;           ///< per column, ∫ V dt
+    std::vector<double> timeOutOfSpec_s;       ///< per column: true Xd below or Xw above its band
+    double feed_kmol = 0.0;                    ///< ∫ F dt (first column's feed)
+    double products_kmol = 0.0;                ///< ∫ (distillates + last bottoms) dt
+    double overflow_kmol = 0.0;                ///< ∫ (drum + sump overflows) dt, every column
     double holdupChange_kmol = 0.0;            ///< plant holdup now − at start
-    double balanceClosure = 0.0;               ///< |in − out − Δholdup| / in (0 before any feed)
-    std::array<double, 3> componentClosure{};  ///< the same per component (MEA, DEA, TEA)
+    double balanceClosure = 0.0;               ///< |in − out − overflow − Δholdup| / in (0 before any feed)
+    std::vector<double> componentClosure;      ///< the same per component
 };
 
 class Simulation
 {
 public:
     /// Builds the plant at its design steady state (flows from (1)–(3) at the scenario's
-    /// initial feed, compositions settled) with every loop in its scheme's default mode.
+    /// initial feed or as given, compositions settled; core/column/design.h) with every
+    /// loop in its scheme's default mode.
     /// Throws InputError for an infeasible design, NumericError if it cannot settle.
     Simulation(const Study& study, Scheme scheme);
     ~Simulation();

@@ -1,7 +1,8 @@
 #include "column/study.h"
 
 #include "column/fuzzy.h"
-#include "column/simulation.h"
+#include "column/study_fields.h"
+#include "column/study_plant.h"
 #include "column/tags.h"
 #include "common/output.h"
 
@@ -11,19 +12,9 @@
 #include <set>
 
 namespace verstak::column {
-namespace {
+using namespace fields;
 
-const char* kindId(Disturbance::Kind kind)
-{
-    switch (kind) {
-    case Disturbance::Kind::Step: return "step";
-    case Disturbance::Kind::Ramp: return "ramp";
-    case Disturbance::Kind::Sine: return "sine";
-    case Disturbance::Kind::Noise: return "noise";
-    case Disturbance::Kind::Table: return "table";
-    }
-    return "step";
-}
+namespace {
 
 /// Counter-based random numbers: the noise disturbance is a pure function of time, so
 /// that the ODE right-hand side stays deterministic and memory does not grow.
@@ -44,128 +35,39 @@ double gaussianKnot(unsigned seed, std::int64_t k)
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
-double disturbanceValue(const Disturbance& d, double t)
+/// The second tap k of a maximal-length shift register x^n + x^k + 1 (0: no such trinomial).
+int prbsTap(int order)
 {
-    switch (d.kind) {
-    case Disturbance::Kind::Step: return t >= d.start_s ? d.amplitude : 0.0;
-    case Disturbance::Kind::Ramp:
-        if (t <= d.start_s)
-            return 0.0;
-        return d.amplitude * std::min(1.0, (t - d.start_s) / (d.end_s - d.start_s));
-    case Disturbance::Kind::Sine:
-        if (t <= d.start_s || (std::isfinite(d.end_s) && t >= d.end_s))
-            return 0.0;
-        return d.amplitude * std::sin(6.283185307179586 * (t - d.start_s) / d.period_s);
-    case Disturbance::Kind::Noise: {
-        if (t <= d.start_s || (std::isfinite(d.end_s) && t >= d.end_s))
-            return 0.0;
-        // Gaussian knots every period_s, linear in between (continuous, band-limited); 0 at start.
-        const double s = (t - d.start_s) / d.period_s;
-        const auto k = static_cast<std::int64_t>(std::floor(s));
-        const double a = k == 0 ? 0.0 : gaussianKnot(d.seed, k);
-        const double b = gaussianKnot(d.seed, k + 1);
-        return d.amplitude * (a + (s - static_cast<double>(k)) * (b - a));
-    }
-    case Disturbance::Kind::Table: {
-        const auto& tab = d.table;
-        if (t <= tab.front().first)
-            return tab.front().second;
-        if (t >= tab.back().first)
-            return tab.back().second;
-        const auto upper = std::upper_bound(tab.begin(), tab.end(), t,
-                                            [](double v, const std::pair<double, double>& p) { return v < p.first; });
-        const auto lower = upper - 1;
-        return lower->second + (t - lower->first) / (upper->first - lower->first) * (upper->second - lower->second);
-    }
-    }
-    return 0.0;
+    static const int taps[] = {0, 0, 0, 2, 3, 3, 5, 6, 0, 5, 7, 9};
+    return order >= 0 && order < 12 ? taps[order] : 0;
 }
 
-double positive(const JsonField& f)
+/// "F" → −1, "x_<component>" → its index (the last component is not a signal: it is the rest).
+int feedSignal(const std::string& signal, const std::vector<ComponentSpec>& components)
 {
-    const double v = f.number();
-    if (!(v > 0.0))
-        f.fail("must be positive, got " + formatNumber(v));
-    return v;
+    if (signal == "F")
+        return -1;
+    for (std::size_t i = 0; i + 1 < components.size(); ++i)
+        if (signal == "x_" + components[i].name)
+            return static_cast<int>(i);
+    return -2;
 }
 
-double nonNegative(const JsonField& f)
+std::string feedSignalNames(const std::vector<ComponentSpec>& components)
 {
-    const double v = f.number();
-    if (v < 0.0)
-        f.fail("must not be negative, got " + formatNumber(v));
-    return v;
+    std::string names = "F";
+    for (std::size_t i = 0; i + 1 < components.size(); ++i)
+        names += ", x_" + components[i].name;
+    return names;
 }
 
-double fraction(const JsonField& f)
-{
-    const double v = f.number();
-    if (!(v > 0.0 && v < 1.0))
-        f.fail("must be a mole fraction strictly between 0 and 1, got " + formatNumber(v));
-    return v;
-}
-
-double optionalPositive(const JsonField& object, const std::string& key, double fallback)
-{
-    return object.has(key) ? positive(object[key]) : fallback;
-}
-
-double optionalNonNegative(const JsonField& object, const std::string& key, double fallback)
-{
-    return object.has(key) ? nonNegative(object[key]) : fallback;
-}
-
-ColumnSpec parseColumn(const JsonField& f, int index)
-{
-    rejectUnknownFields(f, {"name", "packing_height_m", "hetp_m", "feed_stage", "pressure_kPa", "stage_holdup_kmol",
-                            "drum_holdup_kmol", "reboiler_holdup_kmol", "reboiler_ua_kW_K", "steam_header_MPa",
-                            "xd_target", "xw_target", "reflux_ratio", "alpha_min", "alpha_max",
-                            "distillate_max_kmol_h", "reflux_max_kmol_h", "bottoms_max_kmol_h"});
-    ColumnSpec c;
-    c.name = f.stringOr("name", index == 0 ? "Stage 1 — MEA overhead" : "Stage 2 — DEA overhead, TEA bottoms");
-    c.packingHeight_m = positive(f["packing_height_m"]);
-    c.hetp_m = positive(f["hetp_m"]);
-    const double stages = std::round(c.packingHeight_m / c.hetp_m);
-    if (stages < 2 || stages > 100)
-        f["hetp_m"].fail("packing height / HETP gives " + formatNumber(stages) +
-                         " equivalent stages; the model needs 2 to 100");
-    c.feedStage = f["feed_stage"].integer();
-    if (c.feedStage < 1 || c.feedStage > static_cast<int>(stages))
-        f["feed_stage"].fail("must be between 1 and the number of stages " + formatNumber(stages));
-    c.pressure_kPa = positive(f["pressure_kPa"]);
-    if (c.pressure_kPa > 101.325)
-        f["pressure_kPa"].fail("the columns run under vacuum; " + formatNumber(c.pressure_kPa) +
-                               " kPa is above atmospheric");
-    c.stageHoldup_kmol = optionalPositive(f, "stage_holdup_kmol", c.stageHoldup_kmol);
-    c.drumHoldup_kmol = optionalPositive(f, "drum_holdup_kmol", c.drumHoldup_kmol);
-    c.reboilerHoldup_kmol = optionalPositive(f, "reboiler_holdup_kmol", c.reboilerHoldup_kmol);
-    c.reboilerUA_kW_per_K = optionalPositive(f, "reboiler_ua_kW_K", c.reboilerUA_kW_per_K);
-    c.steamHeader_MPa = optionalPositive(f, "steam_header_MPa", c.steamHeader_MPa);
-    if (c.steamHeader_MPa > 20.0)
-        f["steam_header_MPa"].fail("must be below 20 MPa (saturated steam)");
-    c.xdTarget = fraction(f["xd_target"]);
-    c.xwTarget = fraction(f["xw_target"]);
-    if (c.xdTarget <= c.xwTarget)
-        f.fail("impossible targets: xd_target " + formatNumber(c.xdTarget) + " must exceed xw_target " +
-               formatNumber(c.xwTarget) + " (the light key goes overhead)");
-    c.refluxRatio = optionalPositive(f, "reflux_ratio", c.refluxRatio);
-    c.alphaMin = optionalPositive(f, "alpha_min", c.alphaMin);
-    c.alphaMax = optionalPositive(f, "alpha_max", c.alphaMax);
-    if (!(c.alphaMin < c.alphaMax) || c.refluxRatio < c.alphaMin || c.refluxRatio > c.alphaMax)
-        f["reflux_ratio"].fail("needs alpha_min < alpha_max and reflux_ratio between them");
-    c.distillateMax_kmol_h = optionalPositive(f, "distillate_max_kmol_h", c.distillateMax_kmol_h);
-    c.refluxMax_kmol_h = optionalPositive(f, "reflux_max_kmol_h", c.refluxMax_kmol_h);
-    c.bottomsMax_kmol_h = optionalPositive(f, "bottoms_max_kmol_h", c.bottomsMax_kmol_h);
-    return c;
-}
-
-Disturbance parseDisturbance(const JsonField& f)
+Disturbance parseDisturbance(const JsonField& f, const std::vector<ComponentSpec>& components)
 {
     rejectUnknownFields(f, {"signal", "kind", "start_s", "end_s", "amplitude", "period_s", "seed", "table"});
     Disturbance d;
     d.signal = f["signal"].string();
-    if (d.signal != "F" && d.signal != "x_MEA" && d.signal != "x_DEA")
-        f["signal"].fail("unknown signal '" + d.signal + "' (use F, x_MEA or x_DEA)");
+    if (feedSignal(d.signal, components) < -1)
+        f["signal"].fail("unknown signal '" + d.signal + "' (use " + feedSignalNames(components) + ")");
     const std::string kind = f["kind"].string();
     if (kind == "step")
         d.kind = Disturbance::Kind::Step;
@@ -211,6 +113,55 @@ Disturbance parseDisturbance(const JsonField& f)
     return d;
 }
 
+Experiment parseExperiment(const JsonField& f, const Study& study)
+{
+    rejectUnknownFields(f, {"input", "column", "signal", "amplitude", "start_s", "width_s", "bit_s", "order", "seed"});
+    Experiment e;
+    e.input = f["input"].string();
+    const bool columnInput = e.input == "L" || e.input == "V" || e.input == "D" || e.input == "B";
+    if (!columnInput && e.input != "z_F" && feedSignal(e.input, study.components) < -1)
+        f["input"].fail("unknown input '" + e.input + "' (use L, V, D, B of a column, z_F or " +
+                        feedSignalNames(study.components) + ")");
+    if (f.has("column")) {
+        if (!columnInput)
+            f["column"].fail("the feed inputs belong to the first column; leave column out");
+        e.column = f["column"].integer() - 1;
+        if (e.column < 0 || e.column >= static_cast<int>(study.columns.size()))
+            f["column"].fail("expected 1 … " + std::to_string(study.columns.size()) + ", found " +
+                             std::to_string(e.column + 1));
+    }
+    if ((e.input == "D" || e.input == "B") &&
+        study.columns[static_cast<std::size_t>(e.column)].levelControl == LevelControl::Ideal)
+        f["input"].fail("with ideal level control " + e.input + " follows the level (D = V − L, B = L − V); "
+                        "use level_control \"p\" to move it");
+    const std::string signal = f["signal"].string();
+    e.amplitude = f["amplitude"].number();
+    if (e.amplitude == 0.0)
+        f["amplitude"].fail("must not be zero");
+    e.start_s = optionalNonNegative(f, "start_s", 0.0);
+    if (!(e.start_s < study.scenario.duration_s))
+        f["start_s"].fail("must be before the end of the scenario (" + formatNumber(study.scenario.duration_s) + " s)");
+    if (signal == "step") {
+        e.signal = Experiment::Signal::Step;
+    } else if (signal == "pulse") {
+        e.signal = Experiment::Signal::Pulse;
+        e.width_s = positive(f["width_s"]);
+    } else if (signal == "prbs") {
+        e.signal = Experiment::Signal::Prbs;
+        e.bit_s = positive(f["bit_s"]);
+        e.order = f.integerOr("order", e.order);
+        if (prbsTap(e.order) == 0)
+            f["order"].fail("expected a maximal-length shift register of 3, 4, 5, 6, 7, 9, 10 or 11 bits, found " +
+                            std::to_string(e.order));
+        e.seed = static_cast<unsigned>(f.integerOr("seed", 1));
+        if (e.seed == 0 || e.seed >= (1u << e.order))
+            f["seed"].fail("the register start must be 1 … 2^order − 1");
+    } else {
+        f["signal"].fail("unknown signal '" + signal + "' (use step, pulse or prbs)");
+    }
+    return e;
+}
+
 LoopTuning parseTuning(const JsonField& f)
 {
     rejectUnknownFields(f, {"kp", "ti_s", "td_s", "mode"});
@@ -225,96 +176,101 @@ LoopTuning parseTuning(const JsonField& f)
     return t;
 }
 
-} // namespace
-
-void feedAt(const Scenario& scenario, double t, double& F, double& xMEA, double& xDEA)
+void parseScenario(const JsonField& root, Study& study)
 {
-    F = scenario.feed_kmol_h;
-    xMEA = scenario.feedMEA;
-    xDEA = scenario.feedDEA;
-    for (const Disturbance& d : scenario.disturbances) {
-        const double v = disturbanceValue(d, t);
-        if (d.signal == "F")
-            F += v;
-        else if (d.signal == "x_MEA")
-            xMEA += v;
-        else
-            xDEA += v;
-    }
-}
-
-Study parseStudy(const Json& json, const std::string& source)
-{
-    checkStudyHeader(json, source, "column");
-    const JsonField root = JsonField::root(json, source);
-    rejectUnknownFields(root, {"verstak", "domain", "name", "description", "columns", "scenario", "instruments", "fuzzy",
-                               "loops", "limits", "sample_s", "record_s", "violation_hold_s", "integrator"});
-    Study study;
-    study.name = root.stringOr("name", "Column study");
-    study.description = root.stringOr("description", "");
-
-    const JsonField columns = root["columns"];
-    if (columns.size() != 2)
-        columns.fail("expected exactly 2 columns (stage 1: MEA overhead; stage 2: DEA overhead, TEA bottoms)");
-    for (std::size_t k = 0; k < 2; ++k)
-        study.columns.push_back(parseColumn(columns[k], static_cast<int>(k)));
-
     const JsonField sc = root["scenario"];
-    rejectUnknownFields(sc, {"duration_s", "feed_kmol_h", "x_MEA", "x_DEA", "disturbances"});
-    study.scenario.duration_s = positive(sc["duration_s"]);
-    study.scenario.feed_kmol_h = positive(sc["feed_kmol_h"]);
-    study.scenario.feedMEA = fraction(sc["x_MEA"]);
-    study.scenario.feedDEA = fraction(sc["x_DEA"]);
-    if (study.scenario.feedMEA + study.scenario.feedDEA >= 1.0)
-        sc["x_DEA"].fail("x_MEA + x_DEA must be below 1 (the rest is TEA)");
+    std::set<std::string> known = {"kind", "duration_s", "feed_kmol_h", "disturbances"};
+    for (std::size_t i = 0; i + 1 < study.components.size(); ++i)
+        known.insert("x_" + study.components[i].name);
+    rejectUnknownFields(sc, known);
+    Scenario& s = study.scenario;
+    const std::string kind = sc.stringOr("kind", "closed_loop");
+    if (kind == "closed_loop")
+        s.kind = ScenarioKind::ClosedLoop;
+    else if (kind == "open_loop")
+        s.kind = ScenarioKind::OpenLoop;
+    else
+        sc["kind"].fail("unknown kind '" + kind + "' (use closed_loop or open_loop)");
+    s.duration_s = positive(sc["duration_s"]);
+    s.feed_kmol_h = positive(sc["feed_kmol_h"]);
+    s.feed.clear();
+    double rest = 1.0;
+    for (std::size_t i = 0; i + 1 < study.components.size(); ++i) {
+        s.feed.push_back(fraction(sc["x_" + study.components[i].name]));
+        rest -= s.feed.back();
+    }
+    if (!(rest > 0.0))
+        sc["x_" + study.components[study.components.size() - 2].name].fail(
+            "the fractions must sum to below 1 (the rest is " + study.components.back().name + ")");
+    s.feed.push_back(rest);
+    s.disturbances.clear();
     if (auto list = sc.optional("disturbances"))
         for (std::size_t i = 0; i < list->size(); ++i)
-            study.scenario.disturbances.push_back(parseDisturbance((*list)[i]));
+            s.disturbances.push_back(parseDisturbance((*list)[i], study.components));
+}
 
-    if (auto f = root.optional("instruments")) {
-        rejectUnknownFields(*f, {"seed", "flow_lag_s", "flow_noise", "pressure_lag_s", "pressure_noise", "level_lag_s",
-                                 "level_noise", "analyzer_lag_s", "analyzer_noise", "temperature_lag_s"});
-        Instruments& in = study.instruments;
-        in.seed = static_cast<unsigned>(f->integerOr("seed", static_cast<int>(in.seed)));
-        in.flowLag_s = optionalNonNegative(*f, "flow_lag_s", in.flowLag_s);
-        in.flowNoise = optionalNonNegative(*f, "flow_noise", in.flowNoise);
-        in.pressureLag_s = optionalNonNegative(*f, "pressure_lag_s", in.pressureLag_s);
-        in.pressureNoise = optionalNonNegative(*f, "pressure_noise", in.pressureNoise);
-        in.levelLag_s = optionalNonNegative(*f, "level_lag_s", in.levelLag_s);
-        in.levelNoise = optionalNonNegative(*f, "level_noise", in.levelNoise);
-        in.analyzerLag_s = optionalNonNegative(*f, "analyzer_lag_s", in.analyzerLag_s);
-        in.analyzerNoise = optionalNonNegative(*f, "analyzer_noise", in.analyzerNoise);
-        in.temperatureLag_s = optionalNonNegative(*f, "temperature_lag_s", in.temperatureLag_s);
+void parseOpenLoop(const JsonField& root, Study& study)
+{
+    const bool open = study.scenario.kind == ScenarioKind::OpenLoop;
+    for (const char* key : {"experiments", "identification"})
+        if (root.has(key) && !open)
+            root[key].fail("belongs to an open-loop scenario (scenario.kind \"open_loop\")");
+    if (!open)
+        return;
+    if (auto list = root.optional("experiments"))
+        for (std::size_t i = 0; i < list->size(); ++i)
+            study.experiments.push_back(parseExperiment((*list)[i], study));
+    if (auto f = root.optional("identification")) {
+        rejectUnknownFields(*f, {"enabled", "relative_step"});
+        study.identification.enabled = f->booleanOr("enabled", true);
+        study.identification.relativeStep = optionalPositive(*f, "relative_step", study.identification.relativeStep);
+        if (study.identification.relativeStep > 0.1)
+            (*f)["relative_step"].fail("steps for a steady-state gain must be small: at most 0.1 of the flow");
     }
+    if (study.experiments.empty() && !study.identification.enabled)
+        root["experiments"].fail("an open-loop scenario needs an experiment or the identification");
+}
 
-    study.fuzzy.rules = defaultFuzzyRules();
-    if (auto f = root.optional("fuzzy")) {
-        rejectUnknownFields(*f, {"rules", "xd_scale", "xw_scale", "gain", "delta_max_kmol_h", "bleed_s"});
-        if (f->has("rules"))
-            study.fuzzy.rules = (*f)["rules"].strings();
-        study.fuzzy.xdScale = optionalPositive(*f, "xd_scale", study.fuzzy.xdScale);
-        study.fuzzy.xwScale = optionalPositive(*f, "xw_scale", study.fuzzy.xwScale);
-        study.fuzzy.gain = optionalNonNegative(*f, "gain", study.fuzzy.gain);
-        study.fuzzy.deltaMax_kmol_h = optionalPositive(*f, "delta_max_kmol_h", study.fuzzy.deltaMax_kmol_h);
-        study.fuzzy.bleed_s = optionalNonNegative(*f, "bleed_s", study.fuzzy.bleed_s);
-    }
-    FuzzyRegulator check(study.fuzzy.rules, (source.empty() ? "" : source + ": ") + "fuzzy.rules");
+void parseInstruments(const JsonField& root, Instruments& in)
+{
+    auto f = root.optional("instruments");
+    if (!f)
+        return;
+    rejectUnknownFields(*f, {"seed", "flow_lag_s", "flow_noise", "pressure_lag_s", "pressure_noise", "level_lag_s",
+                             "level_noise", "analyzer_lag_s", "analyzer_noise", "temperature_lag_s"});
+    in.seed = static_cast<unsigned>(f->integerOr("seed", static_cast<int>(in.seed)));
+    in.flowLag_s = optionalNonNegative(*f, "flow_lag_s", in.flowLag_s);
+    in.flowNoise = optionalNonNegative(*f, "flow_noise", in.flowNoise);
+    in.pressureLag_s = optionalNonNegative(*f, "pressure_lag_s", in.pressureLag_s);
+    in.pressureNoise = optionalNonNegative(*f, "pressure_noise", in.pressureNoise);
+    in.levelLag_s = optionalNonNegative(*f, "level_lag_s", in.levelLag_s);
+    in.levelNoise = optionalNonNegative(*f, "level_noise", in.levelNoise);
+    in.analyzerLag_s = optionalNonNegative(*f, "analyzer_lag_s", in.analyzerLag_s);
+    in.analyzerNoise = optionalNonNegative(*f, "analyzer_noise", in.analyzerNoise);
+    in.temperatureLag_s = optionalNonNegative(*f, "temperature_lag_s", in.temperatureLag_s);
+}
 
+void parseLoopsAndLimits(const JsonField& root, Study& study)
+{
     std::set<std::string> loopTags;
-    for (const LoopDefinition& l : loopCatalogue())
+    std::string loopList;
+    for (const LoopDefinition& l : loopCatalogue(study)) {
         loopTags.insert(l.tag);
+        if (l.column == 0)
+            loopList += (loopList.empty() ? "" : ", ") + l.tag;
+    }
     if (auto f = root.optional("loops")) {
         if (!f->json().is_object())
             f->fail("expected an object {\"PC-101\": {\"kp\": …}, …}");
         for (const auto& [tag, value] : f->json().items()) {
             if (!loopTags.count(tag))
-                (*f)[tag].fail("unknown loop (loops are PC-k01, PC-k02, FC-k03, FC-k04, XC-k05, XY-k04, AC-k06, "
-                               "LC-k01, LC-k03 with k = 1, 2)");
+                (*f)[tag].fail("unknown loop (this plant's loops are " + loopList + ", the same for column k = 1 … " +
+                               std::to_string(study.columns.size()) + ")");
             study.loops[tag] = parseTuning((*f)[tag]);
         }
     }
     std::set<std::string> tagNames;
-    for (const TagInfo& t : tagCatalogue())
+    for (const TagInfo& t : tagCatalogue(study))
         tagNames.insert(t.tag);
     if (auto f = root.optional("limits")) {
         if (!f->json().is_object())
@@ -333,6 +289,170 @@ Study parseStudy(const Json& json, const std::string& source)
             study.limits[tag] = {bounds[0], bounds[1]};
         }
     }
+}
+
+/// The feed must stay physical and separable over the whole scenario (checked every 10 s):
+/// each column's light key in its feed (ideal upstream splits) between its targets, so
+/// that (1) gives a distillate flow between 0 and the feed.
+void checkFeedOverScenario(const JsonField& root, const Study& study)
+{
+    const JsonField sc = root["scenario"];
+    const FeedSchedule schedule(study);
+    std::vector<double> x;
+    const double step = std::max(10.0, study.scenario.duration_s / 100000.0);
+    for (double t = 0.0; t <= study.scenario.duration_s + 1e-9; t += step) {
+        double F = 0.0;
+        schedule.at(t, F, x);
+        const std::string at = "at t = " + formatNumber(t) + " s ";
+        if (!(F > 0.0))
+            sc.fail(at + "the feed flow is " + formatNumber(F) + " kmol/h; flows must be positive");
+        double sum = 0.0;
+        bool negative = false;
+        for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+            negative = negative || x[i] < 0.0;
+            sum += x[i];
+        }
+        if (negative || sum > 1.0) {
+            std::string text;
+            for (std::size_t i = 0; i + 1 < x.size(); ++i)
+                text += (i ? ", " : "") + study.components[i].name + " " + formatNumber(x[i]);
+            sc.fail(at + "the feed composition " + text + " is not a mixture (fractions must be ≥ 0 and sum to ≤ 1)");
+        }
+        double remaining = 1.0;
+        for (std::size_t k = 0; k < study.columns.size(); ++k) {
+            const ColumnSpec& col = study.columns[k];
+            const double lk = remaining > 0.0 ? x[k] / remaining : 0.0;
+            remaining -= x[k];
+            if (!(lk > col.xwTarget && lk < col.xdTarget))
+                sc.fail(at + "the " + study.components[k].name + " fraction of the feed of column " +
+                        std::to_string(k + 1) + " (≈ " + formatNumber(lk) + ") is outside (xw, xd) = (" +
+                        formatNumber(col.xwTarget) + ", " + formatNumber(col.xdTarget) +
+                        "): (1) gives no distillate flow between 0 and its feed");
+        }
+    }
+}
+
+} // namespace
+
+double disturbanceValue(const Disturbance& d, double t)
+{
+    switch (d.kind) {
+    case Disturbance::Kind::Step: return t >= d.start_s ? d.amplitude : 0.0;
+    case Disturbance::Kind::Ramp:
+        if (t <= d.start_s)
+            return 0.0;
+        return d.amplitude * std::min(1.0, (t - d.start_s) / (d.end_s - d.start_s));
+    case Disturbance::Kind::Sine:
+        if (t <= d.start_s || (std::isfinite(d.end_s) && t >= d.end_s))
+            return 0.0;
+        return d.amplitude * std::sin(6.283185307179586 * (t - d.start_s) / d.period_s);
+    case Disturbance::Kind::Noise: {
+        if (t <= d.start_s || (std::isfinite(d.end_s) && t >= d.end_s))
+            return 0.0;
+        // Gaussian knots every period_s, linear in between (continuous, band-limited); 0 at start.
+        const double s = (t - d.start_s) / d.period_s;
+        const auto k = static_cast<std::int64_t>(std::floor(s));
+        const double a = k == 0 ? 0.0 : gaussianKnot(d.seed, k);
+        const double b = gaussianKnot(d.seed, k + 1);
+        return d.amplitude * (a + (s - static_cast<double>(k)) * (b - a));
+    }
+    case Disturbance::Kind::Table: {
+        const auto& tab = d.table;
+        if (tab.empty())
+            return 0.0;
+        if (t <= tab.front().first)
+            return tab.front().second;
+        if (t >= tab.back().first)
+            return tab.back().second;
+        const auto upper = std::upper_bound(tab.begin(), tab.end(), t,
+                                            [](double v, const std::pair<double, double>& p) { return v < p.first; });
+        const auto lower = upper - 1;
+        return lower->second + (t - lower->first) / (upper->first - lower->first) * (upper->second - lower->second);
+    }
+    }
+    return 0.0;
+}
+
+double experimentValue(const Experiment& e, double t)
+{
+    if (t < e.start_s)
+        return 0.0;
+    switch (e.signal) {
+    case Experiment::Signal::Step: return e.amplitude;
+    case Experiment::Signal::Pulse: return t < e.start_s + e.width_s ? e.amplitude : 0.0;
+    case Experiment::Signal::Prbs: {
+        // Bit k of the maximal-length sequence from the register start `seed` (period 2^n − 1).
+        const auto k = static_cast<std::uint64_t>(std::floor((t - e.start_s) / e.bit_s));
+        const std::uint64_t period = (1u << e.order) - 1u;
+        std::uint32_t reg = e.seed;
+        const int tap = prbsTap(e.order);
+        for (std::uint64_t i = 0; i < k % period; ++i) {
+            const std::uint32_t bit = ((reg >> (e.order - 1)) ^ (reg >> (tap - 1))) & 1u;
+            reg = ((reg << 1) | bit) & static_cast<std::uint32_t>(period);
+        }
+        return (reg >> (e.order - 1)) & 1u ? e.amplitude : -e.amplitude;
+    }
+    }
+    return 0.0;
+}
+
+FeedSchedule::FeedSchedule(const Study& study) : scenario_(&study.scenario)
+{
+    for (const Disturbance& d : study.scenario.disturbances)
+        targets_.push_back(feedSignal(d.signal, study.components));
+}
+
+void FeedSchedule::at(double t, double& F, std::vector<double>& x) const
+{
+    F = scenario_->feed_kmol_h;
+    x = scenario_->feed;
+    for (std::size_t k = 0; k < targets_.size(); ++k) {
+        const double v = disturbanceValue(scenario_->disturbances[k], t);
+        if (targets_[k] == -1)
+            F += v;
+        else if (targets_[k] >= 0)
+            x[static_cast<std::size_t>(targets_[k])] += v;
+    }
+    double rest = 1.0;
+    for (std::size_t i = 0; i + 1 < x.size(); ++i)
+        rest -= x[i];
+    x.back() = rest;
+}
+
+Study parseStudy(const Json& json, const std::string& source)
+{
+    checkStudyHeader(json, source, "column");
+    const JsonField root = JsonField::root(json, source);
+    rejectUnknownFields(root, {"verstak", "domain", "name", "description", "vle", "components", "columns", "scenario",
+                               "experiments", "identification", "instruments", "fuzzy", "loops", "limits", "sample_s",
+                               "record_s", "violation_hold_s", "integrator"});
+    Study study;
+    study.name = root.stringOr("name", "Column study");
+    study.description = root.stringOr("description", "");
+    const std::string vle = root.stringOr("vle", "raoult");
+    if (vle == "raoult")
+        study.vle = VleModel::Raoult;
+    else if (vle == "constant_alpha")
+        study.vle = VleModel::ConstantAlpha;
+    else
+        root["vle"].fail("unknown VLE model '" + vle + "' (use raoult or constant_alpha)");
+    study.components = parseComponents(root, study.vle);
+
+    const JsonField columns = root["columns"];
+    const std::size_t most = std::min<std::size_t>(kMaxColumns, study.components.size() - 1);
+    if (columns.size() < 1 || columns.size() > most)
+        columns.fail("expected 1 to " + std::to_string(most) + " columns in series for " +
+                     std::to_string(study.components.size()) + " components (column k takes component k overhead), "
+                     "found " + std::to_string(columns.size()));
+    for (std::size_t k = 0; k < columns.size(); ++k)
+        study.columns.push_back(parseColumn(columns[k], static_cast<int>(k), study.components, study.vle));
+
+    parseScenario(root, study);
+    parseOpenLoop(root, study);
+    parseInstruments(root, study.instruments);
+    study.fuzzy = parseFuzzy(root, source);
+    parseLoopsAndLimits(root, study);
+
     study.sample_s = root.has("sample_s") ? positive(root["sample_s"]) : study.sample_s;
     if (study.sample_s > 60.0)
         root["sample_s"].fail("controllers must sample at least once a minute");
@@ -345,28 +465,7 @@ Study parseStudy(const Json& json, const std::string& source)
         study.relativeTolerance = optionalPositive(*f, "rtol", study.relativeTolerance);
         study.absoluteTolerance = optionalPositive(*f, "atol", study.absoluteTolerance);
     }
-
-    // The feed must stay physical and separable over the whole scenario (checked every 10 s).
-    const ColumnSpec& first = study.columns[0];
-    const ColumnSpec& second = study.columns[1];
-    const double step = std::max(10.0, study.scenario.duration_s / 100000.0);
-    for (double t = 0.0; t <= study.scenario.duration_s + 1e-9; t += step) {
-        double F = 0.0, xM = 0.0, xD = 0.0;
-        feedAt(study.scenario, t, F, xM, xD);
-        const std::string at = "at t = " + formatNumber(t) + " s ";
-        if (!(F > 0.0))
-            sc.fail(at + "the feed flow is " + formatNumber(F) + " kmol/h; flows must be positive");
-        if (xM < 0.0 || xD < 0.0 || xM + xD > 1.0)
-            sc.fail(at + "the feed composition MEA " + formatNumber(xM) + ", DEA " + formatNumber(xD) +
-                    " is not a mixture (fractions must be ≥ 0 and sum to ≤ 1)");
-        if (!(xM > first.xwTarget && xM < first.xdTarget))
-            sc.fail(at + "the feed MEA fraction " + formatNumber(xM) + " is outside (xw, xd) of stage 1: (1) gives no "
-                    "distillate flow between 0 and F");
-        const double heavyDEA = xD / (1.0 - xM);
-        if (!(heavyDEA > second.xwTarget && heavyDEA < second.xdTarget))
-            sc.fail(at + "the DEA fraction of the stage 2 feed (≈ " + formatNumber(heavyDEA) +
-                    ") is outside (xw, xd) of stage 2");
-    }
+    checkFeedOverScenario(root, study);
     return study;
 }
 
@@ -377,50 +476,30 @@ Json toJson(const Study& study)
     j["domain"] = "column";
     j["name"] = study.name;
     j["description"] = study.description;
+    j["vle"] = study.vle == VleModel::ConstantAlpha ? "constant_alpha" : "raoult";
+    j["components"] = Json::array();
+    for (const ComponentSpec& c : study.components)
+        j["components"].push_back(componentJson(c, study.vle));
     j["columns"] = Json::array();
     for (const ColumnSpec& c : study.columns)
-        j["columns"].push_back({{"name", c.name},
-                                {"packing_height_m", c.packingHeight_m},
-                                {"hetp_m", c.hetp_m},
-                                {"feed_stage", c.feedStage},
-                                {"pressure_kPa", c.pressure_kPa},
-                                {"stage_holdup_kmol", c.stageHoldup_kmol},
-                                {"drum_holdup_kmol", c.drumHoldup_kmol},
-                                {"reboiler_holdup_kmol", c.reboilerHoldup_kmol},
-                                {"reboiler_ua_kW_K", c.reboilerUA_kW_per_K},
-                                {"steam_header_MPa", c.steamHeader_MPa},
-                                {"xd_target", c.xdTarget},
-                                {"xw_target", c.xwTarget},
-                                {"reflux_ratio", c.refluxRatio},
-                                {"alpha_min", c.alphaMin},
-                                {"alpha_max", c.alphaMax},
-                                {"distillate_max_kmol_h", c.distillateMax_kmol_h},
-                                {"reflux_max_kmol_h", c.refluxMax_kmol_h},
-                                {"bottoms_max_kmol_h", c.bottomsMax_kmol_h}});
-    Json sc = {{"duration_s", study.scenario.duration_s},
-               {"feed_kmol_h", study.scenario.feed_kmol_h},
-               {"x_MEA", study.scenario.feedMEA},
-               {"x_DEA", study.scenario.feedDEA},
+        j["columns"].push_back(columnJson(c, study.vle));
+    const Scenario& s = study.scenario;
+    Json sc = {{"kind", s.kind == ScenarioKind::OpenLoop ? "open_loop" : "closed_loop"},
+               {"duration_s", s.duration_s},
+               {"feed_kmol_h", s.feed_kmol_h},
                {"disturbances", Json::array()}};
-    for (const Disturbance& d : study.scenario.disturbances) {
-        Json dj = {{"signal", d.signal}, {"kind", kindId(d.kind)}};
-        if (d.kind == Disturbance::Kind::Table) {
-            dj["table"] = Json::array();
-            for (const auto& [t, v] : d.table)
-                dj["table"].push_back({t, v});
-        } else {
-            dj["start_s"] = d.start_s;
-            dj["amplitude"] = d.amplitude;
-            if (std::isfinite(d.end_s))
-                dj["end_s"] = d.end_s;
-            if (d.kind == Disturbance::Kind::Sine || d.kind == Disturbance::Kind::Noise)
-                dj["period_s"] = d.period_s;
-            if (d.kind == Disturbance::Kind::Noise)
-                dj["seed"] = d.seed;
-        }
-        sc["disturbances"].push_back(dj);
-    }
+    for (std::size_t i = 0; i + 1 < study.components.size() && i < s.feed.size(); ++i)
+        sc["x_" + study.components[i].name] = s.feed[i];
+    for (const Disturbance& d : s.disturbances)
+        sc["disturbances"].push_back(disturbanceJson(d));
     j["scenario"] = sc;
+    if (s.kind == ScenarioKind::OpenLoop) {
+        j["experiments"] = Json::array();
+        for (const Experiment& e : study.experiments)
+            j["experiments"].push_back(experimentJson(e));
+        j["identification"] = {{"enabled", study.identification.enabled},
+                               {"relative_step", study.identification.relativeStep}};
+    }
     const Instruments& in = study.instruments;
     j["instruments"] = {{"seed", in.seed},
                         {"flow_lag_s", in.flowLag_s},
@@ -432,12 +511,7 @@ Json toJson(const Study& study)
                         {"analyzer_lag_s", in.analyzerLag_s},
                         {"analyzer_noise", in.analyzerNoise},
                         {"temperature_lag_s", in.temperatureLag_s}};
-    j["fuzzy"] = {{"rules", study.fuzzy.rules},
-                  {"xd_scale", study.fuzzy.xdScale},
-                  {"xw_scale", study.fuzzy.xwScale},
-                  {"gain", study.fuzzy.gain},
-                  {"delta_max_kmol_h", study.fuzzy.deltaMax_kmol_h},
-                  {"bleed_s", study.fuzzy.bleed_s}};
+    j["fuzzy"] = fuzzyJson(study.fuzzy);
     j["loops"] = Json::object();
     for (const auto& [tag, t] : study.loops) {
         Json lj = {{"kp", t.kp}, {"ti_s", t.ti_s}, {"td_s", t.td_s}};
@@ -453,6 +527,44 @@ Json toJson(const Study& study)
     j["record_s"] = study.record_s;
     j["violation_hold_s"] = study.violationHold_s;
     j["integrator"] = {{"rtol", study.relativeTolerance}, {"atol", study.absoluteTolerance}};
+    return j;
+}
+
+Json disturbanceJson(const Disturbance& d)
+{
+    static const char* kinds[] = {"step", "ramp", "sine", "noise", "table"};
+    Json dj = {{"signal", d.signal}, {"kind", kinds[static_cast<int>(d.kind)]}};
+    if (d.kind == Disturbance::Kind::Table) {
+        dj["table"] = Json::array();
+        for (const auto& [t, v] : d.table)
+            dj["table"].push_back({t, v});
+        return dj;
+    }
+    dj["start_s"] = d.start_s;
+    dj["amplitude"] = d.amplitude;
+    if (std::isfinite(d.end_s))
+        dj["end_s"] = d.end_s;
+    if (d.kind == Disturbance::Kind::Sine || d.kind == Disturbance::Kind::Noise)
+        dj["period_s"] = d.period_s;
+    if (d.kind == Disturbance::Kind::Noise)
+        dj["seed"] = d.seed;
+    return dj;
+}
+
+Json experimentJson(const Experiment& e)
+{
+    static const char* signals[] = {"step", "pulse", "prbs"};
+    Json j = {{"input", e.input}, {"signal", signals[static_cast<int>(e.signal)]}, {"amplitude", e.amplitude},
+              {"start_s", e.start_s}};
+    if (e.input == "L" || e.input == "V" || e.input == "D" || e.input == "B")
+        j["column"] = e.column + 1;
+    if (e.signal == Experiment::Signal::Pulse)
+        j["width_s"] = e.width_s;
+    if (e.signal == Experiment::Signal::Prbs) {
+        j["bit_s"] = e.bit_s;
+        j["order"] = e.order;
+        j["seed"] = e.seed;
+    }
     return j;
 }
 

@@ -4,139 +4,102 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 
 namespace verstak::column {
 namespace {
-
-// ChemSep v8.00 (DWSIM chemsep1.xml) — see resources/ethanolamines/correlations_chemsep.csv.
-struct Amine
-{
-    const char* name;
-    double molarMass;   // kg/kmol
-    double tb;          // K
-    double tc;          // K
-    // Vapour pressure, Pa. eqno 10: exp(A − B/(T + C)); eqno 101: exp(A + B/T + C ln T + D T^E).
-    int psatEq;
-    double pA, pB, pC, pD, pE;
-    // Heat of vaporisation, eqno 106, J/kmol: A (1 − Tr)^(B + C Tr + D Tr² + E Tr³).
-    double hA, hB, hC, hD, hE;
-};
-
-constexpr Amine kAmines[kComponents] = {
-    {"MEA", 61.08308, 444.15, 671.4, 10, 23.09274, 4319.625, -69.95024, 0.0, 0.0,
-     101203100.0, 1.976961, -4.399887, 4.906054, -1.945886},
-    {"DEA", 105.1356, 542.0, 736.6, 10, 23.735, 5441.7, -95.519, 0.0, 0.0,
-     79013400.0, -1.865152, 6.820965, -7.963053, 3.251551},
-    {"TEA", 149.1882, 613.0, 787.0, 101, 283.76, -24672.0, -37.048, 1.5689e-05, 2.0,
-     135487500.0, 0.343894, 0.961738, -1.466285, 0.442687},
-};
-
-double logVapourPressure(const Amine& a, double T)
-{
-    if (a.psatEq == 10)
-        return a.pA - a.pB / (T + a.pC);
-    return a.pA + a.pB / T + a.pC * std::log(T) + a.pD * std::pow(T, a.pE);
-}
-
-double logVapourPressureSlope(const Amine& a, double T)
-{
-    if (a.psatEq == 10)
-        return a.pB / ((T + a.pC) * (T + a.pC));
-    return -a.pB / (T * T) + a.pC / T + a.pD * a.pE * std::pow(T, a.pE - 1.0);
-}
 
 // IAPWS-IF97 region 4 coefficients n1..n10 (R7-97(2012), Table 34).
 constexpr double kIf97[10] = {0.11670521452767e4,  -0.72421316598313e6, -0.17073846940092e2, 0.12020824702470e5,
                               -0.32325550322333e7, 0.14915108613530e2,  -0.48232657361591e4, 0.40511340542057e6,
                               -0.23855557567849,   0.65017534844798e3};
 
-} // namespace
-
-double molarMass(int component) { return kAmines[component].molarMass; }
-double normalBoilingPoint(int component) { return kAmines[component].tb; }
-const char* componentName(int component) { return kAmines[component].name; }
-
-double vapourPressure(int component, double T) { return std::exp(logVapourPressure(kAmines[component], T)); }
-
-double vapourPressureLogSlope(int component, double T) { return logVapourPressureSlope(kAmines[component], T); }
-
-double heatOfVaporisation(int component, double T)
+/// ChemSep v8.00 (DWSIM chemsep1.xml) — see resources/ethanolamines/correlations_chemsep.csv.
+ComponentSpec amine(const char* name, double molarMass, double tb, double tc, int psatEq,
+                    std::array<double, 5> psat, std::array<double, 5> hvap)
 {
-    const Amine& a = kAmines[component];
-    const double tr = std::min(T / a.tc, 0.999);
-    return a.hA * std::pow(1.0 - tr, a.hB + tr * (a.hC + tr * (a.hD + tr * a.hE)));
+    ComponentSpec c;
+    c.name = name;
+    c.molarMass = molarMass;
+    c.normalBoilingPoint = tb;
+    c.criticalT = tc;
+    c.vapourPressureEq = psatEq;
+    c.vapourPressure = psat;
+    c.heatOfVaporisation = hvap;
+    c.fromDatabank = true;
+    return c;
 }
 
-double saturationTemperature(int component, double P)
+const std::vector<ComponentSpec>& databank()
+{
+    static const std::vector<ComponentSpec> amines = {
+        amine("MEA", 61.08308, 444.15, 671.4, 10, {23.09274, 4319.625, -69.95024, 0.0, 0.0},
+              {101203100.0, 1.976961, -4.399887, 4.906054, -1.945886}),
+        amine("DEA", 105.1356, 542.0, 736.6, 10, {23.735, 5441.7, -95.519, 0.0, 0.0},
+              {79013400.0, -1.865152, 6.820965, -7.963053, 3.251551}),
+        amine("TEA", 149.1882, 613.0, 787.0, 101, {283.76, -24672.0, -37.048, 1.5689e-05, 2.0},
+              {135487500.0, 0.343894, 0.961738, -1.466285, 0.442687}),
+    };
+    return amines;
+}
+
+double logVapourPressure(const ComponentSpec& a, double T)
+{
+    const auto& p = a.vapourPressure;
+    if (a.vapourPressureEq == 10)
+        return p[0] - p[1] / (T + p[2]);
+    return p[0] + p[1] / T + p[2] * std::log(T) + p[3] * std::pow(T, p[4]);
+}
+
+} // namespace
+
+std::optional<ComponentSpec> databankComponent(const std::string& name)
+{
+    for (const ComponentSpec& c : databank())
+        if (c.name == name)
+            return c;
+    return std::nullopt;
+}
+
+std::vector<std::string> databankNames()
+{
+    std::vector<std::string> names;
+    for (const ComponentSpec& c : databank())
+        names.push_back(c.name);
+    return names;
+}
+
+double vapourPressure(const ComponentSpec& c, double T) { return std::exp(logVapourPressure(c, T)); }
+
+double vapourPressureLogSlope(const ComponentSpec& a, double T)
+{
+    const auto& p = a.vapourPressure;
+    if (a.vapourPressureEq == 10)
+        return p[1] / ((T + p[2]) * (T + p[2]));
+    return -p[1] / (T * T) + p[2] / T + p[3] * p[4] * std::pow(T, p[4] - 1.0);
+}
+
+double heatOfVaporisation(const ComponentSpec& a, double T)
+{
+    const auto& h = a.heatOfVaporisation;
+    const double tr = std::min(T / a.criticalT, 0.999);
+    return h[0] * std::pow(1.0 - tr, h[1] + tr * (h[2] + tr * (h[3] + tr * h[4])));
+}
+
+double saturationTemperature(const ComponentSpec& c, double P)
 {
     if (!(P > 0.0))
         throw NumericError("saturation temperature: pressure must be positive");
-    double T = kAmines[component].tb * 0.8;
+    double T = (c.normalBoilingPoint > 0.0 ? c.normalBoilingPoint : 400.0) * 0.8;
     const double target = std::log(P);
     for (int it = 0; it < 100; ++it) {
-        const double f = logVapourPressure(kAmines[component], T) - target;
-        const double step = f / logVapourPressureSlope(kAmines[component], T);
+        const double f = logVapourPressure(c, T) - target;
+        const double step = f / vapourPressureLogSlope(c, T);
         T -= std::clamp(step, -50.0, 50.0);
         if (std::abs(step) < 1e-10 * T)
             return T;
     }
-    throw NumericError(std::string("saturation temperature of ") + kAmines[component].name + " did not converge");
-}
-
-double bubbleTemperature(const Composition& x, double P, double guess)
-{
-    if (!(P > 0.0))
-        throw NumericError("bubble point: pressure must be positive");
-    double T = guess;
-    if (!(T > 200.0 && T < 900.0)) {
-        // Mole-fraction average of the pure boiling points at P: within ~20 K for these amines.
-        T = 0.0;
-        double sum = 0.0;
-        for (int i = 0; i < kComponents; ++i) {
-            const double xi = std::max(x[i], 0.0);
-            T += xi * saturationTemperature(i, P);
-            sum += xi;
-        }
-        T = sum > 0.0 ? T / sum : 450.0;
-    }
-    const double target = std::log(P);
-    // Newton on ln Σ xᵢ Psatᵢ(T) − ln P: nearly linear in 1/T, converges in 2–4 steps.
-    for (int it = 0; it < 60; ++it) {
-        double sum = 0.0;
-        double slope = 0.0;
-        for (int i = 0; i < kComponents; ++i) {
-            const double xi = std::max(x[i], 0.0);
-            const double p = xi * std::exp(logVapourPressure(kAmines[i], T));
-            sum += p;
-            slope += p * logVapourPressureSlope(kAmines[i], T);
-        }
-        if (!(sum > 0.0))
-            return std::numeric_limits<double>::quiet_NaN();  // no liquid: the caller's state is not physical
-        const double f = std::log(sum) - target;
-        const double step = f / (slope / sum);
-        T -= std::clamp(step, -40.0, 40.0);
-        if (std::abs(step) < 1e-9 * T)
-            return T;
-    }
-    throw NumericError("bubble point did not converge at P = " + std::to_string(P) + " Pa");
-}
-
-Composition equilibriumVapour(const Composition& x, double T, double P)
-{
-    Composition y{};
-    for (int i = 0; i < kComponents; ++i)
-        y[static_cast<std::size_t>(i)] = x[static_cast<std::size_t>(i)] * vapourPressure(i, T) / P;
-    return y;
-}
-
-double mixtureHeatOfVaporisation(const Composition& y, double T)
-{
-    double h = 0.0;
-    for (int i = 0; i < kComponents; ++i)
-        h += y[static_cast<std::size_t>(i)] * heatOfVaporisation(i, T);
-    return h;
+    throw NumericError("saturation temperature of " + c.name + " did not converge");
 }
 
 double steamSaturationTemperature(double p_MPa)

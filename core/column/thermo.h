@@ -1,4 +1,4 @@
-// Pure-component properties of MEA, DEA, TEA and water/steam for the column model.
+// Pure-component data for the column model: the built-in amine databank and water/steam.
 //
 // Amines: ChemSep v8.00 pure-component databank (Kooijman & Taylor 2018, Artistic
 // License 2.0) as shipped by DWSIM (DanWBR/dwsim, DWSIM.Thermodynamics/Assets/Databases/
@@ -8,37 +8,39 @@
 #pragma once
 
 #include <array>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace verstak::column {
 
-inline constexpr int kComponents = 3;            ///< MEA, DEA, TEA in this order
-using Composition = std::array<double, kComponents>;
+/// One component of the mixture. For Raoult's law it carries its ChemSep correlations; for
+/// constant relative volatility only α (against the heaviest component) is used.
+struct ComponentSpec
+{
+    std::string name;
+    double molarMass = 0.0;              ///< kg/kmol; 0 = not given (constant α only: accounting in kmol)
+    double alpha = 0.0;                  ///< constant-α VLE: volatility relative to the heaviest component
+    int vapourPressureEq = 0;            ///< ChemSep eqno: 10 exp(A − B/(T + C)); 101 exp(A + B/T + C ln T + D T^E)
+    std::array<double, 5> vapourPressure{};  ///< A…E, Pa with T in K
+    double criticalT = 0.0;              ///< K (heat of vaporisation, eq. 106)
+    std::array<double, 5> heatOfVaporisation{}; ///< eq. 106 A…E: A (1 − Tr)^(B + C Tr + D Tr² + E Tr³), J/kmol
+    double normalBoilingPoint = 0.0;     ///< K; the bubble-point solver's first guess
+    bool fromDatabank = false;           ///< given by name only (toJson writes the name back)
+};
 
-/// Molar mass, kg/kmol (ChemSep "MolecularWeight").
-double molarMass(int component);
-/// Normal boiling point, K (ChemSep "NormalBoilingPointTemperature").
-double normalBoilingPoint(int component);
-/// "MEA", "DEA", "TEA".
-const char* componentName(int component);
+/// The built-in ChemSep entry of "MEA", "DEA" or "TEA" (nullopt for other names).
+std::optional<ComponentSpec> databankComponent(const std::string& name);
+/// Names the databank holds, for error messages.
+std::vector<std::string> databankNames();
 
-/// Vapour pressure, Pa: MEA, DEA ChemSep eq. 10, TEA eq. 101 (T in K).
-double vapourPressure(int component, double T);
-/// d ln Psat / dT, 1/K.
-double vapourPressureLogSlope(int component, double T);
+/// Vapour pressure (Pa) and d ln Psat / dT (1/K) of a component with Raoult data.
+double vapourPressure(const ComponentSpec& c, double T);
+double vapourPressureLogSlope(const ComponentSpec& c, double T);
 /// Heat of vaporisation, J/kmol (ChemSep eq. 106).
-double heatOfVaporisation(int component, double T);
-/// Saturation temperature of a pure amine at pressure P (Pa), K (Newton on the correlation).
-double saturationTemperature(int component, double P);
-
-/// Bubble point of an ideal (Raoult) liquid x at pressure P (Pa): Σ xᵢ Psatᵢ(T) = P.
-/// `guess` (K) speeds it up; returns T in K, NaN for an empty liquid (all xᵢ ≤ 0, e.g. at a
-/// rejected integrator trial point). Throws NumericError if it does not converge.
-double bubbleTemperature(const Composition& x, double P, double guess = 0.0);
-
-/// Raoult vapour in equilibrium with liquid x at its bubble point T and pressure P (Pa).
-Composition equilibriumVapour(const Composition& x, double T, double P);
-/// Heat of vaporisation of a mixture, Σ yᵢ ΔHvapᵢ(T), J/kmol (ideal: no heat of mixing).
-double mixtureHeatOfVaporisation(const Composition& y, double T);
+double heatOfVaporisation(const ComponentSpec& c, double T);
+/// Saturation temperature of the pure component at P (Pa), K (Newton on the correlation).
+double saturationTemperature(const ComponentSpec& c, double P);
 
 /// IAPWS-IF97 saturation temperature (K) of water at p (MPa), 611.213 Pa ≤ p ≤ 22.064 MPa.
 double steamSaturationTemperature(double p_MPa);

@@ -3,6 +3,7 @@
 // bubble points, the PID's anti-windup and bumpless transfer in closed form, the fuzzy
 // rule base's parse errors, and the study parser's field-named errors.
 #include "column/fuzzy.h"
+#include "column/mixture.h"
 #include "column/pid.h"
 #include "column/study.h"
 #include "column/thermo.h"
@@ -35,6 +36,15 @@ std::string parseError(const Json& study)
     return {};
 }
 
+const ComponentSpec& amine(int i)
+{
+    static const std::vector<ComponentSpec> amines = {*databankComponent("MEA"), *databankComponent("DEA"),
+                                                      *databankComponent("TEA")};
+    return amines[static_cast<std::size_t>(i)];
+}
+
+double saturationTemperature(int i, double P) { return column::saturationTemperature(amine(i), P); }
+
 } // namespace
 
 TEST(ColumnThermo, SteamSaturationMatchesIf97VerificationTables)
@@ -62,32 +72,38 @@ TEST(ColumnThermo, AmineSaturationMatchesTheDerivedTable)
     EXPECT_NEAR(saturationTemperature(2, p760), 609.2, 0.1);
     // Consistent with the databank's normal boiling points (TEA decomposes near its Tb,
     // the listed values span 608.6–623 K).
-    for (int i = 0; i < kComponents; ++i)
-        EXPECT_NEAR(saturationTemperature(i, 101325.0), normalBoilingPoint(i), 4.0) << componentName(i);
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(saturationTemperature(i, 101325.0), amine(i).normalBoilingPoint, 4.0) << amine(i).name;
 }
 
 TEST(ColumnThermo, BubblePointsAtColumnPressureAreOrderedAndSatisfyRaoult)
 {
     const Study study = parseStudy(articleJson(), "article.json");
+    const Mixture mixture(study.vle, study.components);
+    auto bubble = [&](std::vector<double> x, double P) { return mixture.bubbleTemperature(x.data(), P); };
     for (const ColumnSpec& column : study.columns) {
         const double P = column.pressure_kPa * 1000.0;
-        const double mea = bubbleTemperature({1.0, 0.0, 0.0}, P);
-        const double dea = bubbleTemperature({0.0, 1.0, 0.0}, P);
-        const double tea = bubbleTemperature({0.0, 0.0, 1.0}, P);
+        const double mea = bubble({1.0, 0.0, 0.0}, P);
+        const double dea = bubble({0.0, 1.0, 0.0}, P);
+        const double tea = bubble({0.0, 0.0, 1.0}, P);
         EXPECT_LT(mea, dea);
         EXPECT_LT(dea, tea);
         // Pure bubble point = saturation temperature; both ≥ 60 K below the normal boiling point (vacuum).
         EXPECT_NEAR(mea, saturationTemperature(0, P), 1e-6);
-        EXPECT_LT(tea, normalBoilingPoint(2) - 60.0);
+        EXPECT_LT(tea, amine(2).normalBoilingPoint - 60.0);
         // A mixture boils between its pure components and satisfies Σ xᵢ Psatᵢ(T) = P.
-        const Composition x{0.2, 0.5, 0.3};
-        const double T = bubbleTemperature(x, P);
+        const std::vector<double> x{0.2, 0.5, 0.3};
+        const double T = bubble(x, P);
         EXPECT_GT(T, mea);
         EXPECT_LT(T, tea);
         double sum = 0.0;
-        for (int i = 0; i < kComponents; ++i)
-            sum += x[static_cast<std::size_t>(i)] * vapourPressure(i, T);
+        for (int i = 0; i < 3; ++i)
+            sum += x[static_cast<std::size_t>(i)] * vapourPressure(amine(i), T);
         EXPECT_NEAR(sum / P, 1.0, 1e-9);
+        // Raoult's vapour sums to 1 at the bubble point.
+        std::vector<double> y(3);
+        mixture.vapour(x.data(), T, P, y.data());
+        EXPECT_NEAR(y[0] + y[1] + y[2], 1.0, 1e-9);
     }
 }
 
@@ -123,21 +139,24 @@ TEST(ColumnPid, BumplessTransferAndRetuning)
 
 TEST(ColumnFuzzy, RuleBaseErrorsNameTheRule)
 {
-    std::vector<std::string> rules = defaultFuzzyRules();
-    rules[1] = "if Xd is lowish and Xw is ok then dD is decrease";
+    FuzzySpec spec;
+    spec.variables = defaultFuzzyVariables();
+    spec.rules = defaultFuzzyRules();
+    spec.rules[1] = "if Xd is lowish and Xw is ok then dD is decrease";
     try {
-        FuzzyRegulator p4(rules, "fuzzy.rules");
+        FuzzyRegulator p4(spec, "fuzzy");
         FAIL() << "an unknown term was accepted";
     } catch (const InputError& e) {
         EXPECT_EQ(e.where(), "fuzzy.rules[1]");
         EXPECT_NE(std::string(e.what()).find("lowish"), std::string::npos) << e.what();
     }
-    rules = defaultFuzzyRules();
-    rules[4] = "if Xd is ok and Xq is ok then dD is hold";
-    EXPECT_THROW(FuzzyRegulator(rules, "fuzzy.rules"), InputError);
-    rules[4] = "Xd ok then hold";
-    EXPECT_THROW(FuzzyRegulator(rules, "fuzzy.rules"), InputError);
-    EXPECT_THROW(FuzzyRegulator({}, "fuzzy.rules"), InputError);
+    spec.rules = defaultFuzzyRules();
+    spec.rules[4] = "if Xd is ok and Xq is ok then dD is hold";
+    EXPECT_THROW(FuzzyRegulator(spec, "fuzzy"), InputError);
+    spec.rules[4] = "Xd ok then hold";
+    EXPECT_THROW(FuzzyRegulator(spec, "fuzzy"), InputError);
+    spec.rules.clear();
+    EXPECT_THROW(FuzzyRegulator(spec, "fuzzy"), InputError);
 
     Json study = articleJson();
     study["fuzzy"]["rules"][2] = "if Xd is low and Xw is high then dD is faster";
@@ -146,7 +165,10 @@ TEST(ColumnFuzzy, RuleBaseErrorsNameTheRule)
 
 TEST(ColumnFuzzy, DefaultRulesMoveTheDistillateTheRightWay)
 {
-    FuzzyRegulator p4(defaultFuzzyRules(), "fuzzy.rules");
+    FuzzySpec spec;
+    spec.variables = defaultFuzzyVariables();
+    spec.rules = defaultFuzzyRules();
+    FuzzyRegulator p4(spec, "fuzzy");
     EXPECT_NEAR(p4.evaluate(0.0, 0.0), 0.0, 1e-9);       // on target: hold (symmetric term)
     EXPECT_GT(p4.evaluate(0.0, 1.0), 0.3);               // light key lost in the bottoms: more D
     EXPECT_LT(p4.evaluate(-1.0, 0.0), -0.3);             // heavies in the distillate: less D
