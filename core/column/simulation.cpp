@@ -191,6 +191,8 @@ void Simulation::Impl::buildTags()
         for (const auto& [m, name] : transmitted)
             t.measured[static_cast<std::size_t>(m)] = at(name);
         t.boilup = at(tagName("FI", c, 9));
+        t.reboilerLevel = at(tagName("LI", c, 1));
+        t.drumLevel = at(tagName("LI", c, 3));
         t.xd = at(tagName("XI", c, 5));
         t.xw = at(tagName("XI", c, 6));
         t.heavy = at(tagName("XI", c, 7));
@@ -244,6 +246,8 @@ void Simulation::Impl::refreshValues()
         for (int m = 0; m < kMeasurements; ++m)
             put(t.measured[static_cast<std::size_t>(m)], cc.measured[static_cast<std::size_t>(m)]);
         put(t.boilup, r.boilup);
+        put(t.reboilerLevel, kLevelAtDesign * r.reboilerHoldup / design(c).reboilerHoldup);
+        put(t.drumLevel, kLevelAtDesign * r.drumHoldup / design(c).drumHoldup);
         put(t.xd, r.xD[lk]);
         put(t.xw, r.xB[lk]);
         put(t.heavy, r.xB[lk + 1]);

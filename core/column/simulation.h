@@ -23,7 +23,7 @@
 //   FT-k07  bottoms flow W, kmol/h
 //   FT-k08  heating steam flow, t/h                                                    [steam heating]
 //   FT-k09  boil-up flow, kmol/h                           (PV of FC-k09, P1)         [boil-up heating]
-//   LT-k01  reboiler (bottoms) level, % = 50·holdup/design holdup, 0 … 100 (full: overflow)
+//   LT-k01  reboiler (bottoms) level, % = 50·holdup/design holdup, transmitter range 0 … 100
 //   LT-k03  reflux drum level, %                           (PV of LC-k03, local)
 //   TT-k01  reboiler (bottom) temperature, K                                           [Raoult]
 //   TT-k02  top stage temperature, K                                                   [Raoult]
@@ -31,6 +31,7 @@
 //   FI-k09  boil-up G, kmol/h
 //   XI-k05  Xd, XI-k06 Xw (true LK fractions); XI-k07 heavy product fraction in the last column's bottoms
 //   JI-k01  reboiler duty, kW                                                          [steam heating]
+//   LI-k01  reboiler level, LI-k03 drum level, % (at most 100: full vessels overflow)
 //   FI-k11  reboiler sump overflow, FI-k13 reflux drum overflow, kmol/h (alarm: any flow)
 //   LSLL-k01 1 while the reboiler is empty and its heating is tripped (below 5 %, reset at 15 %)
 //   FF-k10  vapour load, % of the packing's flooding F-factor (alarm above 100 %)     [flooding check]

@@ -55,7 +55,7 @@ struct Loop
 struct ColumnTags
 {
     std::array<int, kMeasurements> measured{};
-    int boilup = -1, xd = -1, xw = -1, heavy = -1, duty = -1, sumpOverflow = -1, drumOverflow = -1, trip = -1,
+    int boilup = -1, reboilerLevel = -1, drumLevel = -1, xd = -1, xw = -1, heavy = -1, duty = -1, sumpOverflow = -1, drumOverflow = -1, trip = -1,
         flooding = -1, m4 = -1, m1 = -1, m2 = -1, m3 = -1;
     std::array<int, kLoopRoles> sp{}, op{};
 };

@@ -100,6 +100,8 @@ std::vector<TagInfo> tagCatalogue(const Study& study)
                                          " product purity)", "mol/mol");
         if (f.steam)
             add(tagName("JI", c, 1), "reboiler duty (true)" + stage, "kW");
+        add(tagName("LI", c, 1), "reboiler level (true)" + stage, "%");
+        add(tagName("LI", c, 3), "reflux drum level (true)" + stage, "%");
         add(tagName("FI", c, 11), "reboiler sump overflow" + stage, "kmol/h");
         add(tagName("FI", c, 13), "reflux drum overflow" + stage, "kmol/h");
         add(tagName("LSLL", c, 1), "reboiler empty: heating tripped (1)" + stage, "");

@@ -228,3 +228,104 @@ TEST(ColumnStudy, BadInputGetsFieldNamedErrors)
     s["domain"] = "sdre";
     EXPECT_FALSE(parseError(s).empty());
 }
+
+TEST(ColumnFuzzy, BadMembershipFunctionsAreRefusedNamingTheTerm)
+{
+    auto terms = [](Json list) { return Json{{"terms", list}}; };
+    // A trapezoid whose points go back (a ≤ b ≤ c ≤ d broken).
+    Json s = articleJson();
+    s["fuzzy"]["variables"]["Xw"] = terms(Json::array({{{"name", "low"}, {"shape", "ramp"}, {"points", {0.0, -1.0}}},
+                                                       {{"name", "ok"}, {"shape", "trapezoid"}, {"points", {-0.5, 0.1, 0.0, 0.5}}},
+                                                       {{"name", "high"}, {"shape", "ramp"}, {"points", {0.0, 1.0}}}}));
+    std::string error = parseError(s);
+    EXPECT_NE(error.find("fuzzy.variables.Xw.terms[1] 'ok'"), std::string::npos) << error;
+    EXPECT_NE(error.find("must not decrease"), std::string::npos) << error;
+    // A term outside its variable's range.
+    s = articleJson();
+    s["fuzzy"]["variables"]["Xd"] = terms(Json::array({{{"name", "low"}, {"shape", "ramp"}, {"points", {0.0, -1.0}}},
+                                                       {{"name", "ok"}, {"shape", "triangle"}, {"points", {-0.5, 0.0, 0.5}}},
+                                                       {{"name", "high"}, {"shape", "ramp"}, {"points", {0.0, 1.5}}}}));
+    error = parseError(s);
+    EXPECT_NE(error.find("fuzzy.variables.Xd.terms[2] 'high'"), std::string::npos) << error;
+    EXPECT_NE(error.find("outside the range"), std::string::npos) << error;
+    // A rule naming a term the edit removed is refused at the rule.
+    s = articleJson();
+    s["fuzzy"]["variables"]["dD"] = terms(Json::array({{{"name", "less"}, {"shape", "triangle"}, {"points", {-1.0, -0.5, 0.0}}},
+                                                       {{"name", "hold"}, {"shape", "triangle"}, {"points", {-0.5, 0.0, 0.5}}},
+                                                       {{"name", "more"}, {"shape", "triangle"}, {"points", {0.0, 0.5, 1.0}}}}));
+    error = parseError(s);
+    EXPECT_NE(error.find("fuzzy.rules[0]"), std::string::npos) << error;
+}
+
+TEST(ColumnFuzzy, AnEditedOutputTermMovesTheCentroidAsComputedByHand)
+{
+    // Xd on target, Xw at +1: only "Xd is ok and Xw is high → increase" fires, fully, so dD is
+    // the centroid of the "increase" triangle: (a + b + c)/3 — 0.5 by default, 0.6 for (0, 0.8, 1).
+    Json s = articleJson();
+    Study study = parseStudy(s, "article.json");
+    FuzzyRegulator p4(study.fuzzy, "fuzzy");
+    EXPECT_NEAR(p4.evaluate(0.0, 1.0), 0.5, 2e-3);
+    study.fuzzy.variables[2].terms[3].points = {0.0, 0.8, 1.0};
+    const Study edited = parseStudy(toJson(study), "edited");
+    EXPECT_EQ(edited.fuzzy.variables[2].terms[3].points[1], 0.8);
+    FuzzyRegulator p4edited(edited.fuzzy, "fuzzy");
+    EXPECT_NEAR(p4edited.evaluate(0.0, 1.0), 0.6, 2e-3);
+    // A wider input range clips later: with Xd in [−2, 2] and "low" reaching 1 at −2, a
+    // deviation of −1 is only half "low".
+    study.fuzzy.variables[0].low = -2.0;
+    study.fuzzy.variables[0].high = 2.0;
+    study.fuzzy.variables[0].terms[0].points = {0.0, -2.0};
+    FuzzyRegulator wide(study.fuzzy, "fuzzy");
+    EXPECT_LT(std::abs(wide.evaluate(-1.0, 0.0)), std::abs(p4.evaluate(-1.0, 0.0)));
+}
+
+TEST(ColumnStudy, GeneralPlantConfigurationsParseAndRoundTrip)
+{
+    const Json a = loadJsonFile(std::string(VERSTAK_SOURCE_DIR) + "/resources/studies/column/benchmark_column_a.json");
+    const Study study = parseStudy(a, "benchmark_column_a.json");
+    EXPECT_EQ(study.vle, VleModel::ConstantAlpha);
+    EXPECT_EQ(study.columns.size(), 1u);
+    EXPECT_EQ(study.columns[0].stageCount(), 39);
+    EXPECT_EQ(study.columns[0].liquid, LiquidModel::Linear);
+    EXPECT_EQ(toJson(parseStudy(toJson(study), "round trip")), toJson(study));
+    // Field-named refusals of the new options.
+    Json s = a;
+    s["columns"][0]["heating"] = "steam";
+    EXPECT_NE(parseError(s).find("columns[0].heating"), std::string::npos) << parseError(s);
+    s = a;
+    s["components"][1]["alpha"] = 2.0;                          // heavier must be less volatile
+    EXPECT_NE(parseError(s).find("components[1].alpha"), std::string::npos) << parseError(s);
+    s = a;
+    s["columns"].push_back(s["columns"][0]);                     // 2 columns need 3 components
+    EXPECT_NE(parseError(s).find("columns: expected 1 to 1 columns"), std::string::npos) << parseError(s);
+    s = a;
+    s["experiments"][0]["input"] = "Q";
+    EXPECT_NE(parseError(s).find("experiments[0].input"), std::string::npos) << parseError(s);
+    s = a;
+    s["experiments"][5]["order"] = 8;                            // no trinomial shift register
+    EXPECT_NE(parseError(s).find("experiments[5].order"), std::string::npos) << parseError(s);
+    s = a;
+    s["columns"][0]["level_control"] = "ideal";                  // D cannot be moved under ideal control
+    s["experiments"] = Json::array({{{"input", "D"}, {"signal", "step"}, {"amplitude", 1.0}}});
+    EXPECT_NE(parseError(s).find("experiments[0].input"), std::string::npos) << parseError(s);
+}
+
+TEST(ColumnStudy, PrbsIsAMaximalLengthSequence)
+{
+    // A 5-bit register x^5 + x^3 + 1 runs through all 31 non-zero states: over one period
+    // 16 bits are high and 15 low, and it repeats with period 31.
+    Experiment e;
+    e.signal = Experiment::Signal::Prbs;
+    e.amplitude = 1.0;
+    e.bit_s = 10.0;
+    e.order = 5;
+    e.seed = 7;
+    int high = 0;
+    for (int k = 0; k < 31; ++k) {
+        const double v = experimentValue(e, 10.0 * k + 5.0);
+        EXPECT_EQ(v, experimentValue(e, 10.0 * (k + 31) + 5.0)) << k;
+        high += v > 0.0 ? 1 : 0;
+    }
+    EXPECT_EQ(high, 16);
+    EXPECT_EQ(experimentValue(e, -1.0), 0.0);
+}
