@@ -199,7 +199,8 @@ std::vector<std::vector<double>> settleColumn(const Study& study, const Mixture&
         // Newton fails, go on to the strict test (1e-5: high-purity fronts creep for days).
         const double change = (now - previous).lpNorm<Eigen::Infinity>();
         previous = now;
-        if (change < 1e-3 * d.stageHoldup) {
+        // Newton's dense Jacobian only where it is cheap (n² memory, n³ work).
+        if (change < 1e-3 * d.stageHoldup && plant.holdupStates() <= 1500) {
             Eigen::VectorXd polished = now;
             if (polish(plant, polished))
                 return plant.profile(0, polished);

@@ -326,6 +326,13 @@ IdentificationResult identify(OpenLoopPlant& olp, const Study& study, Progress& 
     Plant& plant = olp.plant();
     const int columns = plant.columns();
     const int n = olp.holdups();
+    // Dense Jacobian and eigenvalues: n² memory, n³ work.
+    constexpr int kMostStates = 2500;
+    if (n > kMostStates)
+        throw InputError("identification", "the linearised model would have " + std::to_string(n) +
+                                               " states (components × units of every column); the dense "
+                                               "eigenvalue analysis takes at most " + std::to_string(kMostStates) +
+                                               ": set identification.enabled to false or use fewer stages");
     olp.clearOffsets();
     Eigen::VectorXd y0 = olp.designState();
     if (!olp.settle(y0))

@@ -12,3 +12,10 @@ add_test(NAME cli.cluster_mpi
          COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py cluster_mpi $<TARGET_FILE:verstak-cli>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-cluster_mpi)
 set_tests_properties(cli.cluster_mpi PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
+# Column: Skogestad and Morari's column A, open loop (identification) and closed loop.
+foreach(case open_loop closed_loop)
+  add_test(NAME cli.column_${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_column.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-column_${case})
+  set_tests_properties(cli.column_${case} PROPERTIES LABELS cli TIMEOUT 600)
+endforeach()

@@ -74,4 +74,11 @@ TEST(ColumnBenchmark, GainMatrixIsIllConditionedWithTheLvSignsAndStepsAgreeWithT
         for (int j = 0; j < 2; ++j)
             EXPECT_NEAR(G(i, j) / Gl(i, j), 1.0, 0.02) << i << ", " << j;
     EXPECT_NEAR(id.tailTimeConstant_s / id.slowestTimeConstant_s, 1.0, 0.02);
+    // The literature's column A: G(0) = [0.878 −0.864; 1.082 −1.096] per kmol/min (Skogestad and
+    // Postlethwaite, Multivariable Feedback Control), dominant time constant 194 min (Skogestad 1997).
+    const double published[2][2] = {{0.878, -0.864}, {1.082, -1.096}};
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j)
+            EXPECT_NEAR(G(i, j) / published[i][j], 1.0, 0.01) << i << ", " << j;
+    EXPECT_NEAR(id.slowestTimeConstant_s / 60.0 / 194.0, 1.0, 0.01);
 }
