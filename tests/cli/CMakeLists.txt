@@ -19,3 +19,10 @@ foreach(case open_loop closed_loop)
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-column_${case})
   set_tests_properties(cli.column_${case} PROPERTIES LABELS cli TIMEOUT 600)
 endforeach()
+# Plasma: the simulated run with its recording, the offline analysis, bad recordings.
+foreach(case run short bad)
+  add_test(NAME cli.plasma_${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_plasma.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-plasma_${case})
+  set_tests_properties(cli.plasma_${case} PROPERTIES LABELS cli TIMEOUT 900)
+endforeach()
