@@ -3,6 +3,7 @@
 #include "column/openloop.h"
 #include "column/tags.h"
 #include "common/error.h"
+#include "common/limits.h"
 
 #include <chrono>
 #include <cmath>
@@ -396,6 +397,13 @@ Domain domain()
                   "by ± steps and the linearised model's eigenvalues";
     run.run = [](const CommandInput& in, Progress& progress) {
         const Study study = parseStudy(in.study, in.path);
+        // Both schemes step the controllers every sample_s and record every tag every
+        // record_s (a series in result.json, the CSV and the figures: ~48 bytes a value).
+        const double samples = 2.0 * study.scenario.duration_s / study.sample_s;
+        checkWork(samples, kStepLimit / 100.0, "scenario.duration_s", "controller samples (sample_s " +
+                  formatNumber(study.sample_s) + " s, both schemes)", in.allowLarge);
+        const double values = 2.0 * study.scenario.duration_s / study.record_s * static_cast<double>(tagCatalogue(study).size());
+        checkWork(48.0 * values, kMemoryLimitBytes, "record_s", "bytes of memory", in.allowLarge);
         if (study.scenario.kind == ScenarioKind::OpenLoop)
             return makeOpenLoopOutput(study, runOpenLoop(study, progress));
         return makeRunOutput(study, runStudy(study, progress));

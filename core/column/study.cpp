@@ -87,6 +87,8 @@ Disturbance parseDisturbance(const JsonField& f, const std::vector<ComponentSpec
             const std::vector<double> row = table[i].numbers();
             if (row.size() != 2)
                 table[i].fail("expected [t_s, value]");
+            table[i][0].numberIn(0, kMaxDuration_s);
+            table[i][1].numberIn(-kMaxValue, kMaxValue);
             if (!d.table.empty() && row[0] <= d.table.back().first)
                 table[i].fail("times must increase");
             d.table.emplace_back(row[0], row[1]);
@@ -95,10 +97,10 @@ Disturbance parseDisturbance(const JsonField& f, const std::vector<ComponentSpec
             table.fail("needs at least one [t_s, value] row");
         return d;
     }
-    d.start_s = optionalNonNegative(f, "start_s", 0.0);
-    d.amplitude = f["amplitude"].number();
+    d.start_s = f.has("start_s") ? nonNegative(f["start_s"], kMaxDuration_s) : 0.0;
+    d.amplitude = f["amplitude"].numberIn(-kMaxValue, kMaxValue);
     if (f.has("end_s")) {
-        d.end_s = f["end_s"].number();
+        d.end_s = f["end_s"].numberIn(0, kMaxDuration_s);
         if (!(d.end_s > d.start_s))
             f["end_s"].fail("must be after start_s");
     } else if (d.kind == Disturbance::Kind::Ramp) {
@@ -135,10 +137,10 @@ Experiment parseExperiment(const JsonField& f, const Study& study)
         f["input"].fail("with ideal level control " + e.input + " follows the level (D = V − L, B = L − V); "
                         "use level_control \"p\" to move it");
     const std::string signal = f["signal"].string();
-    e.amplitude = f["amplitude"].number();
+    e.amplitude = f["amplitude"].numberIn(-kMaxValue, kMaxValue);
     if (e.amplitude == 0.0)
         f["amplitude"].fail("must not be zero");
-    e.start_s = optionalNonNegative(f, "start_s", 0.0);
+    e.start_s = f.has("start_s") ? nonNegative(f["start_s"], kMaxDuration_s) : 0.0;
     if (!(e.start_s < study.scenario.duration_s))
         f["start_s"].fail("must be before the end of the scenario (" + formatNumber(study.scenario.duration_s) + " s)");
     if (signal == "step") {
@@ -191,7 +193,7 @@ void parseScenario(const JsonField& root, Study& study)
         s.kind = ScenarioKind::OpenLoop;
     else
         sc["kind"].fail("unknown kind '" + kind + "' (use closed_loop or open_loop)");
-    s.duration_s = positive(sc["duration_s"]);
+    s.duration_s = positive(sc["duration_s"], kMaxDuration_s);
     s.feed_kmol_h = positive(sc["feed_kmol_h"]);
     s.feed.clear();
     double rest = 1.0;
@@ -283,7 +285,7 @@ void parseLoopsAndLimits(const JsonField& root, Study& study)
                 entry.fail("expected [low, high] with null for an open side");
             double bounds[2];
             for (std::size_t s = 0; s < 2; ++s)
-                bounds[s] = value[s].is_null() ? kNoLimit : entry[s].number();
+                bounds[s] = value[s].is_null() ? kNoLimit : entry[s].numberIn(-kMaxValue, kMaxValue);
             if (std::isfinite(bounds[0]) && std::isfinite(bounds[1]) && !(bounds[0] < bounds[1]))
                 entry.fail("low limit must be below the high limit");
             study.limits[tag] = {bounds[0], bounds[1]};
@@ -453,17 +455,15 @@ Study parseStudy(const Json& json, const std::string& source)
     study.fuzzy = parseFuzzy(root, source);
     parseLoopsAndLimits(root, study);
 
-    study.sample_s = root.has("sample_s") ? positive(root["sample_s"]) : study.sample_s;
-    if (study.sample_s > 60.0)
-        root["sample_s"].fail("controllers must sample at least once a minute");
+    study.sample_s = root.has("sample_s") ? root["sample_s"].numberIn(kMinSample_s, 60.0) : study.sample_s;
     study.record_s = root.has("record_s") ? positive(root["record_s"]) : study.record_s;
     if (study.record_s < study.sample_s)
         root["record_s"].fail("must not be shorter than sample_s");
     study.violationHold_s = optionalNonNegative(root, "violation_hold_s", study.violationHold_s);
     if (auto f = root.optional("integrator")) {
         rejectUnknownFields(*f, {"rtol", "atol"});
-        study.relativeTolerance = optionalPositive(*f, "rtol", study.relativeTolerance);
-        study.absoluteTolerance = optionalPositive(*f, "atol", study.absoluteTolerance);
+        study.relativeTolerance = f->numberInOr("rtol", 1e-14, 0.1, study.relativeTolerance);
+        study.absoluteTolerance = f->numberInOr("atol", 1e-20, 1.0, study.absoluteTolerance);
     }
     checkFeedOverScenario(root, study);
     return study;

@@ -8,19 +8,30 @@
 
 namespace verstak::column::fields {
 
-inline double positive(const JsonField& f)
+/// No flow, holdup, time constant, gain or area of this plant comes near 10⁶ in its unit;
+/// values beyond (1e308) only overflow the model into NaN (issue 13).
+constexpr double kMaxValue = 1e6;
+/// The longest scenario (30 days) and the finest controller sample.
+constexpr double kMaxDuration_s = 30 * 86400.0;
+constexpr double kMinSample_s = 0.01;
+
+inline double positive(const JsonField& f, double max = kMaxValue)
 {
     const double v = f.number();
     if (!(v > 0.0))
         f.fail("must be positive, got " + formatNumber(v));
+    if (v > max)
+        f.fail("expected at most " + formatNumber(max) + ", got " + formatNumber(v));
     return v;
 }
 
-inline double nonNegative(const JsonField& f)
+inline double nonNegative(const JsonField& f, double max = kMaxValue)
 {
     const double v = f.number();
     if (v < 0.0)
         f.fail("must not be negative, got " + formatNumber(v));
+    if (v > max)
+        f.fail("expected at most " + formatNumber(max) + ", got " + formatNumber(v));
     return v;
 }
 

@@ -1,6 +1,7 @@
 #include "dock/analysis.h"
 
 #include "common/error.h"
+#include "common/threads.h"
 
 #include <algorithm>
 #include <atomic>
@@ -102,17 +103,19 @@ Vec3 MeasurementChain::evaluate(const double* errors) const
     const Vec3 actual = toDock(pose, point_.drawing + Vec3(errors[6], errors[7], errors[8]));
     const double* cursor = errors + 9;
     const bool network = study_.approach == Approach::Network;
-    Vec3 measured = measure(point_.stations, actual, cursor, network);
+    // A base j ≥ 1 sees the dock through its own frame (its stations' coordinates are in
+    // it); the tie back to the dock is estimated from the (erroneous) common-point
+    // measurements of both bases.
+    const Similarity frame = tied_ ? study_.baseFrames.at(static_cast<std::size_t>(point_.base)) : Similarity{};
+    Vec3 measured = measure(point_.stations, frame.applyInverse(actual), cursor, network);
     if (tied_)
     {
-        // The base's own frame coincides with the dock frame in the simulation; the tie is
-        // still estimated from the (erroneous) common-point measurements of both bases.
         std::vector<Vec3> local, reference;
         for (std::size_t i = 0; i < commonPoints_; ++i)
         {
             const Vec3& mark = study_.commonPoints[i].position;
             reference.push_back(measure(referenceStations_, mark, cursor, false));
-            local.push_back(measure(point_.stations, mark, cursor, false));
+            local.push_back(measure(point_.stations, frame.applyInverse(mark), cursor, false));
         }
         const auto tie = fitSimilarity(local, reference);
         if (!tie)
@@ -314,12 +317,7 @@ void runBlocks(const MeasurementChain& chain, const MonteCarloSettings& settings
         }
     };
     const int count = std::max(1, std::min<int>(threads, static_cast<int>(blocks)));
-    std::vector<std::thread> pool;
-    for (int i = 1; i < count; ++i)
-        pool.emplace_back(worker);
-    worker();
-    for (auto& thread : pool)
-        thread.join();
+    runOnThreads(count, [&](int) { worker(); }, [&] { next = blocks; });
     if (failure)
         std::rethrow_exception(failure);
 }
@@ -330,8 +328,7 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
                             Progress* progress)
 {
     const auto started = std::chrono::steady_clock::now();
-    int threads = settings.threads > 0 ? settings.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::max(1, threads);
+    const int threads = resolveThreadCount(settings.threads);
     // §7.9.4: batch size M = max(J, 10⁴) with J the smallest integer ≥ 100/(1 − p),
     // rounded up to whole blocks.
     const long long J = static_cast<long long>(std::ceil(100.0 / (1.0 - settings.coverage) - 1e-9));
