@@ -27,3 +27,7 @@ foreach(table ${VERSTAK_LAMPS_TABLES})
     VERBATIM)
   target_sources(verstak_core PRIVATE ${generated})
 endforeach()
+
+# The Monte Carlo kernel: without errno, std::sqrt is one instruction and
+# its loops over trials vectorise (results are unchanged; errno is never read there).
+set_source_files_properties(dock/chain.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

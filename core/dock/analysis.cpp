@@ -3,14 +3,8 @@
 #include "common/error.h"
 
 #include <algorithm>
-#include <atomic>
 #include <bit>
-#include <exception>
-#include <mutex>
-#include <chrono>
 #include <cmath>
-#include <random>
-#include <thread>
 
 namespace verstak::dock {
 
@@ -63,63 +57,6 @@ MeasurementChain::MeasurementChain(const Study& study, std::size_t point, std::s
             addSightings(point_.stations, " @ " + study.commonPoints[i].name);
         }
     }
-}
-
-Vec3 MeasurementChain::measure(const std::vector<std::size_t>& stations, const Vec3& target, const double*& cursor,
-                               bool stationErrors) const
-{
-    std::vector<Ray> rays;
-    rays.reserve(stations.size());
-    for (const std::size_t k : stations)
-    {
-        const Vec3& believed = study_.stations[k].position;
-        const double dA = cursor[0], dPhi = cursor[1];
-        cursor += 2;
-        Vec3 actual = believed;
-        if (stationErrors)
-        {
-            actual += Vec3(cursor[0], cursor[1], cursor[2]);
-            cursor += 3;
-        }
-        SightAngles read = sightAngles(actual, target);
-        read.azimuth += dA;
-        read.elevation += dPhi;
-        rays.push_back({believed, sightDirection(read)});
-    }
-    const auto hit = intersect(rays);
-    if (!hit)
-        throw NumericError("point '" + point_.name + "': the lines of sight became parallel under the errors");
-    return hit->point;
-}
-
-Vec3 MeasurementChain::evaluate(const double* errors) const
-{
-    Pose pose = study_.pose;
-    pose.offset += Vec3(errors[0], errors[1], errors[2]);
-    pose.yaw += errors[3];
-    pose.pitch += errors[4];
-    pose.roll += errors[5];
-    const Vec3 actual = toDock(pose, point_.drawing + Vec3(errors[6], errors[7], errors[8]));
-    const double* cursor = errors + 9;
-    const bool network = study_.approach == Approach::Network;
-    Vec3 measured = measure(point_.stations, actual, cursor, network);
-    if (tied_)
-    {
-        // The base's own frame coincides with the dock frame in the simulation; the tie is
-        // still estimated from the (erroneous) common-point measurements of both bases.
-        std::vector<Vec3> local, reference;
-        for (std::size_t i = 0; i < commonPoints_; ++i)
-        {
-            const Vec3& mark = study_.commonPoints[i].position;
-            reference.push_back(measure(referenceStations_, mark, cursor, false));
-            local.push_back(measure(point_.stations, mark, cursor, false));
-        }
-        const auto tie = fitSimilarity(local, reference);
-        if (!tie)
-            throw NumericError("point '" + point_.name + "': the common points do not determine the Helmert tie");
-        measured = tie->apply(measured);
-    }
-    return measured - nominal_;
 }
 
 Eigen::Matrix<double, 3, Eigen::Dynamic> MeasurementChain::jacobian() const
@@ -201,229 +138,52 @@ LinearPropagation propagate(const Eigen::Matrix<double, 3, Eigen::Dynamic>& jaco
     return result;
 }
 
-// ---- (3) Monte Carlo -----------------------------------------------------------------------
-
-namespace {
-
-struct Summary
-{
-    Vec3 mean, std, low, high;
-};
-
-/// JCGM 101 §7.7.2: q = pM (rounded), r = (M − q)/2, interval [y_(r), y_(r+q)] (1-based).
-std::pair<double, double> coverageInterval(std::vector<double>& values, double coverage)
-{
-    const long long M = static_cast<long long>(values.size());
-    const long long q = static_cast<long long>(std::floor(coverage * static_cast<double>(M) + 0.5));
-    const long long r = std::max<long long>(1, (M - q + 1) / 2);
-    const long long lowIndex = r - 1, highIndex = std::min(M - 1, r + q - 1);
-    std::nth_element(values.begin(), values.begin() + lowIndex, values.end());
-    const double low = values[static_cast<std::size_t>(lowIndex)];
-    std::nth_element(values.begin(), values.begin() + highIndex, values.end());
-    return {low, values[static_cast<std::size_t>(highIndex)]};
-}
-
-Summary summarise(const std::vector<Vec3>& trials, std::size_t from, std::size_t to, double coverage)
-{
-    Summary s;
-    const double count = static_cast<double>(to - from);
-    std::vector<double> axis(to - from);
-    for (int a = 0; a < 3; ++a)
-    {
-        double sum = 0.0;
-        for (std::size_t t = from; t < to; ++t)
-            sum += trials[t](a);
-        const double mean = sum / count;
-        double squares = 0.0;
-        for (std::size_t t = from; t < to; ++t)
-        {
-            const double d = trials[t](a) - mean;
-            squares += d * d;
-            axis[t - from] = trials[t](a);
-        }
-        s.mean(a) = mean;
-        s.std(a) = std::sqrt(squares / std::max(1.0, count - 1.0));
-        const auto [low, high] = coverageInterval(axis, coverage);
-        s.low(a) = low;
-        s.high(a) = high;
-    }
-    return s;
-}
-
-double spreadOfMeans(const std::vector<double>& values)
-{
-    const double h = static_cast<double>(values.size());
-    double mean = 0.0;
-    for (const double v : values)
-        mean += v;
-    mean /= h;
-    double squares = 0.0;
-    for (const double v : values)
-        squares += (v - mean) * (v - mean);
-    return std::sqrt(squares / (h * (h - 1.0))); // JCGM 101 (13): s of the average of h values
-}
-
-/// Run blocks [firstBlock, firstBlock + blocks) of trials into `trials` on `threads` threads.
-void runBlocks(const MeasurementChain& chain, const MonteCarloSettings& settings, std::uint64_t stream,
-               long long firstBlock, long long blocks, std::vector<Vec3>& trials, int threads,
-               const Progress* progress)
-{
-    const auto& sources = chain.sources();
-    std::atomic<long long> next{0};
-    std::exception_ptr failure;
-    std::mutex failureMutex;
-    auto worker = [&]() {
-        std::vector<double> errors(sources.size());
-        try
-        {
-            for (long long b = next++; b < blocks; b = next++)
-            {
-                if (progress)
-                    progress->checkCancelled();
-                const long long block = firstBlock + b;
-                std::seed_seq seed{static_cast<std::uint32_t>(settings.seed), static_cast<std::uint32_t>(settings.seed >> 32),
-                                   static_cast<std::uint32_t>(stream), static_cast<std::uint32_t>(stream >> 32),
-                                   static_cast<std::uint32_t>(block), static_cast<std::uint32_t>(block >> 32)};
-                std::mt19937_64 generator(seed);
-                std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-                std::normal_distribution<double> normal(0.0, 1.0);
-                for (long long t = 0; t < kMonteCarloBlock; ++t)
-                {
-                    for (std::size_t i = 0; i < sources.size(); ++i)
-                    {
-                        const ErrorSource& s = sources[i];
-                        // Passport values are limits of error (spec): rectangular within ±limit,
-                        // or normal with σ = limit/3.
-                        errors[i] = s.limit == 0.0 ? 0.0
-                                    : s.distribution == Distribution::Normal ? s.limit / 3.0 * normal(generator)
-                                                                             : s.limit * uniform(generator);
-                    }
-                    const Vec3 e = chain.evaluate(errors.data());
-                    if (!e.allFinite())
-                        throw NumericError("Monte Carlo produced a non-finite point");
-                    trials[static_cast<std::size_t>(block * kMonteCarloBlock + t)] = e;
-                }
-            }
-        }
-        catch (...)
-        {
-            std::lock_guard lock(failureMutex);
-            if (!failure)
-                failure = std::current_exception();
-            next = blocks;
-        }
-    };
-    const int count = std::max(1, std::min<int>(threads, static_cast<int>(blocks)));
-    std::vector<std::thread> pool;
-    for (int i = 1; i < count; ++i)
-        pool.emplace_back(worker);
-    worker();
-    for (auto& thread : pool)
-        thread.join();
-    if (failure)
-        std::rethrow_exception(failure);
-}
-
-} // namespace
-
-MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSettings& settings, std::uint64_t stream,
-                            Progress* progress)
-{
-    const auto started = std::chrono::steady_clock::now();
-    int threads = settings.threads > 0 ? settings.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::max(1, threads);
-    // §7.9.4: batch size M = max(J, 10⁴) with J the smallest integer ≥ 100/(1 − p),
-    // rounded up to whole blocks.
-    const long long J = static_cast<long long>(std::ceil(100.0 / (1.0 - settings.coverage) - 1e-9));
-    const long long blocksPerBatch = (std::max(J, 10'000LL) + kMonteCarloBlock - 1) / kMonteCarloBlock;
-    const long long batchSize = blocksPerBatch * kMonteCarloBlock;
-    const long long maxBatches = std::max(2LL, settings.maxTrials / batchSize);
-
-    std::vector<Vec3> trials;
-    std::vector<Summary> batches;
-    MonteCarloResult result;
-    for (long long h = 0; h < maxBatches; ++h)
-    {
-        trials.resize(static_cast<std::size_t>((h + 1) * batchSize));
-        runBlocks(chain, settings, stream, h * blocksPerBatch, blocksPerBatch, trials, threads, progress);
-        batches.push_back(summarise(trials, static_cast<std::size_t>(h * batchSize),
-                                    static_cast<std::size_t>((h + 1) * batchSize), settings.coverage));
-        if (batches.size() < 2)
-            continue;
-        // §7.9.4 c–h: the standard deviations of the h batch values of y, u(y), y_low and
-        // y_high; stable once twice each is within the numerical tolerance δ (§7.9.2).
-        bool stable = true;
-        for (int a = 0; a < 3; ++a)
-        {
-            double tolerance = 0.0;
-            if (settings.tolerance)
-                tolerance = *settings.tolerance;
-            else
-            {
-                double u = 0.0;
-                for (const auto& b : batches)
-                    u += b.std(a);
-                u /= static_cast<double>(batches.size());
-                if (u > 0.0)
-                    tolerance = 0.5 * std::pow(10.0, std::floor(std::log10(u)) - (settings.significantDigits - 1));
-            }
-            result.tolerance(a) = tolerance;
-            std::vector<double> means, stds, lows, highs;
-            for (const auto& b : batches)
-            {
-                means.push_back(b.mean(a));
-                stds.push_back(b.std(a));
-                lows.push_back(b.low(a));
-                highs.push_back(b.high(a));
-            }
-            for (const auto* values : {&means, &stds, &lows, &highs})
-                stable = stable && 2.0 * spreadOfMeans(*values) <= tolerance;
-        }
-        if (progress)
-            progress->checkCancelled();
-        if (stable)
-        {
-            result.converged = true;
-            break;
-        }
-    }
-    const Summary all = summarise(trials, 0, trials.size(), settings.coverage);
-    result.mean = all.mean;
-    result.std = all.std;
-    result.low = all.low;
-    result.high = all.high;
-    result.trials = static_cast<long long>(trials.size());
-    result.batches = static_cast<int>(batches.size());
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    return result;
-}
-
 // ---- closed forms --------------------------------------------------------------------------
+
+void IntersectionTerms::add(const Vec3& station, const Vec3& point, double angleVariance, const Vec3& stationVariance)
+{
+    const Vec3 d = point - station;
+    const double rho = std::sqrt(d.x() * d.x() + d.y() * d.y());
+    const Vec3 u = d / std::sqrt(rho * rho + d.z() * d.z());
+    // ΔA, Δφ of the article move the line of sight at S by ρ·ΔA along e_A and r·Δφ along
+    // e_φ: ρ e_A = (−Δy, Δx, 0), r e_φ = (−Δz Δx/ρ, −Δz Δy/ρ, ρ).
+    const Vec3 alongA(-d.y(), d.x(), 0.0);
+    const Vec3 alongPhi(-d.z() * d.x() / rho, -d.z() * d.y() / rho, rho);
+    normal += Mat3::Identity() - u * u.transpose();
+    spread += angleVariance * (alongA * alongA.transpose() + alongPhi * alongPhi.transpose());
+    // A station error ΔT moves it by −P ΔT, P = I − u uᵀ: P D P = D − u wᵀ − w uᵀ + (u·w) u uᵀ, w = D u.
+    const Vec3 w = stationVariance.cwiseProduct(u);
+    spread += Mat3(stationVariance.asDiagonal()) - u * w.transpose() - w * u.transpose() + u.dot(w) * u * u.transpose();
+}
+
+Mat3 IntersectionTerms::covariance() const
+{
+    const Mat3 inverse = normal.inverse();
+    return inverse * spread * inverse.transpose();
+}
+
+double IntersectionTerms::covarianceTrace() const
+{
+    // M is symmetric, so M⁻¹ = adj(M)/det and tr(M⁻¹ S M⁻ᵀ) = Σ_ij (adj S)_ij adj_ij / det².
+    const Mat3& m = normal;
+    Mat3 adjugate;
+    adjugate(0, 0) = m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1);
+    adjugate(1, 1) = m(0, 0) * m(2, 2) - m(0, 2) * m(2, 0);
+    adjugate(2, 2) = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    adjugate(1, 0) = adjugate(0, 1) = m(0, 2) * m(2, 1) - m(0, 1) * m(2, 2);
+    adjugate(2, 0) = adjugate(0, 2) = m(0, 1) * m(1, 2) - m(0, 2) * m(1, 1);
+    adjugate(2, 1) = adjugate(1, 2) = m(0, 2) * m(1, 0) - m(0, 0) * m(1, 2);
+    const double det = m(0, 0) * adjugate(0, 0) + m(0, 1) * adjugate(1, 0) + m(0, 2) * adjugate(2, 0);
+    return (adjugate * spread).cwiseProduct(adjugate).sum() / (det * det);
+}
 
 Mat3 intersectionCovariance(const std::vector<Vec3>& stations, const Vec3& point, double angleVariance,
                             const Vec3& stationVariance)
 {
-    Mat3 normal = Mat3::Zero();
-    Mat3 spread = Mat3::Zero();
+    IntersectionTerms terms;
     for (const Vec3& station : stations)
-    {
-        const Vec3 d = point - station;
-        const double rho = std::hypot(d.x(), d.y());
-        const double r = d.norm();
-        const Vec3 u = d / r;
-        const double cosA = d.x() / rho, sinA = d.y() / rho;
-        const double cosPhi = rho / r, sinPhi = d.z() / r;
-        const Vec3 eA(-sinA, cosA, 0.0);
-        const Vec3 ePhi(-sinPhi * cosA, -sinPhi * sinA, cosPhi);
-        const Mat3 projector = Mat3::Identity() - u * u.transpose();
-        normal += projector;
-        // ΔA, Δφ of the article move the line of sight at S by ρ·ΔA along e_A and r·Δφ
-        // along e_φ; a station error ΔT moves it by −P ΔT.
-        spread += angleVariance * (rho * rho * eA * eA.transpose() + r * r * ePhi * ePhi.transpose());
-        spread += projector * stationVariance.asDiagonal() * projector;
-    }
-    const Mat3 inverse = normal.inverse();
-    return inverse * spread * inverse.transpose();
+        terms.add(station, point, angleVariance, stationVariance);
+    return terms.covariance();
 }
 
 double planeIntersectionError(double S1, double S2, double angle, double sigmaAngle)

@@ -50,13 +50,21 @@ public:
     /// Measured − nominal in the dock frame (m) for the given elementary errors
     /// (sources().size() values). Throws NumericError if the lines of sight became parallel.
     Vec3 evaluate(const double* errors) const;
+    /// Largest number of trials evaluateBatch() takes at once.
+    static constexpr std::size_t kBatch = 64;
+    /// evaluate() for `count` ≤ kBatch trials at once, as structure of arrays:
+    /// errors[i * stride + t] is source i of trial t, the results go to dx[t], dy[t], dz[t].
+    /// Trial t gets exactly the numbers evaluate() gives it alone.
+    void evaluateBatch(const double* errors, std::size_t stride, std::size_t count, double* dx, double* dy,
+                       double* dz) const;
     /// ∂(measured)/∂(errors), 3 × n, by central differences at steps of 10⁻³ of each limit
     /// (the chain is smooth on that scale, the step error is O(h²)).
     Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian() const;
 
 private:
-    Vec3 measure(const std::vector<std::size_t>& stations, const Vec3& target, const double*& cursor,
-                 bool stationErrors) const;
+    void intersectBatch(const std::vector<std::size_t>& stations, const double* const target[3], std::size_t targetStride,
+                        const Vec3& origin, const double*& errors, std::size_t stride, std::size_t count,
+                        bool stationErrors, double* const out[3]) const;
     const Study& study_;
     const CharacteristicPoint& point_;
     Vec3 nominal_;
@@ -101,9 +109,12 @@ struct MonteCarloResult
     double seconds = 0.0;
 };
 
-/// Trials run in blocks of kMonteCarloBlock, each block with its own generator seeded by
-/// (seed, stream, block index), so the result does not depend on the number of threads.
-inline constexpr long long kMonteCarloBlock = 2500;
+/// Trial t draws source i from 32-bit half i mod 2 of word ⌊i/2⌋ mod 4 of Philox4x64-10 at
+/// key (seed, stream) and counter (t, ⌊i/8⌋, 0, 0): a trial's numbers are fixed by (seed,
+/// stream, t) alone, so
+/// the result does not depend on the number of threads, batches or processes. Batches of
+/// §7.9.4 run in parallel (one per thread, later ones speculatively); the stopping rule
+/// looks at them in order, so it stops at the same batch for any thread count.
 MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSettings& settings, std::uint64_t stream,
                             Progress* progress = nullptr);
 
@@ -112,6 +123,19 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
 /// P_k = I − u_k u_kᵀ. Angle variance in rad², station variances in m².
 Mat3 intersectionCovariance(const std::vector<Vec3>& stations, const Vec3& point, double angleVariance,
                             const Vec3& stationVariance);
+
+/// The sums of intersectionCovariance() station by station, so that the part of some
+/// stations can be kept while another one moves (the heat map).
+struct IntersectionTerms
+{
+    Mat3 normal = Mat3::Zero(); ///< M = Σ P_k
+    Mat3 spread = Mat3::Zero(); ///< Σ of the station's contributions to the right-hand side's covariance
+    void add(const Vec3& station, const Vec3& point, double angleVariance, const Vec3& stationVariance);
+    /// M⁻¹ spread M⁻ᵀ.
+    Mat3 covariance() const;
+    /// Its trace alone (the heat map's sqrt(tr C)), from the adjugate: no inverse formed.
+    double covarianceTrace() const;
+};
 
 /// Plane intersection, distances S1, S2 and intersection angle γ: the first-order
 /// horizontal position error for an angle error m_β (rad, 1σ); equals the textbook

@@ -33,21 +33,26 @@ Vec3 stationVariance(const Study& study)
     return v;
 }
 
-/// The pair of lines of sight whose angle is closest to 90° (largest sine).
-double bestIntersectionAngle(const std::vector<Vec3>& stations, const Vec3& point)
+/// The pair of lines of sight whose angle is closest to 90° (largest sine), and that sine.
+double bestIntersectionAngle(const std::vector<Vec3>& stations, const Vec3& point, double* sine = nullptr)
 {
-    double best = 0.0, bestSine = -1.0;
+    double bestCross = 0.0, bestDot = 1.0, bestSine = -1.0;
     for (std::size_t i = 0; i < stations.size(); ++i)
         for (std::size_t k = i + 1; k < stations.size(); ++k)
         {
-            const double angle = intersectionAngle(stations[i], stations[k], point);
-            if (std::sin(angle) > bestSine)
+            const Vec3 a = stations[i] - point, b = stations[k] - point;
+            const double cross = a.cross(b).norm();
+            const double s = cross / (a.norm() * b.norm());
+            if (s > bestSine)
             {
-                bestSine = std::sin(angle);
-                best = angle;
+                bestSine = s;
+                bestCross = cross;
+                bestDot = a.dot(b);
             }
         }
-    return best;
+    if (sine)
+        *sine = bestSine;
+    return std::atan2(bestCross, bestDot); // intersectionAngle() of that pair
 }
 
 /// Intersection of the measured lines of sight to `name` from `stations`; empty unless
@@ -261,27 +266,33 @@ HeatMap heatMap(const Study& study, const HeatMapSettings& settings, int threads
     const double angleVar = angleVariance(study);
     const Vec3 stationVar = stationVariance(study);
     std::size_t movingSlot = 0;
-    std::vector<Vec3> fixedStations;
+    std::vector<Vec3> stations;
+    IntersectionTerms fixedTerms; // the stations that stay where they are
     for (std::size_t s = 0; s < point.stations.size(); ++s)
     {
+        const Vec3& position = study.stations[point.stations[s]].position;
         if (point.stations[s] == settings.movingStation)
             movingSlot = s;
-        fixedStations.push_back(study.stations[point.stations[s]].position);
+        else
+            fixedTerms.add(position, target, angleVar, stationVar);
+        stations.push_back(position);
     }
-    auto rowJob = [&](std::size_t first, std::size_t step) {
-        std::vector<Vec3> stations = fixedStations;
+    auto rowJob = [&, stations](std::size_t first, std::size_t step) mutable {
         for (std::size_t iy = first; iy < map.y.size(); iy += step)
             for (std::size_t ix = 0; ix < map.x.size(); ++ix)
             {
-                stations[movingSlot] = Vec3(map.x[ix], map.y[iy], height);
-                const Vec3 d = target - stations[movingSlot];
-                if (std::hypot(d.x(), d.y()) < 0.01)
+                const Vec3 moving(map.x[ix], map.y[iy], height);
+                const Vec3 d = target - moving;
+                if (d.x() * d.x() + d.y() * d.y() < 0.01 * 0.01)
                     continue;
-                const double angle = bestIntersectionAngle(stations, target);
-                if (std::sin(angle) < 1e-3) // lines of sight (nearly) parallel
+                stations[movingSlot] = moving;
+                double sine = 0.0;
+                const double angle = bestIntersectionAngle(stations, target, &sine);
+                if (sine < 1e-3) // lines of sight (nearly) parallel
                     continue;
-                const Mat3 C = intersectionCovariance(stations, target, angleVar, stationVar);
-                const double e = std::sqrt(std::max(0.0, C.trace()));
+                IntersectionTerms terms = fixedTerms;
+                terms.add(moving, target, angleVar, stationVar);
+                const double e = std::sqrt(std::max(0.0, terms.covarianceTrace()));
                 if (std::isfinite(e))
                 {
                     map.error[iy * map.x.size() + ix] = e;

@@ -3,7 +3,10 @@
 // (tests/bench/dock_numpy.py) on the same study in the same run, printed as one table.
 //
 //   bench_dock [--python-peer tests/bench/dock_numpy.py] [--python /usr/bin/python3]
-//              [--trials N]
+//              [--trials N] [--only network|isolated|heat-map]
+//
+// --only runs just that piece once, on one thread, without the peer: the profiling entry
+// (valgrind --tool=callgrind bench_dock --only network --trials 40000).
 //
 // The chain is point P3 of resources/studies/dock/network.json (two network stations,
 // pose, drawing, angle and station errors, uniform within the passport limits); the
@@ -53,6 +56,7 @@ int main(int argc, char** argv)
     std::string peer = std::string(VERSTAK_SOURCE_DIR) + "/tests/bench/dock_numpy.py";
     std::string python = "/usr/bin/python3";
     long long trials = 400'000;
+    std::string only;
     for (int i = 1; i + 1 < argc; i += 2)
     {
         const std::string option = argv[i];
@@ -62,6 +66,8 @@ int main(int argc, char** argv)
             python = argv[i + 1];
         else if (option == "--trials")
             trials = std::stoll(argv[i + 1]);
+        else if (option == "--only")
+            only = argv[i + 1];
         else
         {
             std::cerr << "unknown option " << option << "\n";
@@ -76,6 +82,25 @@ int main(int argc, char** argv)
         const std::size_t point = network.heatMap->point;
         const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
+        if (!only.empty())
+        {
+            if (only == "network" || only == "isolated")
+            {
+                const Study& study = only == "network" ? network : isolated;
+                const MonteCarloResult run =
+                    fixedTrials(MeasurementChain(study, study.heatMap->point), study, trials, 1);
+                std::cout << only << ": " << run.trials << " trials in " << fixed(run.seconds, 3) << " s\n";
+            }
+            else if (only == "heat-map")
+            {
+                HeatMapSettings grid = *network.heatMap;
+                grid.nx = grid.ny = 200;
+                std::cout << "heat map 200×200: " << fixed(heatMap(network, grid, 1).seconds * 1e3, 2) << " ms\n";
+            }
+            else
+                throw std::runtime_error("--only: expected network, isolated or heat-map, found '" + only + "'");
+            return 0;
+        }
         const MeasurementChain chain(network, point);
         const MonteCarloResult all = fixedTrials(chain, network, trials, 0);
         const MonteCarloResult single = fixedTrials(chain, network, trials / 4, 1);

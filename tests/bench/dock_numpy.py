@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """NumPy peer of bench_dock: the same nonlinear measurement chain of one point (network
 approach, two stations) as a vectorised Monte Carlo, and the 200 x 200 placement heat map
-from the closed-form first-order covariance.
+from the closed-form first-order covariance and the intersection angle per candidate.
 
     dock_numpy.py PARAMS.json   ->  prints one JSON line with times and numbers
 
@@ -99,7 +99,22 @@ def heat_map(p):
     inverse = np.linalg.inv(normal)
     C = inverse @ spread @ np.swapaxes(inverse, -1, -2)
     error = np.sqrt(np.trace(C, axis1=-2, axis2=-1))
-    return error
+    # The intersection angle of the best pair of lines of sight, as the C++ side reports it
+    # per candidate; candidates under the point or with (nearly) parallel lines are empty.
+    best_sine = np.full(shape, -1.0)
+    angle = np.zeros(shape)
+    sights = [(np.stack([X, Y, np.full(shape, T[2])], axis=-1) if k == moving else np.broadcast_to(T, shape + (3,)))
+              - target for k, T in enumerate(stations)]
+    for i in range(len(sights)):
+        for k in range(i + 1, len(sights)):
+            cross = np.linalg.norm(np.cross(sights[i], sights[k]), axis=-1)
+            sine = cross / (np.linalg.norm(sights[i], axis=-1) * np.linalg.norm(sights[k], axis=-1))
+            better = sine > best_sine
+            best_sine = np.where(better, sine, best_sine)
+            angle = np.where(better, np.arctan2(cross, np.einsum("...i,...i", sights[i], sights[k])), angle)
+    under = np.hypot(target[0] - X, target[1] - Y) < 0.01
+    error[(best_sine < 1e-3) | under] = np.nan
+    return error, angle
 
 
 def main():
@@ -108,7 +123,7 @@ def main():
     errors = monte_carlo(p)
     mc_seconds = time.perf_counter() - started
     started = time.perf_counter()
-    error = heat_map(p)
+    error, angle = heat_map(p)
     heat_seconds = time.perf_counter() - started
     print(json.dumps({
         "trials": p["trials"],
