@@ -180,9 +180,11 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
     previewDelay_->setSingleShot(true);
     previewDelay_->setInterval(300);
     connect(previewDelay_, &QTimer::timeout, this, [this] {
-        Study study;
-        if (!isLive() && currentStudy(study, nullptr))
-            startDesignPreview(study);
+        whenShown([this] {
+            Study study;
+            if (!isLive() && currentStudy(study, nullptr))
+                startDesignPreview(study);
+        });
     });
     connect(taskRunner(), &TaskRunner::started, this, [this] { compare_->setEnabled(false); });
     connect(taskRunner(), &TaskRunner::finished, this, [this] { compare_->setEnabled(true); });

@@ -77,7 +77,23 @@ void Workspace::loadStudy(const verstak::Json& study, const QString& source)
     emit studyChanged();
     // Quick domains show results as soon as a study is opened; long ones wait for Run.
     if (runsOnLoad())
-        runStudy();
+        whenShown([this] { runStudy(); });
+}
+
+void Workspace::whenShown(std::function<void()> work)
+{
+    if (isVisible())
+        work();
+    else
+        untilShown_ = std::move(work);
+}
+
+void Workspace::showEvent(QShowEvent* event)
+{
+    QWidget::showEvent(event);
+    if (auto work = std::exchange(untilShown_, nullptr))
+        // After the show has been painted: the tab appears first, then computes.
+        QMetaObject::invokeMethod(this, std::move(work), Qt::QueuedConnection);
 }
 
 void Workspace::validateStudy(const verstak::Json& study, const QString& source) const

@@ -11,6 +11,8 @@
 #include <QUndoStack>
 #include <QWidget>
 
+#include <functional>
+
 namespace verstak {
 class PlotView;
 }
@@ -67,8 +69,13 @@ signals:
 protected:
     /// Validate `study` (throws InputError) with the domain's validator.
     void validateStudy(const verstak::Json& study, const QString& source) const;
-    /// Run the study as soon as it is loaded (for domains whose runs take a second or so).
+    /// Run the study as soon as it is loaded (for domains whose runs take a second or so);
+    /// a tab out of view runs it the first time it is shown.
     virtual bool runsOnLoad() const { return false; }
+    /// Do `work` now if the tab is in view, else the first time it is shown (replacing work
+    /// still waiting): at start-up every tab has its example loaded, only the shown one computes.
+    void whenShown(std::function<void()> work);
+    void showEvent(QShowEvent* event) override;
     /// Bring the editors in line with study().
     virtual void showStudy() = 0;
     /// Show a new result.
@@ -126,4 +133,5 @@ private:
     QLineEdit* studyName_ = nullptr;
     QPlainTextEdit* studyDescription_ = nullptr;
     bool showingHeader_ = false;
+    std::function<void()> untilShown_;
 };

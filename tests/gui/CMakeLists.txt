@@ -4,3 +4,8 @@ verstak_qt_test(test_cluster_workspace test_cluster_workspace.cpp)
 verstak_qt_test(test_dock_workspace test_dock_workspace.cpp)
 verstak_qt_test(test_column_workspace test_column_workspace.cpp)
 verstak_qt_test(test_workspace_shell test_workspace_shell.cpp)
+find_program(VERSTAK_PYTHON NAMES python3 REQUIRED)
+# Start-up of the real binary: first window exposed with every tab's example loaded, not run.
+add_test(NAME gui.startup COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_startup.py $<TARGET_FILE:verstak>
+                                  ${CMAKE_CURRENT_BINARY_DIR}/work-startup)
+set_tests_properties(gui.startup PROPERTIES LABELS gui TIMEOUT 900)

@@ -94,6 +94,36 @@ private slots:
             QVERIFY2(workspace->hasOutput(), tab.constData());
         }
     }
+
+    void tabsRunTheirExampleWhenFirstShown()
+    {
+        QSettings().clear(); // start on the first tab (SDRE)
+        MainWindow window;
+        window.resize(1400, 900);
+        // Built: every tab has its example loaded, none has run it.
+        for (Workspace* w : window.workspaces())
+        {
+            QVERIFY2(!w->study().value("name", std::string()).empty(), qPrintable(w->domainId()));
+            QVERIFY2(!w->hasOutput() && !w->taskRunner()->isRunning(), qPrintable(w->domainId()));
+        }
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        Workspace* sdre = window.currentWorkspace();
+        QCOMPARE(sdre->domainId(), QStringLiteral("sdre"));
+        QTRY_VERIFY_WITH_TIMEOUT(sdre->hasOutput() && !sdre->taskRunner()->isRunning(), 120000);
+        // The tabs not yet looked at still wait; a tab runs its example when it is shown.
+        for (const char* domain : {"lamps", "dock"})
+        {
+            Workspace* w = nullptr;
+            for (Workspace* candidate : window.workspaces())
+                if (candidate->domainId() == QLatin1String(domain))
+                    w = candidate;
+            QVERIFY2(w && !w->hasOutput() && !w->taskRunner()->isRunning(), domain);
+            QCOMPARE(window.showDomain(QLatin1String(domain)), w);
+            QTRY_VERIFY_WITH_TIMEOUT(w->hasOutput() && !w->taskRunner()->isRunning(), 120000);
+            QCOMPARE(w->lastOutput().title.empty(), false);
+        }
+    }
 };
 
 QTEST_MAIN(TestWorkspaceShell)
