@@ -1,6 +1,7 @@
 #include "dock/analysis.h"
 
 #include "common/error.h"
+#include "common/threads.h"
 
 #include <algorithm>
 #include <bit>

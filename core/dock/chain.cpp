@@ -148,27 +148,42 @@ void MeasurementChain::evaluateBatch(const double* errors, std::size_t stride, s
                 errors[stride + t];
         az[t] = -sp * qx + cp * sr * qy + cp * cr * qz + pose.offset.z() + errors[2 * stride + t];
     }
+    // ---- a base j ≥ 1 sees the dock through its own frame (its stations' coordinates
+    // are in it): the point in that frame
+    const Similarity frame = tied_ ? study_.baseFrames.at(static_cast<std::size_t>(point_.base)) : Similarity{};
+    if (tied_)
+        for (std::size_t t = 0; t < count; ++t)
+        {
+            const Vec3 inBase = frame.applyInverse(Vec3(ax[t], ay[t], az[t]));
+            ax[t] = inBase.x();
+            ay[t] = inBase.y();
+            az[t] = inBase.z();
+        }
+    const Vec3 origin = tied_ ? frame.applyInverse(nominal_) : nominal_;
     // ---- intersected from the stations' readings, relative to the nominal point
     const double* cursor = errors + 9 * stride;
     const double* const actual[3] = {ax, ay, az};
     double* const result[3] = {dx, dy, dz};
-    intersectBatch(point_.stations, actual, 1, nominal_, cursor, stride, count,
+    intersectBatch(point_.stations, actual, 1, origin, cursor, stride, count,
                    study_.approach == Approach::Network, result);
     if (!tied_)
         return;
     // ---- isolated base: carried into base 0's frame by the Helmert tie fitted, trial by
-    // trial, to the common points as both bases measured them (the base's own frame
-    // coincides with the dock frame in the simulation).
+    // trial, to the common points as both bases measured them.
     std::vector<double> local(3 * kBatch * commonPoints_), reference(3 * kBatch * commonPoints_);
+    std::vector<Vec3> marksInBase(commonPoints_);
     for (std::size_t i = 0; i < commonPoints_; ++i)
     {
         const Vec3& mark = study_.commonPoints[i].position;
+        marksInBase[i] = frame.applyInverse(mark);
+        const Vec3& markInBase = marksInBase[i];
         const double* const fixed[3] = {&mark.x(), &mark.y(), &mark.z()};
+        const double* const fixedInBase[3] = {&markInBase.x(), &markInBase.y(), &markInBase.z()};
         double* const ref[3] = {&reference[(3 * i) * kBatch], &reference[(3 * i + 1) * kBatch],
                                 &reference[(3 * i + 2) * kBatch]};
         double* const loc[3] = {&local[(3 * i) * kBatch], &local[(3 * i + 1) * kBatch], &local[(3 * i + 2) * kBatch]};
         intersectBatch(referenceStations_, fixed, 0, mark, cursor, stride, count, false, ref);
-        intersectBatch(point_.stations, fixed, 0, mark, cursor, stride, count, false, loc);
+        intersectBatch(point_.stations, fixedInBase, 0, markInBase, cursor, stride, count, false, loc);
     }
     std::vector<Vec3> from(commonPoints_), to(commonPoints_);
     for (std::size_t t = 0; t < count; ++t)
@@ -176,7 +191,7 @@ void MeasurementChain::evaluateBatch(const double* errors, std::size_t stride, s
         for (std::size_t i = 0; i < commonPoints_; ++i)
         {
             const Vec3& mark = study_.commonPoints[i].position;
-            from[i] = mark + Vec3(local[(3 * i) * kBatch + t], local[(3 * i + 1) * kBatch + t],
+            from[i] = marksInBase[i] + Vec3(local[(3 * i) * kBatch + t], local[(3 * i + 1) * kBatch + t],
                                   local[(3 * i + 2) * kBatch + t]);
             to[i] = mark + Vec3(reference[(3 * i) * kBatch + t], reference[(3 * i + 1) * kBatch + t],
                                 reference[(3 * i + 2) * kBatch + t]);
@@ -184,7 +199,7 @@ void MeasurementChain::evaluateBatch(const double* errors, std::size_t stride, s
         const auto tie = fitSimilarity(from, to);
         if (!tie)
             throw NumericError("point '" + point_.name + "': the common points do not determine the Helmert tie");
-        const Vec3 tied = tie->apply(nominal_ + Vec3(dx[t], dy[t], dz[t])) - nominal_;
+        const Vec3 tied = tie->apply(origin + Vec3(dx[t], dy[t], dz[t])) - nominal_;
         dx[t] = tied.x();
         dy[t] = tied.y();
         dz[t] = tied.z();

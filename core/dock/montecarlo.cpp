@@ -14,6 +14,7 @@
 #include "dock/analysis.h"
 
 #include "common/error.h"
+#include "common/threads.h"
 #include "numerics/random.h"
 
 #include <algorithm>
@@ -302,8 +303,7 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
                             Progress* progress)
 {
     const auto started = std::chrono::steady_clock::now();
-    int threads = settings.threads > 0 ? settings.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::max(1, threads);
+    const int threads = resolveThreadCount(settings.threads);
     // §7.9.4: batch size M = max(J, 10⁴) with J the smallest integer ≥ 100/(1 − p).
     const long long J = static_cast<long long>(std::ceil(100.0 / (1.0 - settings.coverage) - 1e-9));
     const std::size_t batchSize = static_cast<std::size_t>(std::max(J, 10'000LL));
@@ -351,12 +351,10 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
             next = maxBatches;
         }
     };
-    std::vector<std::thread> pool;
-    for (int i = 1; i < std::min<int>(threads, static_cast<int>(maxBatches)); ++i)
-        pool.emplace_back(worker);
-    worker();
-    for (auto& thread : pool)
-        thread.join();
+    runOnThreads(std::min<int>(threads, static_cast<int>(maxBatches)), [&](int) { worker(); }, [&] {
+        last = 0; // a thread could not be created: the running workers finish their batch
+        next = maxBatches;
+    });
     if (failure)
         std::rethrow_exception(failure);
     if (progress)
