@@ -34,30 +34,39 @@ Vec3 stationVariance(const Study& study)
     return v;
 }
 
-/// The pair of lines of sight whose angle is closest to 90° (largest sine): its 3D angle
-/// and the angle of the same pair in plan.
-std::pair<double, double> bestIntersectionAngles(const std::vector<Vec3>& stations, const Vec3& point)
+/// The pair of lines of sight whose angle is closest to 90° (largest sine): the stations'
+/// indices, that sine and the angle (intersectionAngle() of the pair); sine −1 with fewer
+/// than two stations.
+struct BestPair
 {
-    double best = 0.0, bestSine = -1.0, plan = 0.0;
+    std::size_t first = 0, second = 0;
+    double sine = -1.0, angle = 0.0;
+};
+
+BestPair bestPair(const std::vector<Vec3>& stations, const Vec3& point)
+{
+    BestPair best;
     for (std::size_t i = 0; i < stations.size(); ++i)
         for (std::size_t k = i + 1; k < stations.size(); ++k)
         {
-            const double angle = intersectionAngle(stations[i], stations[k], point);
-            if (std::sin(angle) > bestSine)
-            {
-                bestSine = std::sin(angle);
-                best = angle;
-                const Vec3 flat(1.0, 1.0, 0.0);
-                plan = intersectionAngle(stations[i].cwiseProduct(flat), stations[k].cwiseProduct(flat),
-                                         point.cwiseProduct(flat));
-            }
+            const Vec3 a = stations[i] - point, b = stations[k] - point;
+            const double cross = a.cross(b).norm();
+            const double s = cross / (a.norm() * b.norm());
+            if (s > best.sine)
+                best = {i, k, s, std::atan2(cross, a.dot(b))};
         }
-    return {best, plan};
+    return best;
 }
 
-double bestIntersectionAngle(const std::vector<Vec3>& stations, const Vec3& point)
+/// The best pair's 3D angle and the angle of the same pair in plan.
+std::pair<double, double> bestIntersectionAngles(const std::vector<Vec3>& stations, const Vec3& point)
 {
-    return bestIntersectionAngles(stations, point).first;
+    const BestPair best = bestPair(stations, point);
+    if (best.sine < 0.0)
+        return {0.0, 0.0};
+    const Vec3 flat(1.0, 1.0, 0.0);
+    return {best.angle, intersectionAngle(stations[best.first].cwiseProduct(flat),
+                                          stations[best.second].cwiseProduct(flat), point.cwiseProduct(flat))};
 }
 
 /// A base-frame point in the dock frame.
@@ -315,27 +324,33 @@ HeatMap heatMap(const Study& study, const HeatMapSettings& settings, int threads
     const double angleVar = angleVariance(study);
     const Vec3 stationVar = stationVariance(study);
     std::size_t movingSlot = 0;
-    std::vector<Vec3> fixedStations;
+    std::vector<Vec3> stations;
+    IntersectionTerms fixedTerms; // the stations that stay where they are
     for (std::size_t s = 0; s < point.stations.size(); ++s)
     {
+        const Vec3 position = stationInDock(study, point.stations[s]);
         if (point.stations[s] == settings.movingStation)
             movingSlot = s;
-        fixedStations.push_back(stationInDock(study, point.stations[s]));
+        else
+            fixedTerms.add(position, target, angleVar, stationVar);
+        stations.push_back(position);
     }
-    auto rowJob = [&](std::size_t first, std::size_t step) {
-        std::vector<Vec3> stations = fixedStations;
+    auto rowJob = [&, stations](std::size_t first, std::size_t step) mutable {
         for (std::size_t iy = first; iy < map.y.size(); iy += step)
             for (std::size_t ix = 0; ix < map.x.size(); ++ix)
             {
-                stations[movingSlot] = Vec3(map.x[ix], map.y[iy], height);
-                const Vec3 d = target - stations[movingSlot];
-                if (std::hypot(d.x(), d.y()) < 0.01)
+                const Vec3 moving(map.x[ix], map.y[iy], height);
+                const Vec3 d = target - moving;
+                if (d.x() * d.x() + d.y() * d.y() < 0.01 * 0.01)
                     continue;
-                const double angle = bestIntersectionAngle(stations, target);
-                if (std::sin(angle) < 1e-3) // lines of sight (nearly) parallel
+                stations[movingSlot] = moving;
+                const BestPair best = bestPair(stations, target);
+                if (best.sine < 1e-3) // lines of sight (nearly) parallel
                     continue;
-                const Mat3 C = intersectionCovariance(stations, target, angleVar, stationVar);
-                const double e = std::sqrt(std::max(0.0, C.trace()));
+                const double angle = best.angle;
+                IntersectionTerms terms = fixedTerms;
+                terms.add(moving, target, angleVar, stationVar);
+                const double e = std::sqrt(std::max(0.0, terms.covarianceTrace()));
                 if (std::isfinite(e))
                 {
                     map.error[iy * map.x.size() + ix] = e;
