@@ -1,6 +1,7 @@
 #include "cluster/model.h"
 
 #include "common/error.h"
+#include "common/output.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <numeric>
 
 namespace verstak::cluster {
 
@@ -19,21 +21,86 @@ int Station::portOn(int cluster) const
     return -1;
 }
 
-double Tool::rotationAngle(int ports, int fromPort, int toPort)
+int Tool::pitches(int ports, int fromPort, int toPort)
 {
     const int steps = std::abs(fromPort - toPort);
-    return 2.0 * std::numbers::pi * std::min(steps, ports - steps) / ports;
+    return std::min(steps, ports - steps);
 }
 
-Tool::Tool(const Study& study, const Layout& layout) : study_(&study), layout_(layout)
+namespace {
+
+TimeQuantity quantity(std::string what, double seconds)
 {
-    stations_.push_back({Station::Kind::Input, "input", {study.input}, 0.0});
-    stations_.push_back({Station::Kind::Output, "output", {study.output}, 0.0});
+    return {std::move(what), seconds, rationalOf(seconds, kMaxDurationDenominator)};
+}
+
+/// The time of one port pitch, (2π/n)/ω: exact when ω/π = p/q is rational, 2q/(np).
+TimeQuantity pitchQuantity(const Study& study, std::size_t c)
+{
+    const ClusterRing& ring = study.clusters[c];
+    TimeQuantity q{"tool.clusters[" + std::to_string(c) + "].robot.omega_rad_s (port pitch 2π/" +
+                       std::to_string(ring.ports) + "/ω)",
+                   2.0 * std::numbers::pi / ring.ports / ring.robot.omega, std::nullopt};
+    if (const auto r = rationalOf(ring.robot.omega / std::numbers::pi, kMaxOmegaDenominator); r && r->num > 0)
+    {
+        std::int64_t num = 2 * r->den, den = static_cast<std::int64_t>(ring.ports) * r->num;
+        const std::int64_t g = std::gcd(num, den);
+        q.exact = Rational{num / g, den / g};
+    }
+    return q;
+}
+
+std::string field(const char* group, std::size_t i, const char* name)
+{
+    return std::string(group) + "[" + std::to_string(i) + "]." + name;
+}
+
+} // namespace
+
+TimeBase studyTimeBase(const Study& study)
+{
+    std::vector<TimeQuantity> quantities;
+    for (std::size_t c = 0; c < study.clusters.size(); ++c)
+    {
+        quantities.push_back(quantity(field("tool.clusters", c, "robot.pick_s"), study.clusters[c].robot.pickTime));
+        quantities.push_back(quantity(field("tool.clusters", c, "robot.place_s"), study.clusters[c].robot.placeTime));
+        quantities.push_back(pitchQuantity(study, c));
+    }
+    for (std::size_t l = 0; l < study.links.size(); ++l)
+        quantities.push_back(quantity(field("tool.links", l, "dwell_s"), study.links[l].dwellTime));
+    for (std::size_t r = 0; r < study.recipes.size(); ++r)
+        for (std::size_t k = 0; k < study.recipes[r].route.size(); ++k)
+            quantities.push_back(quantity(field("recipes", r, "route[") + std::to_string(k) + "].duration_s",
+                                          study.recipes[r].route[k].duration));
+    TimeBase base(quantities);
+    // Every step advances time by at most the longest single action or operation, so
+    // max_events steps must fit in 63 bits of ticks.
+    double longest = 0.0;
+    for (const auto& q : quantities)
+        longest = std::max(longest, q.seconds);
+    for (const auto& ring : study.clusters)
+        longest = std::max(longest, std::numbers::pi / ring.robot.omega + ring.robot.pickTime + ring.robot.placeTime);
+    const double horizon = (longest + 1.0) * static_cast<double>(base.ticksPerSecond()) *
+                           static_cast<double>(study.simulation.maxEvents);
+    if (horizon >= 4.0e18)
+        throw InputError("simulation.max_events",
+                         std::to_string(study.simulation.maxEvents) + " steps of up to " + formatNumber(longest) +
+                             " s do not fit in 64-bit ticks of " + base.tickText() + "; lower the bound");
+    return base;
+}
+
+Tool::Tool(const Study& study, const Layout& layout) : Tool(study, layout, studyTimeBase(study)) {}
+
+Tool::Tool(const Study& study, const Layout& layout, const TimeBase& timeBase)
+    : study_(&study), layout_(layout), timeBase_(timeBase)
+{
+    stations_.push_back({Station::Kind::Input, "input", {study.input}});
+    stations_.push_back({Station::Kind::Output, "output", {study.output}});
     for (std::size_t m = 0; m < study.modules.size(); ++m)
-        stations_.push_back({Station::Kind::Module, "module " + study.modules[m], {layout.modulePorts[m]}, 0.0});
+        stations_.push_back({Station::Kind::Module, "module " + study.modules[m], {layout.modulePorts[m]}});
     const int firstLink = static_cast<int>(stations_.size());
     for (const auto& link : study.links)
-        stations_.push_back({Station::Kind::Link, "link " + link.id, {link.a, link.b}, link.dwellTime});
+        stations_.push_back({Station::Kind::Link, "link " + link.id, {link.a, link.b}});
 
     const std::size_t clusters = study.clusters.size();
     stationsOn_.resize(clusters);
@@ -44,10 +111,14 @@ Tool::Tool(const Study& study, const Layout& layout) : study_(&study), layout_(l
     {
         const int n = study.clusters[c].ports;
         ports_.push_back(n);
-        std::vector<double> table(static_cast<std::size_t>(n * n));
+        pick_.push_back(timeBase_.ticks(quantity("", study.clusters[c].robot.pickTime)));
+        place_.push_back(timeBase_.ticks(quantity("", study.clusters[c].robot.placeTime)));
+        // k pitches = k × the pitch in ticks, so rotation times stay a metric when rounded.
+        const Ticks pitch = timeBase_.ticks(pitchQuantity(study, c));
+        std::vector<Ticks> table(static_cast<std::size_t>(n * n));
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j)
-                table[static_cast<std::size_t>(i * n + j)] = rotationAngle(n, i, j) / study.clusters[c].robot.omega;
+                table[static_cast<std::size_t>(i * n + j)] = pitches(n, i, j) * pitch;
         rotation_.push_back(std::move(table));
     }
 
@@ -96,25 +167,26 @@ Tool::Tool(const Study& study, const Layout& layout) : study_(&study), layout_(l
     for (const auto& recipe : study.recipes)
     {
         std::vector<int> targets = {kInput};
-        std::vector<double> process = {0.0};
+        std::vector<Ticks> process = {0};
         for (const auto& op : recipe.route)
         {
             targets.push_back(moduleStation(op.module));
-            process.push_back(op.duration);
+            process.push_back(timeBase_.ticks(quantity("", op.duration)));
         }
         targets.push_back(kOutput);
-        process.push_back(0.0);
+        process.push_back(0);
 
         WaferPath path;
-        std::vector<double> processAt;
+        std::vector<Ticks> processAt;
         path.stations.push_back(kInput);
-        processAt.push_back(0.0);
+        processAt.push_back(0);
         for (std::size_t k = 1; k < targets.size(); ++k)
         {
             for (int link : linkChain(path.stations.back(), targets[k]))
             {
                 path.stations.push_back(link);
-                processAt.push_back(stations_[static_cast<std::size_t>(link)].dwellTime);
+                processAt.push_back(timeBase_.ticks(
+                    quantity("", study.links[static_cast<std::size_t>(link - firstLink)].dwellTime)));
             }
             path.stations.push_back(targets[k]);
             processAt.push_back(process[k]);
@@ -138,11 +210,39 @@ Tool::Tool(const Study& study, const Layout& layout) : study_(&study), layout_(l
             transfer.processAtTo = processAt[k + 1];
             path.transfers.push_back(transfer);
         }
+        path.pickedAt.assign(path.stations.size(), 0);
+        path.placedAt.assign(path.stations.size(), 0);
+        const Transfer& first = path.transfers.front();
+        Ticks t = rotationTime(first.robot, study.clusters[static_cast<std::size_t>(first.robot)].robot.homePort,
+                               first.fromPort);
+        for (std::size_t k = 0; k < path.transfers.size(); ++k)
+        {
+            const Transfer& tr = path.transfers[k];
+            t += pickTime(tr.robot);
+            path.pickedAt[k] = t;
+            t += rotationTime(tr.robot, tr.fromPort, tr.toPort) + placeTime(tr.robot);
+            path.placedAt[k + 1] = t;
+            t += tr.processAtTo;
+        }
+        path.flow = path.placedAt.back();
+        const std::size_t transfers = path.transfers.size();
+        path.handlingFrom.assign(transfers + 1, std::vector<Ticks>(clusters, 0));
+        path.tailFrom.assign(transfers + 1, std::vector<Ticks>(clusters, std::numeric_limits<Ticks>::max()));
+        for (std::size_t k = transfers; k-- > 0;)
+        {
+            path.handlingFrom[k] = path.handlingFrom[k + 1];
+            path.tailFrom[k] = path.tailFrom[k + 1];
+            const auto r = static_cast<std::size_t>(path.transfers[k].robot);
+            path.handlingFrom[k][r] += pickTime(static_cast<int>(r)) + placeTime(static_cast<int>(r));
+            path.tailFrom[k][r] = std::min(path.tailFrom[k][r], path.flow - path.placedAt[k + 1]);
+        }
         paths_.push_back(std::move(path));
     }
 }
 
 namespace {
+
+constexpr Ticks kNever = std::numeric_limits<Ticks>::max();
 
 /// One kind of visit to a station: all wafers of one type at one position of its path.
 /// Times are from that type's path alone (no waiting anywhere), which is the earliest any
@@ -152,23 +252,23 @@ struct Visit
     int type = 0;
     int position = 0;         ///< index in the type's path
     int count = 0;            ///< wafers of the type = visits of this kind
-    double head = 0.0;        ///< earliest start of the placement into the station
-    double occupancy = 0.0;   ///< place + operation/dwell + pick: the station is unusable for others
-    double tail = 0.0;        ///< shortest time from the end of the pick-out to the lot's end
+    Ticks head = 0;           ///< earliest start of the placement into the station
+    Ticks occupancy = 0;      ///< place + operation/dwell + pick: the station is unusable for others
+    Ticks tail = 0;           ///< shortest time from the end of the pick-out to the lot's end
 };
 
 /// Single machine with heads and tails (Carlier's bound): for any subset J of the jobs,
 /// min_J head + Σ_J occupancy + min_J tail. Jobs of one kind share head and tail, so
 /// subsets of kinds suffice; with many kinds only the whole set is tried.
-double singleMachineBound(const std::vector<Visit>& visits)
+Ticks singleMachineBound(const std::vector<Visit>& visits)
 {
     const std::size_t kinds = visits.size();
     const std::size_t subsets = kinds <= 12 ? (std::size_t{1} << kinds) : 2;
-    double best = 0.0;
+    Ticks best = 0;
     for (std::size_t mask = 1; mask < subsets; ++mask)
     {
         const std::size_t members = kinds <= 12 ? mask : (std::size_t{1} << kinds) - 1;
-        double head = std::numeric_limits<double>::infinity(), tail = head, work = 0.0;
+        Ticks head = kNever, tail = kNever, work = 0;
         for (std::size_t k = 0; k < kinds; ++k)
             if (members >> k & 1u)
             {
@@ -184,17 +284,17 @@ double singleMachineBound(const std::vector<Visit>& visits)
 /// Job of the second machine in the two-machine relaxation.
 struct Release
 {
-    double at = 0.0;
-    double occupancy = 0.0;
-    double tail = 0.0;
+    Ticks at = 0;
+    Ticks occupancy = 0;
+    Ticks tail = 0;
 };
 
 /// Carlier's bound on one machine for jobs with individual releases: for every release
 /// threshold, the jobs released at or after it.
-double releaseBound(std::vector<Release>& jobs)
+Ticks releaseBound(std::vector<Release>& jobs)
 {
     std::sort(jobs.begin(), jobs.end(), [](const Release& x, const Release& y) { return x.at < y.at; });
-    double work = 0.0, tail = std::numeric_limits<double>::infinity(), best = 0.0;
+    Ticks work = 0, tail = kNever, best = 0;
     for (std::size_t i = jobs.size(); i-- > 0;)
     {
         work += jobs[i].occupancy;
@@ -210,9 +310,9 @@ constexpr double kPairSequenceLimit = 20000.0;
 
 /// Two-machine relaxation for stations a → b. `onA[r]` / `onB[r]`: the visit of type r to
 /// a / b (type index −1 = none). Every type visits each of them at most once, and a
-/// before b where it visits both. Returns 0 when the pair does not qualify. Stops as soon
-/// as some order gives ≤ `floor` (the bound so far): the pair cannot raise it then.
-double pairBound(const std::vector<const Visit*>& onA, const std::vector<const Visit*>& onB, double floor)
+/// before b where it visits both. Returns 0 when the pair does not qualify, and as soon
+/// as some order gives ≤ `floor`: the pair cannot raise the bound above the floor then.
+Ticks pairBound(const std::vector<const Visit*>& onA, const std::vector<const Visit*>& onB, Ticks floor)
 {
     std::vector<int> sequence;
     double lgammaSum = 0.0;
@@ -229,12 +329,12 @@ double pairBound(const std::vector<const Visit*>& onA, const std::vector<const V
         linked |= onA[r] && onB[r];
     }
     if (!linked || std::exp(std::lgamma(total + 1.0) - lgammaSum) > kPairSequenceLimit)
-        return 0.0;
+        return 0;
     // Time from the end of a wafer's pick out of a to the start of its placement into b
     // along the path alone: the least any wafer of the type can take in between.
     auto lag = [&](std::size_t r) { return onB[r]->head - (onA[r]->head + onA[r]->occupancy); };
     std::vector<Release> jobs;
-    double best = std::numeric_limits<double>::infinity();
+    Ticks best = kNever;
     do
     {
         jobs.clear();
@@ -245,7 +345,7 @@ double pairBound(const std::vector<const Visit*>& onA, const std::vector<const V
         // Machine a processes the sequence as early as the heads allow; any real schedule
         // with this order on a finishes each visit no earlier, and releaseBound() only
         // grows with the releases.
-        double t = 0.0;
+        Ticks t = 0;
         for (const int type : sequence)
         {
             const auto r = static_cast<std::size_t>(type);
@@ -255,7 +355,7 @@ double pairBound(const std::vector<const Visit*>& onA, const std::vector<const V
         }
         best = std::min(best, releaseBound(jobs));
         if (best <= floor)
-            break;
+            return 0; // some order stays at or below the floor: nothing to add (the rest unseen)
     } while (std::next_permutation(sequence.begin(), sequence.end()));
     return best;
 }
@@ -292,17 +392,16 @@ double pairBound(const std::vector<const Visit*>& onA, const std::vector<const V
 // visits to a in some order of wafer types; for that order the earliest schedule on a
 // gives the least release of every wafer to b, and the one-machine bound on b with those
 // releases bounds the lot time. The minimum over all orders on a is therefore a bound.
-LowerBound lowerBound(const Tool& tool)
+LowerBound lowerBound(const Tool& tool, Ticks target, bool pairs)
 {
     const Study& study = tool.study();
     LowerBound bound;
     const std::size_t stations = tool.stations().size();
     const std::size_t types = study.recipes.size();
-    constexpr double infinity = std::numeric_limits<double>::infinity();
-    auto raise = [&](double value, const std::string& what) {
-        if (value > bound.value)
+    auto raise = [&](Ticks value, const std::string& what) {
+        if (value > bound.ticks)
         {
-            bound.value = value;
+            bound.ticks = value;
             bound.bottleneck = what;
         }
     };
@@ -310,8 +409,8 @@ LowerBound lowerBound(const Tool& tool)
     std::vector<std::vector<Visit>> visits(stations);
     struct RobotLoad
     {
-        double handling = 0.0;
-        double head = infinity, tail = infinity;
+        Ticks handling = 0;
+        Ticks head = kNever, tail = kNever;
         std::map<int, std::pair<std::int64_t, std::int64_t>> actions; ///< port → (picks, places)
     };
     std::vector<RobotLoad> robots(study.clusters.size());
@@ -321,38 +420,24 @@ LowerBound lowerBound(const Tool& tool)
         if (recipe.count == 0)
             continue;
         const WaferPath& path = tool.paths()[r];
-        const auto& first = path.transfers.front();
-        const Robot& firstRobot = study.clusters[static_cast<std::size_t>(first.robot)].robot;
-        // placedAt[k] / pickedAt[k]: earliest end of the placement into / pick out of path.stations[k].
-        std::vector<double> placedAt(path.stations.size(), 0.0), pickedAt(path.stations.size(), 0.0);
-        double t = tool.rotationTime(first.robot, firstRobot.homePort, first.fromPort);
-        for (std::size_t k = 0; k < path.transfers.size(); ++k)
-        {
-            const Transfer& tr = path.transfers[k];
-            const Robot& robot = study.clusters[static_cast<std::size_t>(tr.robot)].robot;
-            t += robot.pickTime;
-            pickedAt[k] = t;
-            t += tool.rotationTime(tr.robot, tr.fromPort, tr.toPort) + robot.placeTime;
-            placedAt[k + 1] = t;
-            t += tr.processAtTo;
-        }
-        const double flow = placedAt.back();
+        const std::vector<Ticks>& placedAt = path.placedAt;
+        const std::vector<Ticks>& pickedAt = path.pickedAt;
+        const Ticks flow = path.flow;
         raise(flow, "path of type " + recipe.type + " alone");
         for (std::size_t k = 0; k < path.transfers.size(); ++k)
         {
             const Transfer& tr = path.transfers[k];
-            const Robot& robot = study.clusters[static_cast<std::size_t>(tr.robot)].robot;
             RobotLoad& load = robots[static_cast<std::size_t>(tr.robot)];
-            load.handling += recipe.count * (robot.pickTime + robot.placeTime);
-            load.head = std::min(load.head, pickedAt[k] - robot.pickTime);
+            load.handling += recipe.count * (tool.pickTime(tr.robot) + tool.placeTime(tr.robot));
+            load.head = std::min(load.head, pickedAt[k] - tool.pickTime(tr.robot));
             load.tail = std::min(load.tail, flow - placedAt[k + 1]);
             load.actions[tr.fromPort].first += recipe.count;
             load.actions[tr.toPort].second += recipe.count;
         }
         for (std::size_t k = 1; k + 1 < path.stations.size(); ++k)
         {
-            const double placeIn = study.clusters[static_cast<std::size_t>(path.transfers[k - 1].robot)].robot.placeTime;
-            const double pickOut = study.clusters[static_cast<std::size_t>(path.transfers[k].robot)].robot.pickTime;
+            const Ticks placeIn = tool.placeTime(path.transfers[k - 1].robot);
+            const Ticks pickOut = tool.pickTime(path.transfers[k].robot);
             visits[static_cast<std::size_t>(path.stations[k])].push_back(
                 {static_cast<int>(r), static_cast<int>(k), recipe.count, placedAt[k] - placeIn,
                  placeIn + path.transfers[k - 1].processAtTo + pickOut, flow - pickedAt[k]});
@@ -375,10 +460,15 @@ LowerBound lowerBound(const Tool& tool)
             const std::int64_t perRun = ring.robot.arms * ((counts.first > 0) + (counts.second > 0));
             runs += (counts.first + counts.second + perRun - 1) / perRun;
         }
-        const double pitch = ring.ports > 1 ? tool.rotationTime(static_cast<int>(c), 0, 1) : 0.0;
-        raise(load.head + load.handling + static_cast<double>(runs - 1) * pitch + load.tail, "robot " + ring.id);
+        const Ticks pitch = ring.ports > 1 ? tool.rotationTime(static_cast<int>(c), 0, 1) : 0;
+        raise(load.head + load.handling + (runs - 1) * pitch + load.tail, "robot " + ring.id);
     }
 
+    if (!pairs || bound.ticks >= target)
+    {
+        bound.value = tool.seconds(bound.ticks);
+        return bound;
+    }
     // Pairs of stations visited at most once by every type, in the same order by all.
     std::vector<std::vector<const Visit*>> byType(stations, std::vector<const Visit*>(types, nullptr));
     std::vector<char> single(stations, 1);
@@ -399,10 +489,13 @@ LowerBound lowerBound(const Tool& tool)
             for (std::size_t r = 0; r < types; ++r)
                 if (byType[a][r] && byType[b][r] && byType[b][r]->position < byType[a][r]->position)
                     ordered = false;
+            if (bound.ticks >= target)
+                break; // the question is answered
             if (ordered)
-                raise(pairBound(byType[a], byType[b], bound.value),
+                raise(pairBound(byType[a], byType[b], std::max(bound.ticks, target == kNever ? 0 : target - 1)),
                       tool.stations()[a].name + " → " + tool.stations()[b].name);
         }
+    bound.value = tool.seconds(bound.ticks);
     return bound;
 }
 

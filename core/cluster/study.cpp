@@ -21,6 +21,20 @@ std::string dispatchRuleId(DispatchRule rule)
     return "?";
 }
 
+std::string orderMethodId(OrderMethod method)
+{
+    switch (method)
+    {
+    case OrderMethod::Exhaustive:
+        return "exhaustive";
+    case OrderMethod::PrefixTree:
+        return "prefix_tree";
+    case OrderMethod::BranchAndBound:
+        return "branch_and_bound";
+    }
+    return "?";
+}
+
 std::string routeText(const Study& study, const Recipe& recipe)
 {
     std::string text;
@@ -289,8 +303,18 @@ Study parseStudy(const Json& json, const std::string& source)
     study.simulation.maxEvents = integerAtLeast(sim["max_events"], 1);
 
     const JsonField search = root["schedule_search"];
-    rejectUnknownFields(search, {"exhaustive_limit", "threads", "seed", "restarts", "local_search_evaluations",
-                                 "histogram_bins"});
+    rejectUnknownFields(search, {"method", "exhaustive_limit", "threads", "seed", "restarts",
+                                 "local_search_evaluations", "histogram_bins"});
+    // Optional, for studies written before it existed: the reference enumeration.
+    const std::string method = search.stringOr("method", "exhaustive");
+    if (method == "exhaustive")
+        study.scheduleSearch.method = OrderMethod::Exhaustive;
+    else if (method == "prefix_tree")
+        study.scheduleSearch.method = OrderMethod::PrefixTree;
+    else if (method == "branch_and_bound")
+        study.scheduleSearch.method = OrderMethod::BranchAndBound;
+    else
+        search["method"].fail("unknown method '" + method + "' (known: exhaustive, prefix_tree, branch_and_bound)");
     study.scheduleSearch.exhaustiveLimit = integerAtLeast(search["exhaustive_limit"], 1);
     study.scheduleSearch.threads = integerAtLeast(search["threads"], 0);
     study.scheduleSearch.seed = static_cast<std::uint64_t>(integerAtLeast(search["seed"], 0));
@@ -299,7 +323,10 @@ Study parseStudy(const Json& json, const std::string& source)
     study.scheduleSearch.histogramBins = integerAtLeast(search["histogram_bins"], 1);
 
     const JsonField layoutSearch = root["layout_search"];
-    rejectUnknownFields(layoutSearch, {"movable_modules", "base_layout"});
+    rejectUnknownFields(layoutSearch, {"movable_modules", "base_layout", "local_search_layouts"});
+    // Optional, for studies written before it existed.
+    study.layoutSearch.localSearchLayouts =
+        layoutSearch.json().contains("local_search_layouts") ? integerAtLeast(layoutSearch["local_search_layouts"], 0) : 200;
     const JsonField movable = layoutSearch["movable_modules"];
     std::set<int> seen;
     for (std::size_t i = 0; i < movable.size(); ++i)

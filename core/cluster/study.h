@@ -85,8 +85,18 @@ struct SimulationSettings
     std::int64_t maxEvents = 0;  ///< bound on simulation steps: exceeding it is an error, never a hang
 };
 
+/// How every launch order of a lot is searched (when there are ≤ exhaustive_limit).
+enum class OrderMethod
+{
+    Exhaustive,     ///< every order simulated from the start: the reference
+    PrefixTree,     ///< every order, common prefixes simulated once: the same lot times, fewer events
+    BranchAndBound, ///< prefix tree cut by bounds: the same best and worst order, no histogram
+};
+std::string orderMethodId(OrderMethod method);
+
 struct ScheduleSearchSettings
 {
+    OrderMethod method = OrderMethod::Exhaustive;
     std::int64_t exhaustiveLimit = 0;   ///< enumerate all orders when their number is ≤ this
     int threads = 0;                    ///< 0 = all hardware threads
     std::uint64_t seed = 0;             ///< heuristic: random-restart local search seed
@@ -99,6 +109,7 @@ struct LayoutSearchSettings
 {
     std::vector<int> movableModules;    ///< permuted over their ports in the base layout
     int baseLayout = 0;                 ///< index into Study::layouts
+    int localSearchLayouts = 0;         ///< budget of the incumbent's local search (layouts searched)
 };
 
 struct Study
