@@ -1,5 +1,7 @@
 #include "cluster/search.h"
 
+#include "cluster/ordersearch.h"
+#include "cluster/parallel.h"
 #include "common/output.h"
 
 #include <algorithm>
@@ -63,7 +65,9 @@ std::vector<LaunchOrder> allOrders(const std::vector<int>& counts)
 
 namespace {
 
-int threadCount(const Study& study, int requested)
+} // namespace
+
+int searchThreads(const Study& study, int requested)
 {
     int threads = requested > 0 ? requested : study.scheduleSearch.threads;
     if (threads <= 0)
@@ -71,69 +75,7 @@ int threadCount(const Study& study, int requested)
     return threads;
 }
 
-/// Run job(i) for i in [0, count) on `threads` threads (the caller's thread is one of
-/// them). Progress goes to `progress` mapped into [from, to]; cancellation stops the
-/// workers, then Cancelled is thrown here. The first exception of a job is rethrown.
-template <typename Job>
-void parallelFor(std::size_t count, int threads, Progress& progress, double from, double to, const std::string& message,
-                 Job job)
-{
-    constexpr std::size_t chunk = 16;
-    std::atomic<std::size_t> next{0};
-    std::atomic<std::size_t> finished{0};
-    std::atomic<bool> stop{false};
-    std::atomic<bool> cancelled{false}; // a progress callback said Cancelled
-    std::exception_ptr failure;
-    std::mutex failureMutex;
-    auto worker = [&](bool reports) {
-        while (!stop.load())
-        {
-            const std::size_t begin = next.fetch_add(chunk);
-            if (begin >= count)
-                break;
-            const std::size_t endIndex = std::min(count, begin + chunk);
-            try
-            {
-                for (std::size_t i = begin; i < endIndex; ++i)
-                    job(i);
-            }
-            catch (...)
-            {
-                std::lock_guard lock(failureMutex);
-                if (!failure)
-                    failure = std::current_exception();
-                stop.store(true);
-            }
-            const std::size_t done = finished.fetch_add(endIndex - begin) + (endIndex - begin);
-            if (progress.cancelled())
-                stop.store(true);
-            else if (reports)
-            {
-                try
-                {
-                    progress.report(from + (to - from) * static_cast<double>(done) / static_cast<double>(count),
-                                    message);
-                }
-                catch (const Cancelled&)
-                {
-                    cancelled.store(true);
-                    stop.store(true);
-                }
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads && static_cast<std::size_t>(t) * chunk < count; ++t)
-        pool.emplace_back(worker, false);
-    worker(true);
-    for (auto& thread : pool)
-        thread.join();
-    progress.checkCancelled();
-    if (cancelled.load())
-        throw Cancelled();
-    if (failure)
-        std::rethrow_exception(failure);
-}
+namespace {
 
 Histogram makeHistogram(const std::vector<double>& times, int bins)
 {
@@ -168,13 +110,13 @@ std::size_t uniformIndex(std::mt19937_64& rng, std::size_t n)
 
 struct RestartOutcome
 {
-    double startTime = 0.0;
+    Ticks startTime = 0;
     bool startDeadlocked = false;
     LaunchOrder best, worst;
-    double bestTime = std::numeric_limits<double>::infinity();
-    double worstTime = -std::numeric_limits<double>::infinity();
+    Ticks bestTime = 0, worstTime = 0;
     std::int64_t evaluated = 0;
     std::int64_t deadlocked = 0;
+    std::int64_t steps = 0;
     std::string deadlockState;
 };
 
@@ -188,9 +130,10 @@ RestartOutcome localSearch(const Tool& tool, const std::vector<int>& counts, std
         std::swap(start[i - 1], start[uniformIndex(rng, i)]);
 
     RestartOutcome out;
-    auto evaluate = [&](const LaunchOrder& order, double& time) {
+    auto evaluate = [&](const LaunchOrder& order, Ticks& time) {
         ++out.evaluated;
         const SimulationResult sim = simulate(tool, order);
+        out.steps += sim.steps;
         if (sim.deadlocked)
         {
             ++out.deadlocked;
@@ -198,10 +141,10 @@ RestartOutcome localSearch(const Tool& tool, const std::vector<int>& counts, std
                 out.deadlockState = sim.deadlockState;
             return false;
         }
-        time = sim.lotTime;
+        time = sim.lotTicks;
         return true;
     };
-    double startTime = 0.0;
+    Ticks startTime = 0;
     out.startDeadlocked = !evaluate(start, startTime);
     out.startTime = startTime;
     const bool mixed = counts.size() > 1 && std::count_if(counts.begin(), counts.end(), [](int c) { return c > 0; }) > 1;
@@ -210,7 +153,7 @@ RestartOutcome localSearch(const Tool& tool, const std::vector<int>& counts, std
     {
         LaunchOrder current = start;
         bool currentValid = !out.startDeadlocked;
-        double currentTime = startTime;
+        Ticks currentTime = startTime;
         for (int e = 0; mixed && e < evaluations; ++e)
         {
             const std::size_t i = uniformIndex(rng, current.size());
@@ -218,7 +161,7 @@ RestartOutcome localSearch(const Tool& tool, const std::vector<int>& counts, std
             if (current[i] == current[j])
                 continue; // same type: the same order
             std::swap(current[i], current[j]);
-            double time = 0.0;
+            Ticks time = 0;
             const bool valid = evaluate(current, time);
             const bool better = valid && (!currentValid || (minimise ? time < currentTime : time > currentTime));
             if (better)
@@ -243,58 +186,96 @@ RestartOutcome localSearch(const Tool& tool, const std::vector<int>& counts, std
     return out;
 }
 
+/// The reference: every order simulated from the start, in parallel; the best and the
+/// worst are the first in lexicographic order among equal lot times.
+void searchEveryOrder(const Tool& tool, Progress& progress, int workers, double from, double to,
+                      OrderSearchResult& result, std::vector<double>& histogramTimes, std::string& firstDeadlock)
+{
+    const std::vector<LaunchOrder> orders = allOrders(lotCounts(tool.study()));
+    std::vector<Ticks> times(orders.size(), 0);
+    std::vector<std::int64_t> steps(orders.size(), 0);
+    std::vector<char> deadlocked(orders.size(), 0);
+    std::vector<std::string> states(orders.size());
+    parallelFor(orders.size(), workers, progress, from, to, "cluster: simulating all launch orders",
+                [&](std::size_t i) {
+                    SimulationResult sim = simulate(tool, orders[i]);
+                    times[i] = sim.lotTicks;
+                    steps[i] = sim.steps;
+                    deadlocked[i] = sim.deadlocked;
+                    if (sim.deadlocked)
+                        states[i] = std::move(sim.deadlockState);
+                });
+    result.method = "exhaustive";
+    result.evaluated = static_cast<std::int64_t>(orders.size());
+    result.nodes = result.evaluated;
+    std::size_t best = orders.size(), worst = orders.size();
+    for (std::size_t i = 0; i < orders.size(); ++i)
+    {
+        result.steps += steps[i];
+        if (deadlocked[i])
+        {
+            if (firstDeadlock.empty())
+                firstDeadlock = states[i];
+            ++result.deadlocked;
+            continue;
+        }
+        histogramTimes.push_back(tool.seconds(times[i]));
+        if (best == orders.size() || times[i] < times[best])
+            best = i;
+        if (worst == orders.size() || times[i] > times[worst])
+            worst = i;
+    }
+    if (best < orders.size())
+    {
+        result.best = orders[best];
+        result.bestTicks = times[best];
+        result.worst = orders[worst];
+        result.worstTicks = times[worst];
+    }
+}
+
 OrderSearchResult searchOrdersIn(const Tool& tool, Progress& progress, int threads, double from, double to)
 {
     const Study& study = tool.study();
     const std::vector<int> counts = lotCounts(study);
     OrderSearchResult result;
     result.ordersTotal = countOrders(counts);
-    const int workers = threadCount(study, threads);
+    const int workers = searchThreads(study, threads);
     std::string firstDeadlock;
 
     std::vector<double> histogramTimes;
-    if (result.ordersTotal <= static_cast<std::uint64_t>(study.scheduleSearch.exhaustiveLimit))
+    const bool allOrders = result.ordersTotal <= static_cast<std::uint64_t>(study.scheduleSearch.exhaustiveLimit);
+    if (allOrders && study.scheduleSearch.method == OrderMethod::Exhaustive)
+        searchEveryOrder(tool, progress, workers, from, to, result, histogramTimes, firstDeadlock);
+    else if (allOrders)
     {
-        const std::vector<LaunchOrder> orders = allOrders(counts);
-        std::vector<double> times(orders.size(), 0.0);
-        std::vector<char> deadlocked(orders.size(), 0);
-        std::vector<std::string> states(orders.size());
-        parallelFor(orders.size(), workers, progress, from, to, "cluster: simulating all launch orders",
-                    [&](std::size_t i) {
-                        SimulationResult sim = simulate(tool, orders[i]);
-                        times[i] = sim.lotTime;
-                        deadlocked[i] = sim.deadlocked;
-                        if (sim.deadlocked)
-                            states[i] = std::move(sim.deadlockState);
-                    });
-        result.evaluated = static_cast<std::int64_t>(orders.size());
-        std::size_t best = orders.size(), worst = orders.size();
-        for (std::size_t i = 0; i < orders.size(); ++i)
+        OrderTreeOptions options;
+        options.prune = study.scheduleSearch.method == OrderMethod::BranchAndBound;
+        options.collectTimes = !options.prune;
+        OrderTreeResult tree = searchOrderTree(tool, options, progress, from, to);
+        result.method = orderMethodId(study.scheduleSearch.method);
+        result.evaluated = tree.orders;
+        result.deadlocked = tree.deadlocked;
+        result.ordersPruned = tree.ordersPruned;
+        result.nodes = tree.nodes;
+        result.prunedNodes = tree.prunedNodes;
+        result.steps = tree.steps;
+        firstDeadlock = tree.firstDeadlock;
+        for (const Ticks t : tree.times)
+            if (t >= 0)
+                histogramTimes.push_back(tool.seconds(t));
+        if (tree.foundBest)
         {
-            if (deadlocked[i])
-            {
-                if (firstDeadlock.empty())
-                    firstDeadlock = states[i];
-                ++result.deadlocked;
-                continue;
-            }
-            histogramTimes.push_back(times[i]);
-            if (best == orders.size() || times[i] < times[best])
-                best = i;
-            if (worst == orders.size() || times[i] > times[worst])
-                worst = i;
-        }
-        if (best < orders.size())
-        {
-            result.best = orders[best];
-            result.bestTime = times[best];
-            result.worst = orders[worst];
-            result.worstTime = times[worst];
+            result.best = tree.best;
+            result.bestTicks = tree.bestTicks;
+            result.worst = tree.worst;
+            result.worstTicks = tree.worstTicks;
         }
     }
     else
     {
         result.exhaustive = false;
+        result.method = "local_search";
         const auto restarts = static_cast<std::size_t>(study.scheduleSearch.restarts);
         std::vector<RestartOutcome> outcomes(restarts);
         parallelFor(restarts, workers, progress, from, to, "cluster: local search over launch orders",
@@ -307,22 +288,25 @@ OrderSearchResult searchOrdersIn(const Tool& tool, Progress& progress, int threa
         {
             result.evaluated += o.evaluated;
             result.deadlocked += o.deadlocked;
+            result.steps += o.steps;
             if (firstDeadlock.empty())
                 firstDeadlock = o.deadlockState;
             if (!o.startDeadlocked)
-                histogramTimes.push_back(o.startTime);
-            if (!o.best.empty() && (result.best.empty() || o.bestTime < result.bestTime))
+                histogramTimes.push_back(tool.seconds(o.startTime));
+            if (!o.best.empty() && (result.best.empty() || o.bestTime < result.bestTicks))
             {
                 result.best = o.best;
-                result.bestTime = o.bestTime;
+                result.bestTicks = o.bestTime;
             }
-            if (!o.worst.empty() && (result.worst.empty() || o.worstTime > result.worstTime))
+            if (!o.worst.empty() && (result.worst.empty() || o.worstTime > result.worstTicks))
             {
                 result.worst = o.worst;
-                result.worstTime = o.worstTime;
+                result.worstTicks = o.worstTime;
             }
         }
     }
+    result.bestTime = tool.seconds(result.bestTicks);
+    result.worstTime = tool.seconds(result.worstTicks);
     if (result.best.empty() || result.worst.empty())
         throw DeadlockError(tool.layout().name, "every one of the " + std::to_string(result.evaluated) +
                                                     " simulated launch orders deadlocked; the first: " + firstDeadlock);
@@ -377,123 +361,6 @@ Layout layoutAt(const Study& study, std::uint64_t index)
     }
     layout.name = "#" + std::to_string(index) + (moves.empty() ? " (base: " + base.name + ")" : " (" + moves + ")");
     return layout;
-}
-
-LayoutSearchResult searchLayouts(const Study& study, std::uint64_t first, std::uint64_t end, Progress& progress,
-                                 int threads)
-{
-    LayoutSearchResult result;
-    end = std::min(end, layoutCount(study));
-    first = std::min(first, end);
-    result.first = first;
-    result.end = end;
-    result.minLowerBound = std::numeric_limits<double>::infinity();
-    result.pruneAbove = std::numeric_limits<double>::infinity();
-    // +1: the base layout's search when the range does not contain it.
-    const bool baseOutside = first > 0 && first < end;
-    const double span = static_cast<double>(end - first + (baseOutside ? 1 : 0));
-    double done = 0.0;
-    auto searchLayout = [&](const Tool& tool) {
-        const double from = done / std::max(1.0, span);
-        done += 1.0;
-        return searchOrdersIn(tool, progress, threads, from, done / std::max(1.0, span));
-    };
-    if (baseOutside)
-    {
-        progress.report(0.0, "cluster: base layout (pruning threshold)");
-        try
-        {
-            result.pruneAbove = searchLayout(Tool(study, layoutAt(study, 0))).bestTime;
-        }
-        catch (const DeadlockError&)
-        {
-        }
-    }
-    for (std::uint64_t index = first; index < end; ++index)
-    {
-        progress.report(done / span, "cluster: layout " + std::to_string(index));
-        const Layout layout = layoutAt(study, index);
-        const Tool tool(study, layout);
-        LayoutRecord record;
-        record.index = index;
-        record.lowerBound = lowerBound(tool).value;
-        result.minLowerBound = std::min(result.minLowerBound, record.lowerBound);
-        // Strict '>': a layout whose bound equals the threshold might tie the base.
-        if (record.lowerBound > result.pruneAbove)
-        {
-            ++result.pruned;
-            result.records.push_back(record);
-            done += 1.0;
-            continue;
-        }
-        record.evaluated = true;
-        ++result.evaluated;
-        try
-        {
-            const OrderSearchResult orders = searchLayout(tool);
-            record.bestTime = orders.bestTime;
-            if (!result.found || orders.bestTime < result.bestTime)
-            {
-                result.found = true;
-                result.bestIndex = index;
-                result.bestLayout = layout;
-                result.bestTime = orders.bestTime;
-                result.bestLowerBound = record.lowerBound;
-                result.bestOrder = orders.best;
-            }
-            if (index == 0)
-                result.pruneAbove = orders.bestTime;
-        }
-        catch (const DeadlockError&)
-        {
-            record.deadlocked = true;
-            ++result.deadlocked;
-        }
-        result.records.push_back(record);
-    }
-    if (first == end)
-        result.minLowerBound = 0.0;
-    progress.report(1.0, "cluster: layout search done");
-    return result;
-}
-
-LayoutSearchResult mergeLayoutSearches(const std::vector<LayoutSearchResult>& parts)
-{
-    LayoutSearchResult merged;
-    if (parts.empty())
-        return merged;
-    merged.first = std::numeric_limits<std::uint64_t>::max();
-    merged.minLowerBound = std::numeric_limits<double>::infinity();
-    merged.pruneAbove = std::numeric_limits<double>::infinity();
-    for (const auto& part : parts)
-    {
-        merged.first = std::min(merged.first, part.first);
-        merged.end = std::max(merged.end, part.end);
-        merged.evaluated += part.evaluated;
-        merged.pruned += part.pruned;
-        merged.deadlocked += part.deadlocked;
-        if (part.first < part.end)
-            merged.pruneAbove = part.pruneAbove; // the same in every part: the base layout's time
-        if (part.first < part.end)
-            merged.minLowerBound = std::min(merged.minLowerBound, part.minLowerBound);
-        merged.records.insert(merged.records.end(), part.records.begin(), part.records.end());
-        const bool better = part.found && (!merged.found || part.bestTime < merged.bestTime ||
-                                           (part.bestTime == merged.bestTime && part.bestIndex < merged.bestIndex));
-        if (better)
-        {
-            merged.found = true;
-            merged.bestIndex = part.bestIndex;
-            merged.bestLayout = part.bestLayout;
-            merged.bestTime = part.bestTime;
-            merged.bestLowerBound = part.bestLowerBound;
-            merged.bestOrder = part.bestOrder;
-        }
-    }
-    if (!std::isfinite(merged.minLowerBound))
-        merged.minLowerBound = 0.0;
-    std::sort(merged.records.begin(), merged.records.end(),
-              [](const LayoutRecord& a, const LayoutRecord& b) { return a.index < b.index; });
-    return merged;
 }
 
 } // namespace verstak::cluster

@@ -1,6 +1,7 @@
-// Launch-schedule search (all distinct orders of the lot, or random-restart local search
-// when there are more than schedule_search.exhaustive_limit) and layout search (module
-// permutations over their ports with lower-bound pruning, splittable by index range).
+// Launch-schedule search: all distinct orders of the lot (every order simulated, or the
+// prefix tree of ordersearch.h, or its branch and bound), or random-restart local search
+// when there are more than schedule_search.exhaustive_limit; and the layouts of the
+// layout search (module permutations over their ports; the search is layoutsearch.h).
 //
 // Determinism: every order and every restart is evaluated independently and results are
 // combined by (lot time, index), so the outcome does not depend on the thread count.
@@ -30,16 +31,26 @@ struct Histogram
 
 struct OrderSearchResult
 {
-    bool exhaustive = true;
+    bool exhaustive = true;             ///< every order covered (simulated or cut by a bound)
+    std::string method;                 ///< exhaustive, prefix_tree, branch_and_bound, local_search
     std::uint64_t ordersTotal = 0;      ///< distinct orders of the lot
-    std::int64_t evaluated = 0;         ///< simulations run
+    std::int64_t evaluated = 0;         ///< complete orders simulated
     std::int64_t deadlocked = 0;        ///< of those, lots that deadlocked
+    std::uint64_t ordersPruned = 0;     ///< branch and bound: orders below the cut prefixes
+    std::int64_t nodes = 0;             ///< prefix tree: prefixes simulated
+    std::int64_t prunedNodes = 0;       ///< branch and bound: prefixes cut
+    std::int64_t steps = 0;             ///< simulation steps (events) in all
     LaunchOrder best, worst;
+    Ticks bestTicks = 0, worstTicks = 0;
     double bestTime = 0.0, worstTime = 0.0;
-    /// Exhaustive: lot times of all orders. Heuristic: of the random restart points (a
-    /// uniform sample of orders). Deadlocked orders are not in it.
+    /// All orders (exhaustive, prefix tree): lot times of every order. Local search: of
+    /// the random restart points (a uniform sample of orders). Branch and bound: empty.
+    /// Deadlocked orders are not in it.
     Histogram histogram;
 };
+
+/// Threads for a search: `requested` if > 0, else schedule_search.threads, else all.
+int searchThreads(const Study& study, int requested);
 
 /// Search launch orders of the study's lot on `tool`. threads ≤ 0: the study's setting
 /// (0 there = all hardware threads). Throws DeadlockError if every evaluated order
@@ -50,41 +61,5 @@ OrderSearchResult searchOrders(const Tool& tool, Progress& progress, int threads
 /// of the movable modules over the ports they have in the base layout.
 std::uint64_t layoutCount(const Study& study);
 Layout layoutAt(const Study& study, std::uint64_t index);
-
-struct LayoutRecord
-{
-    std::uint64_t index = 0;
-    double lowerBound = 0.0;
-    bool evaluated = false;             ///< false: pruned (bound > the base layout's lot time)
-    bool deadlocked = false;            ///< every order deadlocked
-    double bestTime = 0.0;              ///< evaluated, not deadlocked
-};
-
-struct LayoutSearchResult
-{
-    std::uint64_t first = 0, end = 0;   ///< searched index range [first, end)
-    bool found = false;                 ///< some layout in the range can finish the lot
-    std::uint64_t bestIndex = 0;
-    Layout bestLayout;
-    double bestTime = 0.0;
-    double bestLowerBound = 0.0;        ///< the bound of the best layout
-    LaunchOrder bestOrder;
-    double minLowerBound = 0.0;         ///< min bound over the range: no layout in it beats this
-    double pruneAbove = 0.0;            ///< the base layout's best lot time (∞ if it deadlocks)
-    std::int64_t evaluated = 0, pruned = 0, deadlocked = 0;
-    std::vector<LayoutRecord> records;  ///< every layout of the range, in index order
-};
-
-/// Branch and bound over layout indices [first, end): compute the lower bound, skip a
-/// layout whose bound exceeds the base layout's (index 0) best lot time, else search its
-/// orders. The threshold is that fixed incumbent rather than the running best so that
-/// which layouts are pruned — and hence every count and record — is the same for every
-/// split of the index range (over threads, processes or machines); a range without index
-/// 0 searches the base layout first, outside its records and counts.
-LayoutSearchResult searchLayouts(const Study& study, std::uint64_t first, std::uint64_t end, Progress& progress,
-                                 int threads = -1);
-/// Combine the results of disjoint ranges (e.g. from several processes): best by
-/// (lot time, index); the same result as one search over their union.
-LayoutSearchResult mergeLayoutSearches(const std::vector<LayoutSearchResult>& parts);
 
 } // namespace verstak::cluster
