@@ -1,5 +1,8 @@
 #include "cluster/run.h"
 
+#include "cluster/parallel.h"
+#include "cluster/report.h"
+
 #include "common/error.h"
 
 #include <algorithm>
@@ -9,107 +12,6 @@
 #include <numbers>
 
 namespace verstak::cluster {
-
-namespace {
-
-std::string portText(const Study& study, const PortRef& ref)
-{
-    return study.clusters[static_cast<std::size_t>(ref.cluster)].id + ":" + std::to_string(ref.port);
-}
-
-Json portJson(const Study& study, const PortRef& ref)
-{
-    return {{"cluster", study.clusters[static_cast<std::size_t>(ref.cluster)].id}, {"port", ref.port}};
-}
-
-Json orderJson(const Study& study, const LaunchOrder& order)
-{
-    Json list = Json::array();
-    for (const int r : order)
-        list.push_back(study.recipes[static_cast<std::size_t>(r)].type);
-    return list;
-}
-
-std::string orderText(const Study& study, const LaunchOrder& order)
-{
-    std::string text;
-    for (const int r : order)
-        text += (text.empty() ? "" : " ") + study.recipes[static_cast<std::size_t>(r)].type;
-    return text;
-}
-
-/// Route with the ring of every module, e.g. "1(C1)-2(C1)-7(C2)", plus link crossings.
-std::string routeWithRings(const Study& study, const Layout& layout, const Recipe& recipe)
-{
-    std::string text;
-    for (const auto& op : recipe.route)
-        text += (text.empty() ? "" : "-") + study.modules[static_cast<std::size_t>(op.module)] + "(" +
-                study.clusters[static_cast<std::size_t>(layout.modulePorts[static_cast<std::size_t>(op.module)].cluster)].id +
-                ")";
-    return text;
-}
-
-Json assignmentJson(const Study& study, const Layout& layout)
-{
-    Json assignment = Json::object();
-    for (std::size_t m = 0; m < study.modules.size(); ++m)
-        assignment[study.modules[m]] = portJson(study, layout.modulePorts[m]);
-    return assignment;
-}
-
-Json ganttJson(const std::vector<GanttEvent>& events)
-{
-    Json list = Json::array();
-    for (const auto& e : events)
-    {
-        Json item = {{"resource", e.resource}, {"wafer", e.wafer}, {"type", e.type}, {"kind", e.kind},
-                     {"action", e.action},     {"start", e.start}, {"end", e.end}};
-        if (e.port >= 0)
-            item["port"] = e.port;
-        list.push_back(std::move(item));
-    }
-    return list;
-}
-
-/// Resource rows in a fixed order: modules, links, robot arms (as the Gantt shows them).
-std::vector<std::string> resourceNames(const Study& study)
-{
-    std::vector<std::string> names;
-    for (const auto& m : study.modules)
-        names.push_back("module " + m);
-    for (const auto& l : study.links)
-        names.push_back("link " + l.id);
-    for (const auto& c : study.clusters)
-        for (int a = 0; a < c.robot.arms; ++a)
-            names.push_back("robot " + c.id + " arm " + (a == 0 ? "A" : "B"));
-    return names;
-}
-
-struct Usage
-{
-    double busy = 0.0;    ///< process (modules, links) or move (arms) time
-    double waiting = 0.0; ///< blocked in a station / held on an arm
-};
-
-std::map<std::string, Usage> usageOf(const std::vector<GanttEvent>& events)
-{
-    std::map<std::string, Usage> usage;
-    for (const auto& e : events)
-        (e.kind == "wait" ? usage[e.resource].waiting : usage[e.resource].busy) += e.end - e.start;
-    return usage;
-}
-
-std::string percent(double part, double whole)
-{
-    return whole > 0.0 ? formatNumber(100.0 * part / whole, 4) : "0";
-}
-
-double gapPercent(double time, double bound)
-{
-    return bound > 0.0 ? 100.0 * (time - bound) / bound : 0.0;
-}
-
-} // namespace
 
 std::vector<std::pair<std::string, std::string>> studyParameters(const Study& study)
 {
@@ -147,11 +49,20 @@ std::vector<std::pair<std::string, std::string>> studyParameters(const Study& st
             ports += (ports.empty() ? "" : ", ") + study.modules[m] + "→" + portText(study, l.modulePorts[m]);
         p.emplace_back("Layout " + l.name, ports);
     }
-    p.emplace_back("Dispatching rule", dispatchRuleId(study.simulation.dispatch));
+    const TimeBase timeBase = studyTimeBase(study);
+    p.emplace_back("Event time", "integer ticks of " + timeBase.tickText() +
+                                     (timeBase.exact() ? ": every time of the study is a whole number of ticks, so "
+                                                         "events at the same instant are equal"
+                                                       : ""));
+    for (const auto& note : timeBase.notes())
+        p.emplace_back("Rounded time", note);
+    p.emplace_back("Dispatching rule", dispatchRuleId(study.simulation.dispatch) +
+                                           "; rank: swap picks, then picks into free stations, then swap set-ups; "
+                                           "equally near placements: the wafer launched first");
     p.emplace_back("Simulation step bound", std::to_string(study.simulation.maxEvents));
     const auto& s = study.scheduleSearch;
     p.emplace_back("Schedule search",
-                   "exhaustive up to " + std::to_string(s.exhaustiveLimit) + " orders, else " +
+                   orderMethodId(s.method) + " up to " + std::to_string(s.exhaustiveLimit) + " orders, else " +
                        std::to_string(s.restarts) + " random restarts × " + std::to_string(s.localSearchEvaluations) +
                        " pair-swap evaluations (seed " + std::to_string(s.seed) + "); threads " +
                        (s.threads == 0 ? std::string("all") : std::to_string(s.threads)) + "; histogram " +
@@ -168,29 +79,49 @@ std::vector<std::pair<std::string, std::string>> studyParameters(const Study& st
 Result runStudy(const Study& study, Progress& progress, int threads)
 {
     Result result;
+    result.layouts.resize(study.layouts.size());
     const double layouts = static_cast<double>(study.layouts.size());
-    for (std::size_t i = 0; i < study.layouts.size(); ++i)
-    {
-        progress.report(static_cast<double>(i) / layouts, "cluster: layout " + study.layouts[i].name);
-        const Tool tool(study, study.layouts[i]);
-        LayoutResult layout;
+    const TimeBase timeBase = studyTimeBase(study);
+    auto finish = [&](std::size_t i, const Tool& tool) {
+        LayoutResult& layout = result.layouts[i];
         layout.bound = lowerBound(tool);
-        // Map this layout's search into its share of the progress bar.
-        Progress share([&](double fraction, const std::string& message) {
-            progress.report((static_cast<double>(i) + fraction) / layouts, message);
-        });
-        try
-        {
-            layout.orders = searchOrders(tool, share, threads);
-        }
-        catch (const Cancelled&)
-        {
-            progress.checkCancelled();
-            throw;
-        }
         layout.bestRun = simulate(tool, layout.orders.best, true);
         layout.worstRun = simulate(tool, layout.orders.worst, true);
-        result.layouts.push_back(std::move(layout));
+    };
+    if (study.scheduleSearch.method == OrderMethod::Exhaustive)
+    {
+        // The reference: one layout after another, its orders over the threads.
+        for (std::size_t i = 0; i < study.layouts.size(); ++i)
+        {
+            progress.report(static_cast<double>(i) / layouts, "cluster: layout " + study.layouts[i].name);
+            const Tool tool(study, study.layouts[i], timeBase);
+            Progress share([&](double fraction, const std::string& message) {
+                progress.report((static_cast<double>(i) + fraction) / layouts, message);
+            });
+            try
+            {
+                result.layouts[i].orders = searchOrders(tool, share, threads);
+            }
+            catch (const Cancelled&)
+            {
+                progress.checkCancelled();
+                throw;
+            }
+            finish(i, tool);
+        }
+    }
+    else
+    {
+        // A prefix tree is walked by one thread: the layouts go over the threads.
+        parallelFor(study.layouts.size(), searchThreads(study, threads), progress, 0.0, 1.0,
+                    "cluster: launch orders of every layout",
+                    [&](std::size_t i) {
+                        const Tool tool(study, study.layouts[i], timeBase);
+                        Progress inner = cancellationOf(progress);
+                        result.layouts[i].orders = searchOrders(tool, inner, 1);
+                        finish(i, tool);
+                    },
+                    1);
     }
     progress.report(1.0, "cluster: done");
     return result;
@@ -243,9 +174,16 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
             {"lower_bound", r.bound.value},
             {"lower_bound_resource", r.bound.bottleneck},
             {"gap_to_bound", o.bestTime - r.bound.value},
-            {"search", o.exhaustive ? "exhaustive" : "random-restart local search"},
+            {"min_lot_time_ticks", o.bestTicks},
+            {"max_lot_time_ticks", o.worstTicks},
+            {"lower_bound_ticks", r.bound.ticks},
+            {"search", o.method},
             {"orders_total", o.ordersTotal},
             {"orders_evaluated", o.evaluated},
+            {"orders_pruned", o.ordersPruned},
+            {"prefixes_simulated", o.nodes},
+            {"prefixes_pruned", o.prunedNodes},
+            {"events_simulated", o.steps},
             {"deadlocked_orders", o.deadlocked},
             {"histogram", {{"edges", o.histogram.edges}, {"counts", o.histogram.counts}}},
             {"gantt", {{"best", ganttJson(r.bestRun.events)}, {"worst", ganttJson(r.worstRun.events)}}},
@@ -279,7 +217,10 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
         summary.rows.push_back({layout.name, formatNumber(o.bestTime, 8), formatNumber(o.worstTime, 8),
                                 formatNumber(r.bound.value, 8),
                                 formatNumber(gapPercent(o.bestTime, r.bound.value), 4), r.bound.bottleneck,
-                                std::to_string(o.evaluated) + (o.exhaustive ? " (all)" : " (local search)") +
+                                std::to_string(o.evaluated) +
+                                    (!o.exhaustive              ? " (local search)"
+                                     : o.ordersPruned > 0 ? " + " + std::to_string(o.ordersPruned) + " cut by the bound"
+                                                        : " (all)") +
                                     (o.deadlocked ? ", " + std::to_string(o.deadlocked) + " deadlocked" : ""),
                                 orderText(study, o.best), orderText(study, o.worst), routesText});
 
@@ -300,7 +241,10 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
         utilisation.push_back(std::move(usage));
     }
     perLayout.series = {minSeries, maxSeries, boundSeries};
-    output.figures = {histogram, perLayout};
+    // Branch and bound finds the best and the worst order only: no histogram then.
+    const bool anyHistogram = std::any_of(histogram.series.begin(), histogram.series.end(),
+                                          [](const Series& steps) { return !steps.x.empty(); });
+    output.figures = anyHistogram ? std::vector<Figure>{histogram, perLayout} : std::vector<Figure>{perLayout};
     output.tables.push_back(std::move(summary));
     for (auto& t : utilisation)
         output.tables.push_back(std::move(t));
@@ -311,6 +255,7 @@ RunOutput makeRunOutput(const Study& study, const Result& result)
     output.result = {{"domain", "cluster"},
                      {"study", study.name},
                      {"dispatch", dispatchRuleId(study.simulation.dispatch)},
+                     {"time_base", timeBaseJson(studyTimeBase(study))},
                      {"parameters", parameters},
                      {"resources", resourceNames(study)}, // the Gantt rows, in display order
                      {"layouts", layouts}};
@@ -322,211 +267,127 @@ RunOutput makeLayoutSearchOutput(const Study& study, const LayoutSearchResult& s
     RunOutput output;
     output.title = "Cluster layout search — " + study.name;
     output.parameters = studyParameters(study);
-    output.parameters.emplace_back("Searched layout indices",
-                                   "[" + std::to_string(search.first) + ", " + std::to_string(search.end) + ") of " +
-                                       std::to_string(layoutCount(study)));
+    output.parameters.emplace_back("Searched layout indices", "[" + std::to_string(search.first) + ", " +
+                                                                  std::to_string(search.end) + ") of " +
+                                                                  std::to_string(search.total));
+    output.parameters.emplace_back("Symmetries", search.symmetry);
+    const TimeBase timeBase = studyTimeBase(study);
+    auto seconds = [&](Ticks t) { return timeBase.seconds(t); };
+    const LayoutPart& t = search.totals;
+    const LayoutHeuristic& h = search.heuristic;
+
     Json records = Json::array();
-    Figure figure{"layout_search", "Layout search: lower bound and best lot time per layout index", "layout index",
-                  "time, s", {}, false, false};
+    Figure figure{"layout_search", "Layout search: lower bound per layout index, lot times that beat the incumbent",
+                  "layout index", "time, s", {}, false, false};
     Series bounds{"lower bound", {}, {}, "#7f7f7f", false, true};
-    Series times{"best lot time (evaluated layouts)", {}, {}, "#1f77b4", false, true};
-    Table table{"layouts", "Layouts of the search", {"index", "layout", "lower bound, s", "status", "best lot time, s"},
-                {}, false};
+    Series times{"new incumbent (lot time)", {}, {}, "#1f77b4", false, true};
+    Table table{"layouts", "Layouts of the search", {"index", "status", "lower bound, s", "lot time, s"}, {}, false};
     for (const auto& r : search.records)
     {
-        const Layout layout = layoutAt(study, r.index);
-        Json item = {{"index", r.index}, {"name", layout.name}, {"lower_bound", r.lowerBound},
-                     {"status", !r.evaluated ? "pruned" : r.deadlocked ? "deadlock" : "evaluated"}};
-        if (r.evaluated && !r.deadlocked)
+        Json item = {{"index", r.index}, {"status", layoutStatusId(r.status)}};
+        if (r.status != LayoutRecord::Status::Symmetric)
         {
-            item["min_lot_time"] = r.bestTime;
-            times.x.push_back(static_cast<double>(r.index));
-            times.y.push_back(r.bestTime);
+            item["lower_bound"] = seconds(r.bound);
+            bounds.x.push_back(static_cast<double>(r.index));
+            bounds.y.push_back(seconds(r.bound));
         }
-        bounds.x.push_back(static_cast<double>(r.index));
-        bounds.y.push_back(r.lowerBound);
-        table.rows.push_back({std::to_string(r.index), layout.name, formatNumber(r.lowerBound, 8),
-                              item["status"].get<std::string>(),
-                              r.evaluated && !r.deadlocked ? formatNumber(r.bestTime, 8) : ""});
+        if (r.status == LayoutRecord::Status::Improved)
+        {
+            item["min_lot_time"] = seconds(r.ticks);
+            times.x.push_back(static_cast<double>(r.index));
+            times.y.push_back(seconds(r.ticks));
+        }
+        table.rows.push_back({std::to_string(r.index), layoutStatusId(r.status),
+                              r.status == LayoutRecord::Status::Symmetric ? "" : formatNumber(seconds(r.bound), 8),
+                              r.status == LayoutRecord::Status::Improved ? formatNumber(seconds(r.ticks), 8) : ""});
         records.push_back(std::move(item));
     }
     figure.series = {bounds, times};
-    Table best{"best_layout", "Best layout found", {"field", "value"}, {}, true};
+
+    const std::uint64_t covered = search.end - search.first;
     Json result = {{"domain", "cluster"},
                    {"study", study.name},
                    {"range", {search.first, search.end}},
-                   {"layouts_total", layoutCount(study)},
-                   {"evaluated", search.evaluated},
-                   {"pruned", search.pruned},
-                   {"deadlocked", search.deadlocked},
-                   {"min_lower_bound", search.minLowerBound},
-                   {"found", search.found},
-                   {"pruning", "a layout is pruned when its lower bound exceeds the base layout's best lot time"},
+                   {"layouts_total", search.total},
+                   {"complete", search.complete},
+                   {"symmetry", {{"group_order", search.symmetryOrder}, {"description", search.symmetry}}},
+                   {"heuristic",
+                    {{"base_lot_time", h.base.found ? Json(seconds(h.base.ticks)) : Json()},
+                     {"lot_time", h.best.found ? Json(seconds(h.best.ticks)) : Json()},
+                     {"index", h.best.index},
+                     {"layouts_searched", h.layoutsSearched},
+                     {"improvements", h.path},
+                     {"events_simulated", h.steps}}},
+                   {"symmetric", t.symmetric},
+                   {"cut_by_bound", t.cutByBound},
+                   {"searched", t.searched},
+                   {"improved", t.improved},
+                   {"deadlocked", t.deadlocked},
+                   {"evaluated", t.searched},
+                   {"pruned", t.cutByBound},
+                   {"orders_simulated", t.orders},
+                   {"orders_cut", t.ordersPruned},
+                   {"prefixes_simulated", t.prefixes},
+                   {"prefixes_cut", t.prunedPrefixes},
+                   {"events_simulated", t.steps},
+                   {"min_lower_bound", seconds(search.minBound)},
+                   {"layout_free_bound", seconds(search.layoutFreeBound)},
+                   {"found", search.best.found},
                    {"layouts", records}};
-    if (std::isfinite(search.pruneAbove))
-        result["prune_above"] = search.pruneAbove;
-    if (search.found)
+    Table best{"best_layout", "Best layout found", {"field", "value"}, {}, true};
+    if (search.best.found)
     {
-        result["best_layout"] = {{"index", search.bestIndex},
-                                 {"name", search.bestLayout.name},
-                                 {"assignment", assignmentJson(study, search.bestLayout)}};
-        result["best_lot_time"] = search.bestTime;
-        result["best_order"] = orderJson(study, search.bestOrder);
-        result["lower_bound"] = search.bestLowerBound;
-        result["gap_to_bound"] = search.bestTime - search.bestLowerBound;
-        result["gap_to_min_bound"] = search.bestTime - search.minLowerBound;
-        best.rows = {{"layout", search.bestLayout.name},
-                     {"lot time, s", formatNumber(search.bestTime, 8)},
-                     {"best order", orderText(study, search.bestOrder)},
-                     {"its lower bound, s", formatNumber(search.bestLowerBound, 8)},
-                     {"gap to its bound, %", formatNumber(gapPercent(search.bestTime, search.bestLowerBound), 4)},
-                     {"min bound over the range, s", formatNumber(search.minLowerBound, 8)},
-                     {"pruned above (base layout's lot time), s",
-                      std::isfinite(search.pruneAbove) ? formatNumber(search.pruneAbove, 8) : "no pruning (base deadlocks)"},
-                     {"layouts evaluated / pruned / deadlocked", std::to_string(search.evaluated) + " / " +
-                                                                    std::to_string(search.pruned) + " / " +
-                                                                    std::to_string(search.deadlocked)}};
+        const Layout layout = layoutAt(study, search.best.index);
+        const double time = seconds(search.best.ticks), bound = seconds(search.bestBound);
+        result["best_layout"] = {{"index", search.best.index},
+                                 {"name", layout.name},
+                                 {"assignment", assignmentJson(study, layout)}};
+        result["best_lot_time"] = time;
+        result["best_lot_time_ticks"] = search.best.ticks;
+        result["best_order"] = orderJson(study, search.best.order);
+        result["lower_bound"] = bound;
+        result["gap_to_bound"] = time - bound;
+        // Proof: every layout of the range is symmetric to a searched one, cut by its
+        // bound or searched to the end; outside the range only the layout-free bound holds.
+        const double rest = seconds(search.layoutFreeBound);
+        result["proof"] = search.complete
+                              ? "optimal over all " + std::to_string(search.total) + " layouts"
+                              : "best of the layouts " + std::to_string(search.first) + ".." +
+                                    std::to_string(search.end - 1) + "; the others are bounded by " +
+                                    formatNumber(rest, 8) + " s only";
+        if (!search.complete)
+            result["remaining_gap"] = time - rest;
+        best.rows = {
+            {"layout", layout.name},
+            {"lot time, s", formatNumber(time, 10)},
+            {"best order", orderText(study, search.best.order)},
+            {"proof", result["proof"].get<std::string>()},
+            {"its lower bound, s", formatNumber(bound, 8) + " (gap " + formatNumber(gapPercent(time, bound), 4) + " %)"},
+            {"incumbent of the local search, s",
+             (h.best.found ? formatNumber(seconds(h.best.ticks), 10) : std::string("none")) + " (base layout " +
+                 (h.base.found ? formatNumber(seconds(h.base.ticks), 10) : std::string("deadlocks")) + ", " +
+                 std::to_string(h.layoutsSearched) + " layouts searched, " + std::to_string(h.path.size()) +
+                 " improvements)"},
+            {"layouts: symmetric / cut by bound / searched / improved / deadlocked",
+             std::to_string(t.symmetric) + " / " + std::to_string(t.cutByBound) + " / " + std::to_string(t.searched) +
+                 " / " + std::to_string(t.improved) + " / " + std::to_string(t.deadlocked) + " of " +
+                 std::to_string(covered)},
+            {"launch orders simulated / cut", std::to_string(t.orders) + " / " + std::to_string(t.ordersPruned)},
+            {"simulation events", std::to_string(t.steps + h.steps)},
+            {"least bound over the searched layouts, s", formatNumber(seconds(search.minBound), 8)},
+            {"bound for every layout (no turns, no links), s", formatNumber(rest, 8)}};
     }
     else
         best.rows = {{"layout", "none of the searched layouts can finish the lot"}};
     output.result = std::move(result);
     output.figures = {figure};
     output.tables = {best, table};
+    if (search.records.empty())
+    {
+        output.figures.clear();
+        output.tables = {best};
+    }
     return output;
-}
-
-namespace {
-
-std::uint64_t optionIndex(const CommandInput& in, const std::string& name, std::uint64_t fallback)
-{
-    const auto it = in.options.find(name);
-    if (it == in.options.end())
-        return fallback;
-    try
-    {
-        std::size_t used = 0;
-        const unsigned long long value = std::stoull(it->second, &used);
-        if (used == it->second.size() && it->second.find('-') == std::string::npos)
-            return value;
-    }
-    catch (const std::exception&)
-    {
-    }
-    throw InputError("--" + name, "expected a non-negative integer, found '" + it->second + "'");
-}
-
-int optionThreads(const CommandInput& in)
-{
-    return static_cast<int>(optionIndex(in, "threads", 0));
-}
-
-/// The layout index range [first, end) that --first/--count select.
-std::pair<std::uint64_t, std::uint64_t> searchRange(const Study& study, const CommandInput& in)
-{
-    const std::uint64_t total = layoutCount(study);
-    const std::uint64_t first = optionIndex(in, "first", 0);
-    const std::uint64_t count = optionIndex(in, "count", total);
-    if (first >= total)
-        throw InputError("--first", std::to_string(first) + " is beyond the last layout index " +
-                                        std::to_string(total - 1));
-    return {first, count > total - first ? total : first + count};
-}
-
-/// A part of a layout search as JSON, for handing between processes; doubles survive the
-/// round trip exactly (nlohmann writes the shortest text that reads back the same).
-Json layoutSearchJson(const LayoutSearchResult& r)
-{
-    Json records = Json::array();
-    for (const auto& record : r.records)
-        records.push_back({record.index, record.lowerBound, record.evaluated, record.deadlocked, record.bestTime});
-    Json part = {{"first", r.first},         {"end", r.end},
-                 {"found", r.found},         {"best_index", r.bestIndex},
-                 {"best_time", r.bestTime},  {"best_lower_bound", r.bestLowerBound},
-                 {"best_order", r.bestOrder}, {"min_lower_bound", r.minLowerBound},
-                 {"evaluated", r.evaluated}, {"pruned", r.pruned},
-                 {"deadlocked", r.deadlocked}, {"records", records}};
-    if (std::isfinite(r.pruneAbove))
-        part["prune_above"] = r.pruneAbove;
-    return part;
-}
-
-LayoutSearchResult layoutSearchFromJson(const Study& study, const Json& part)
-{
-    LayoutSearchResult r;
-    r.first = part.at("first").get<std::uint64_t>();
-    r.end = part.at("end").get<std::uint64_t>();
-    r.found = part.at("found").get<bool>();
-    r.bestIndex = part.at("best_index").get<std::uint64_t>();
-    r.bestTime = part.at("best_time").get<double>();
-    r.bestLowerBound = part.at("best_lower_bound").get<double>();
-    r.bestOrder = part.at("best_order").get<LaunchOrder>();
-    r.minLowerBound = part.at("min_lower_bound").get<double>();
-    r.pruneAbove = part.contains("prune_above") ? part.at("prune_above").get<double>()
-                                                : std::numeric_limits<double>::infinity();
-    r.evaluated = part.at("evaluated").get<std::int64_t>();
-    r.pruned = part.at("pruned").get<std::int64_t>();
-    r.deadlocked = part.at("deadlocked").get<std::int64_t>();
-    for (const auto& item : part.at("records"))
-        r.records.push_back({item.at(0).get<std::uint64_t>(), item.at(1).get<double>(), item.at(2).get<bool>(),
-                             item.at(3).get<bool>(), item.at(4).get<double>()});
-    if (r.found)
-        r.bestLayout = layoutAt(study, r.bestIndex);
-    return r;
-}
-
-} // namespace
-
-Domain domain()
-{
-    Command run;
-    run.name = "run";
-    run.usage = "STUDY.json [--threads N]";
-    run.summary = "simulate every launch order of the lot (or a local search) for every layout of the study: "
-                  "min/max lot time, best and worst order, histogram, lower bound, Gantt events";
-    run.options = {"threads"};
-    run.run = [](const CommandInput& in, Progress& progress) {
-        const Study study = parseStudy(in.study, in.path);
-        return makeRunOutput(study, runStudy(study, progress, optionThreads(in)));
-    };
-
-    Command search;
-    search.name = "search-layout";
-    search.usage = "STUDY.json [--first I] [--count N] [--threads N]";
-    search.summary = "branch and bound over permutations of layout_search.movable_modules: best layout, its lot "
-                     "time and launch order, gap to the lower bound; --first/--count select an index range, and "
-                     "under mpirun the range is split over the processes with the same result as one process";
-    search.options = {"first", "count", "threads"};
-    search.runPart = [](const CommandInput& in, int part, int parts, Progress& progress) {
-        const Study study = parseStudy(in.study, in.path);
-        const auto [first, end] = searchRange(study, in);
-        // Contiguous shares of the range; part p gets [first + n·p/parts, first + n·(p+1)/parts).
-        const std::uint64_t n = end - first;
-        const auto share = [&](int p) { return first + n * static_cast<std::uint64_t>(p) / static_cast<std::uint64_t>(parts); };
-        return layoutSearchJson(searchLayouts(study, share(part), share(part + 1), progress, optionThreads(in)));
-    };
-    search.mergeParts = [](const CommandInput& in, const std::vector<Json>& parts) {
-        const Study study = parseStudy(in.study, in.path);
-        std::vector<LayoutSearchResult> results;
-        for (const auto& part : parts)
-            results.push_back(layoutSearchFromJson(study, part));
-        LayoutSearchResult merged = mergeLayoutSearches(results);
-        // The whole requested range, also where the last parts are empty.
-        const auto [first, end] = searchRange(study, in);
-        merged.first = first;
-        merged.end = end;
-        return makeLayoutSearchOutput(study, merged);
-    };
-    search.run = [runPart = search.runPart, mergeParts = search.mergeParts](const CommandInput& in,
-                                                                             Progress& progress) {
-        return mergeParts(in, {runPart(in, 0, 1, progress)});
-    };
-
-    Domain cluster;
-    cluster.id = "cluster";
-    cluster.title = "Cluster — multicluster tool layout and launch schedule";
-    cluster.commands = {run, search};
-    cluster.validate = [](const Json& study, const std::string& source) { parseStudy(study, source); };
-    return cluster;
 }
 
 } // namespace verstak::cluster

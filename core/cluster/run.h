@@ -3,6 +3,7 @@
 // of the best and the worst order; and the layout search. Both become a RunOutput.
 #pragma once
 
+#include "cluster/layoutsearch.h"
 #include "cluster/search.h"
 #include "cluster/study.h"
 #include "common/domain.h"
@@ -36,13 +37,14 @@ Result runStudy(const Study& study, Progress& progress, int threads = -1);
 /// utilisation per resource for the best and worst order of each layout).
 RunOutput makeRunOutput(const Study& study, const Result& result);
 
-/// The layout search as a RunOutput (best layout, its lot time and order, bound and gap).
+/// The layout search as a RunOutput (best layout, its lot time and order, the proof or
+/// the remaining gap, the counts).
 RunOutput makeLayoutSearchOutput(const Study& study, const LayoutSearchResult& search);
 
 /// Study parameters for reports: every modelling constant of the tool, lot and search.
 std::vector<std::pair<std::string, std::string>> studyParameters(const Study& study);
 
-/// The "cluster" entry of the domain registry: commands "run" and "search-layout".
+/// The "cluster" entry of the domain registry: commands "run", "simulate", "search-layout".
 Domain domain();
 
 } // namespace verstak::cluster
