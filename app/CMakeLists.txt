@@ -32,7 +32,7 @@ add_executable(verstak main.cpp)
 target_link_libraries(verstak PRIVATE verstak_app_lib verstak_warnings)
 vtk_module_autoinit(TARGETS verstak MODULES ${VTK_LIBRARIES})
 
-add_executable(verstak-cli cli/main.cpp cli/cli.cpp cli/cli.h cli/mpi.cpp cli/mpi.h)
+add_executable(verstak-cli cli/main.cpp cli/cli.cpp cli/cli.h cli/mpi.cpp cli/mpi.h cli/parts.cpp cli/parts.h)
 # MPI only here: under mpirun the CLI splits a command's work over the processes.
 target_link_libraries(verstak-cli PRIVATE verstak_app_lib verstak_warnings MPI::MPI_C)
 # The C API from C++: keep OpenMPI's deprecated C++ bindings (libmpi_cxx) out.

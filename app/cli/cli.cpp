@@ -1,6 +1,7 @@
 #include "cli/cli.h"
 
 #include "cli/mpi.h"
+#include "cli/parts.h"
 
 #include "FigureExport.h"
 #include "ReportWriter.h"
@@ -267,6 +268,14 @@ int main(int argc, char** argv)
             known += (known.empty() ? "" : ", ") + c.name;
         usageError("domain '" + a.domain + "' has no command '" + a.command + "' (known: " + known + ")");
     }
+    // --checkpoint FILE: for commands that split into parts (cli/parts.h).
+    const bool splits = command->runPart && command->mergeParts;
+    std::string checkpoint;
+    if (const auto it = a.options.find("checkpoint"); it != a.options.end() && splits)
+    {
+        checkpoint = it->second;
+        a.options.erase(it);
+    }
     for (const auto& [name, value] : a.options)
         if (std::find(command->options.begin(), command->options.end(), name) == command->options.end())
             usageError("unknown option --" + name + " for '" + a.domain + " " + a.command + "'");
@@ -274,7 +283,7 @@ int main(int argc, char** argv)
     // Under mpirun every process runs this; rank 0 alone prints and writes files.
     mpi::Session session;
     const bool root = session.rank() == 0;
-    const bool split = session.size() > 1 && command->runPart && command->mergeParts;
+    const bool split = splits && (session.size() > 1 || !checkpoint.empty());
     if (session.size() > 1 && !split && !root)
         return Ok; // a command that does not split runs on rank 0 only
     if (!root)
@@ -313,20 +322,9 @@ int main(int argc, char** argv)
             step();
             return true;
         }
-        catch (const verstak::InputError& e)
+        catch (...)
         {
-            code = BadInput;
-            message = std::string("error: ") + e.what();
-        }
-        catch (const verstak::Cancelled&)
-        {
-            code = Cancelled;
-            message = "cancelled";
-        }
-        catch (const std::exception& e)
-        {
-            code = RunFailed;
-            message = std::string("error: ") + e.what();
+            code = exitCodeOfCurrentException(message);
         }
         return false;
     };
@@ -350,41 +348,10 @@ int main(int argc, char** argv)
     std::signal(SIGTERM, onInterrupt);
     if (split)
     {
-        // Each process searches its share; rank 0 merges the shares in rank order, which
-        // gives exactly the single-process result. Every process reaches the gather,
-        // also after a failure, so none waits forever.
-        verstak::Json part;
-        ok = ok && attempt([&] { part = command->runPart(input, session.rank(), session.size(), progress); });
+        // Parts dealt out on demand, merged in part order on rank 0 (cli/parts.h).
         if (!ok)
             session.sendCancel();
-        const verstak::Json mine = {{"code", code}, {"message", message}, {"part", part}};
-        const std::vector<std::string> gathered = session.gather(mine.dump());
-        if (root)
-        {
-            std::vector<verstak::Json> parts;
-            bool cancelled = false;
-            code = Ok;
-            for (const auto& text : gathered)
-            {
-                const verstak::Json envelope = verstak::Json::parse(text);
-                const int partCode = envelope["code"].get<int>();
-                cancelled |= partCode == Cancelled;
-                if (partCode != Ok && partCode != Cancelled && code == Ok)
-                {
-                    code = partCode; // the first real failure, in rank order
-                    message = envelope["message"].get<std::string>();
-                }
-                parts.push_back(envelope["part"]);
-            }
-            if (code == Ok && cancelled)
-            {
-                code = Cancelled;
-                message = "cancelled";
-            }
-            if (code == Ok)
-                attempt([&] { output = command->mergeParts(input, parts); });
-        }
-        code = session.broadcast(code);
+        code = runSplit(session, *command, input, progress, checkpoint, code, output, message);
         if (!root)
             return code;
     }

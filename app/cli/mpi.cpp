@@ -147,4 +147,56 @@ int Session::broadcast(int value)
     return value;
 }
 
+std::string Session::broadcast(const std::string& value)
+{
+    if (size_ <= 1)
+        return value;
+    int length = static_cast<int>(value.size());
+    MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    std::string text = rank_ == 0 ? value : std::string(static_cast<std::size_t>(length), '\0');
+    MPI_Bcast(text.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+    return text;
+}
+
+void Session::send(int to, int tag, const std::string& text)
+{
+    MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
+}
+
+void Session::send(int to, int tag, int value)
+{
+    MPI_Send(&value, 1, MPI_INT, to, tag, MPI_COMM_WORLD);
+}
+
+int Session::probe(int tag, bool wait)
+{
+    if (size_ <= 1)
+        return -1;
+    int waiting = 1;
+    MPI_Status status;
+    if (wait)
+        MPI_Probe(MPI_ANY_SOURCE, tag, MPI_COMM_WORLD, &status);
+    else
+        MPI_Iprobe(MPI_ANY_SOURCE, tag, MPI_COMM_WORLD, &waiting, &status);
+    return waiting ? status.MPI_SOURCE : -1;
+}
+
+std::string Session::receiveText(int from, int tag)
+{
+    MPI_Status status;
+    MPI_Probe(from, tag, MPI_COMM_WORLD, &status);
+    int length = 0;
+    MPI_Get_count(&status, MPI_CHAR, &length);
+    std::string text(static_cast<std::size_t>(length), '\0');
+    MPI_Recv(text.data(), length, MPI_CHAR, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    return text;
+}
+
+int Session::receiveInt(int from, int tag)
+{
+    int value = 0;
+    MPI_Recv(&value, 1, MPI_INT, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    return value;
+}
+
 } // namespace cli::mpi

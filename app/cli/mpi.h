@@ -40,6 +40,17 @@ public:
     std::vector<std::string> gather(const std::string& mine);
     /// Rank 0's value on every process.
     int broadcast(int value);
+    /// Rank 0's string on every process.
+    std::string broadcast(const std::string& value);
+
+    // Point-to-point messages for dealing out parts on demand (main thread only).
+    void send(int to, int tag, const std::string& text);
+    void send(int to, int tag, int value);
+    /// The rank of a process whose message with `tag` is waiting: −1 if none (without
+    /// `wait`), else blocks until one arrives.
+    int probe(int tag, bool wait = false);
+    std::string receiveText(int from, int tag);
+    int receiveInt(int from, int tag);
 
 private:
     bool initialised_ = false;

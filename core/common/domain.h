@@ -19,6 +19,8 @@ struct CommandInput
     std::string path;
     Json study;                                  ///< null unless the file is a JSON study
     std::map<std::string, std::string> options;
+    /// Split commands: what Command::prepare returned (null without a prepare step).
+    Json prepared;
 };
 
 struct Command
@@ -34,6 +36,13 @@ struct Command
     /// JSON of all parts, in part order, into exactly the output run() gives.
     std::function<Json(const CommandInput&, int part, int parts, Progress&)> runPart;
     std::function<RunOutput(const CommandInput&, const std::vector<Json>& parts)> mergeParts;
+    /// Optional, with runPart: how many parts the work splits into, the same for any
+    /// number of processes (the CLI deals them out on demand and merges them in part
+    /// order). Without it there is one part per process.
+    std::function<int(const CommandInput&)> partCount;
+    /// Optional, with partCount: work done once before the parts (e.g. an incumbent every
+    /// part starts from); its JSON reaches runPart and mergeParts as CommandInput::prepared.
+    std::function<Json(const CommandInput&, Progress&)> prepare;
 };
 
 struct Domain

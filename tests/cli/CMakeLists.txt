@@ -7,8 +7,11 @@ foreach(case sdre_article sdre_override sdre_bad_input usage lamps_analyze lamps
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 600)
 endforeach()
-# Layout search under mpirun -n 2 equals one process (exit 77 = skipped without mpirun).
-add_test(NAME cli.cluster_mpi
-         COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py cluster_mpi $<TARGET_FILE:verstak-cli>
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-cluster_mpi)
-set_tests_properties(cli.cluster_mpi PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The cluster domain's own cases (simulate, layout search under mpirun and with a
+# checkpoint); exit 77 = skipped without mpirun.
+foreach(case cluster_simulate cluster_mpi cluster_checkpoint)
+  add_test(NAME cli.${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cluster.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 900 SKIP_RETURN_CODE 77)
+endforeach()

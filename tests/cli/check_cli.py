@@ -218,42 +218,6 @@ def case_cluster_article(cli, src, work):
     check_file(os.path.join(out, "report.pdf"), PDF, 5000)
 
 
-def case_cluster_mpi(cli, src, work):
-    """Cluster layout search under mpirun with 2 processes: result.json and --json output
-    equal the one-process run byte for byte, only rank 0 writes files. Two searches: the
-    article's lot on layouts 0-3 (no pruning), and 2 + 0 wafers over all 24 layouts (the
-    bound prunes most of them)."""
-    mpirun = shutil.which("mpirun")
-    if not mpirun:
-        print("SKIP: mpirun not found (install openmpi-bin to run the MPI layout-search test)")
-        sys.exit(77)
-    study = os.path.join(src, "resources/studies/cluster/article.json")
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    for name, extra in (("article-0-3", ["--count", "4"]),
-                        ("two-wafers", ["--set", "recipes[0].count=2", "--set", "recipes[1].count=0"])):
-        single_out, mpi_out = os.path.join(work, name + "-1"), os.path.join(work, name + "-mpi")
-        args = ["cluster", "search-layout", study, *extra, "--no-figures", "--json"]
-        single = run(cli, *args, "--out", single_out, "--quiet")
-        proc = subprocess.run([mpirun, "-n", "2", cli, *args, "--out", mpi_out], capture_output=True, text=True,
-                              timeout=600, env=env)
-        if proc.returncode != 0:
-            sys.exit(f"FAIL: mpirun -n 2 exited {proc.returncode}\nstderr: {proc.stderr[-3000:]}")
-        if proc.stdout != single.stdout:
-            sys.exit(f"FAIL: {name}: mpirun -n 2 result differs from one process:\n"
-                     f"{proc.stdout[:1500]}\n---\n{single.stdout[:1500]}")
-        with open(os.path.join(single_out, "result.json")) as a, open(os.path.join(mpi_out, "result.json")) as b:
-            if a.read() != b.read():
-                sys.exit(f"FAIL: {name}: result.json differs between mpirun -n 2 and one process")
-        if proc.stderr.count("wrote ") != 1:
-            sys.exit(f"FAIL: {name}: expected one 'wrote' line (rank 0 only), stderr: {proc.stderr[-2000:]}")
-        result = json.loads(proc.stdout)
-        if name == "two-wafers" and not 0 < result["pruned"] < 24:
-            sys.exit(f"FAIL: {name}: expected some layouts pruned, got {result['pruned']}")
-        if result["best_lot_time"] < result["lower_bound"]:
-            sys.exit(f"FAIL: {name}: best lot time below its bound")
-
-
 def case_column_article(cli, src, work):
     """Column, the article's plant with a feed-composition drift: both schemes carry the
     time series of every tag, violations, purities, steam per tonne and a closed material
@@ -304,7 +268,7 @@ def case_column_article(cli, src, work):
         sys.exit(f"FAIL: negative feed not reported by field: {proc.stderr!r}")
 
 
-CASES = {"column_article": case_column_article, "cluster_article": case_cluster_article, "cluster_mpi": case_cluster_mpi, "dock_network": case_dock_network, "lamps_analyze": case_lamps_analyze, "lamps_article": case_lamps_article, "sdre_article": case_article, "sdre_override": case_override, "sdre_bad_input": case_bad_input, "usage": case_usage}
+CASES = {"column_article": case_column_article, "cluster_article": case_cluster_article, "dock_network": case_dock_network, "lamps_analyze": case_lamps_analyze, "lamps_article": case_lamps_article, "sdre_article": case_article, "sdre_override": case_override, "sdre_bad_input": case_bad_input, "usage": case_usage}
 
 if __name__ == "__main__":
     case, cli, src, work = sys.argv[1:5]

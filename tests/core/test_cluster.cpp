@@ -1,6 +1,7 @@
 // Cluster domain: study validation, the event simulation's invariants (bound, routes,
 // one wafer per module, modelled move times), hand-checked lot time, exhaustive search vs
-// an independent brute force, deadlock reporting, layout search split by index ranges.
+// an independent brute force, deadlock reporting. (Rules: test_cluster_rules.cpp; order
+// search: test_cluster_orders.cpp; layout search: test_cluster_layouts.cpp.)
 #include "cluster/run.h"
 #include "cluster/search.h"
 #include "cluster/simulation.h"
@@ -383,123 +384,6 @@ TEST(Cluster, BadStudiesNameTheField)
     EXPECT_NE(withChange([](Json& j) { j["recipes"][0].erase("count"); }).find("recipes[0].count: missing"),
               std::string::npos);
     EXPECT_NE(withChange([](Json& j) { j["domain"] = "sdre"; }).find("domain"), std::string::npos);
-}
-
-namespace {
-void checkLayoutSearchSplits(const Study& study, bool expectPruning);
-} // namespace
-
-TEST(Cluster, LayoutSearchSplitIntoRangesEqualsOneRun)
-{
-    // 2 + 2 wafers: nothing is pruned; 2 + 0: the bound is within a few % and prunes most.
-    for (const auto& [type1, type2] : std::vector<std::pair<int, int>>{{2, 2}, {2, 0}})
-        checkLayoutSearchSplits(parseStudy(articleWithLot(type1, type2), "article.json"), type2 == 0);
-}
-
-TEST(Cluster, LayoutSearchCountsPrunedLayouts)
-{
-    // One type-1 wafer alone: every layout's bound is its path alone, which the
-    // simulation meets exactly, so every layout slower than the base is pruned.
-    const Study study = parseStudy(articleWithLot(1, 0), "article.json");
-    Progress progress;
-    const LayoutSearchResult search = searchLayouts(study, 0, layoutCount(study), progress, 1);
-    std::int64_t slower = 0;
-    for (std::uint64_t i = 0; i < layoutCount(study); ++i)
-    {
-        const Tool tool(study, layoutAt(study, i));
-        const double time = simulate(tool, {0}).lotTime;
-        EXPECT_NEAR(lowerBound(tool).value, time, 1e-9) << i;
-        slower += time > search.pruneAbove + 1e-9;
-    }
-    EXPECT_EQ(search.pruned, slower);
-    EXPECT_GT(search.pruned, 0);
-}
-
-namespace {
-
-void checkLayoutSearchSplits(const Study& study, bool expectPruning)
-{
-    ASSERT_EQ(layoutCount(study), 24u);
-    EXPECT_EQ(layoutAt(study, 0).modulePorts, study.layouts[0].modulePorts);
-    Progress progress;
-    const LayoutSearchResult whole = searchLayouts(study, 0, 24, progress, 2);
-    ASSERT_TRUE(whole.found);
-    EXPECT_GE(whole.bestTime, whole.bestLowerBound);
-    EXPECT_GE(whole.bestLowerBound, whole.minLowerBound);
-    EXPECT_EQ(whole.evaluated + whole.pruned, 24);
-    if (expectPruning)
-    {
-        EXPECT_GT(whole.pruned, 0);
-    }
-    // The pruning threshold is the base layout's best lot time, searched independently.
-    const Tool base(study, study.layouts[0]);
-    EXPECT_EQ(whole.pruneAbove, searchOrders(base, progress, 1).bestTime);
-    for (const std::vector<std::uint64_t>& cuts :
-         {std::vector<std::uint64_t>{0, 8, 16, 24}, std::vector<std::uint64_t>{0, 1, 5, 6, 13, 23, 24}})
-    {
-        std::vector<LayoutSearchResult> parts;
-        for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
-            parts.push_back(searchLayouts(study, cuts[k], cuts[k + 1], progress, 1));
-        const LayoutSearchResult merged = mergeLayoutSearches(parts);
-        EXPECT_EQ(merged.bestIndex, whole.bestIndex);
-        EXPECT_EQ(merged.bestTime, whole.bestTime);
-        EXPECT_EQ(merged.bestOrder, whole.bestOrder);
-        EXPECT_EQ(merged.bestLayout.modulePorts, whole.bestLayout.modulePorts);
-        EXPECT_EQ(merged.minLowerBound, whole.minLowerBound);
-        EXPECT_EQ(merged.pruneAbove, whole.pruneAbove);
-        EXPECT_EQ(merged.evaluated, whole.evaluated);
-        EXPECT_EQ(merged.pruned, whole.pruned);
-        ASSERT_EQ(merged.records.size(), 24u);
-        for (std::size_t i = 0; i < 24; ++i)
-        {
-            EXPECT_EQ(merged.records[i].evaluated, whole.records[i].evaluated) << i;
-            EXPECT_EQ(merged.records[i].bestTime, whole.records[i].bestTime) << i;
-            EXPECT_EQ(merged.records[i].lowerBound, whole.records[i].lowerBound) << i;
-        }
-    }
-    // Pruning is safe: a pruned layout, searched anyway, is no better than the best found.
-    for (const auto& record : whole.records)
-    {
-        const Tool tool(study, layoutAt(study, record.index));
-        if (!record.evaluated)
-        {
-            EXPECT_GT(record.lowerBound, whole.pruneAbove);
-            EXPECT_GT(searchOrders(tool, progress, 2).bestTime, whole.bestTime) << record.index;
-        }
-        else if (!record.deadlocked)
-        {
-            EXPECT_GE(record.bestTime, whole.bestTime);
-        }
-    }
-}
-
-} // namespace
-
-TEST(Cluster, LayoutSearchPartsThroughTheCommandEqualTheWholeRun)
-{
-    // The same route as verstak-cli under mpirun: runPart per process, JSON in between,
-    // mergeParts at rank 0 — the result JSON must equal the one-process run exactly.
-    const Domain cluster = domain();
-    const Command* search = findCommand(cluster, "search-layout");
-    ASSERT_NE(search, nullptr);
-    ASSERT_TRUE(search->runPart && search->mergeParts);
-    CommandInput in;
-    in.path = "article.json";
-    in.study = articleWithLot(2, 2);
-    in.options = {{"first", "2"}, {"count", "9"}, {"threads", "2"}};
-    Progress progress;
-    const RunOutput whole = search->run(in, progress);
-    for (const int processes : {2, 3, 12})
-    {
-        std::vector<Json> parts;
-        for (int p = 0; p < processes; ++p)
-            parts.push_back(Json::parse(search->runPart(in, p, processes, progress).dump()));
-        const RunOutput merged = search->mergeParts(in, parts);
-        EXPECT_EQ(merged.result.dump(), whole.result.dump()) << processes << " processes";
-        EXPECT_EQ(merged.tables.size(), whole.tables.size());
-    }
-    EXPECT_EQ(whole.result["range"], Json::parse("[2, 11]"));
-    EXPECT_EQ(whole.result["layouts"].size(), 9u);
 }
 
 TEST(Cluster, LowerBoundNeverExceedsASimulatedLot)
