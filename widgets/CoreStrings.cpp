@@ -5,46 +5,47 @@
 namespace {
 [[maybe_unused]] const char* const kCoreStrings[] = {
     QT_TRANSLATE_NOOP("core", "Best layout found"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "Cluster — multicluster tool layout and launch schedule"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Description"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Dispatching rule"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Event time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Layout search"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "Layout search: lower bound and best lot time per layout index"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Layout search: lower bound per layout index, lot times that beat the incumbent"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Layouts of the search"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Load locks"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Lot time per layout (markers: min, max, lower bound)"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Lot times over launch orders (step outline of the histogram)"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Move model"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Rounded time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Schedule search"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Searched layout indices"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Simulation step bound"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Study"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "a layout is pruned when its lower bound exceeds the base layout's best lot time"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "best lot time (evaluated layouts)"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "best lot time, s"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Symmetries"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "best order"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "bottleneck of the bound"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "bound for every layout (no turns, no links), s"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "cluster: launch orders of every layout"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "equally near placements: the wafer launched first"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "field"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "incumbent of the local search, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "index"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "its lower bound, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "launch orders"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "layout"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "launch orders simulated / cut"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "layout index"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "layouts evaluated / pruned / deadlocked"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "layouts: symmetric / cut by bound / searched / improved / deadlocked"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "least bound over the searched layouts, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "lot time, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "lower bound"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "lower bound, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "max lot time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "max lot time, s"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "min bound over the range, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "min lot time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "min lot time, s"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "min/max lot time, best and worst order, histogram, lower bound, Gantt events"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "no pruning (base deadlocks)"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "new incumbent (lot time)"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "none of the searched layouts can finish the lot"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "pruned above (base layout's lot time), s"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "random-restart local search"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "routes (module(ring))"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "simulation events"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "status"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "time, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "value"), // core/cluster/run.cpp

@@ -836,14 +836,17 @@ void ClusterWorkspace::showLayoutSearch()
     const double time = r.value("best_lot_time", 0.0);
     const double bound = r.value("lower_bound", 0.0);
     searchSummary_->setText(tr("Best layout: %1\nlot time %2 s with order %3; its lower bound %4 s (gap %5 %)\n"
-                               "%6 layouts: %7 evaluated, %8 pruned by the bound, %9 deadlocked")
+                               "%6 layouts: %7 searched, %8 cut by their bound, %9 symmetric to another")
                                 .arg(text(r["best_layout"].value("name", std::string())), number(time),
                                      orderText(r.value("best_order", Json::array())), number(bound),
                                      QString::number(bound > 0 ? 100.0 * (time - bound) / bound : 0.0, 'f', 2))
                                 .arg(r.value("layouts_total", 0))
-                                .arg(r.value("evaluated", 0))
-                                .arg(r.value("pruned", 0))
-                                .arg(r.value("deadlocked", 0)));
+                                .arg(r.value("searched", 0))
+                                .arg(r.value("cut_by_bound", 0))
+                                .arg(r.value("symmetric", 0)) +
+                            QStringLiteral("\n") +
+                            (r.value("complete", false) ? tr("Proven optimal over all layouts.")
+                                                        : tr("Searched part of the layouts only.")));
 }
 
 bool ClusterWorkspace::writeReport(const QString& path, QString* error)

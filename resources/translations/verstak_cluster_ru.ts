@@ -314,14 +314,6 @@
         <translation>Ни одна из компоновок (%1) не может завершить партию.</translation>
     </message>
     <message>
-        <source>Best layout: %1
-lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
-%6 layouts: %7 evaluated, %8 pruned by the bound, %9 deadlocked</source>
-        <translation>Лучшая компоновка: %1
-время партии %2 с при порядке %3; нижняя граница %4 с (разрыв %5 %)
-компоновок: %6; рассчитано %7, отсечено по границе %8, с взаимной блокировкой %9</translation>
-    </message>
-    <message>
         <source>Run the study first: the report shows the results of the last run.</source>
         <translation>Сначала запустите исследование: в отчёте приводятся результаты последнего расчёта.</translation>
     </message>
@@ -340,6 +332,22 @@ lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
     <message>
         <source>Cluster</source>
         <translation>Кластер</translation>
+    </message>
+    <message>
+        <source>Best layout: %1
+lot time %2 s with order %3; its lower bound %4 s (gap %5 %)
+%6 layouts: %7 searched, %8 cut by their bound, %9 symmetric to another</source>
+        <translation>Лучшая компоновка: %1
+время партии %2 с при порядке %3; нижняя граница %4 с (разрыв %5 %)
+компоновок: %6; перебрано %7, отсечено по границе %8, симметричных другим %9</translation>
+    </message>
+    <message>
+        <source>Proven optimal over all layouts.</source>
+        <translation>Оптимальность доказана по всем компоновкам.</translation>
+    </message>
+    <message>
+        <source>Searched part of the layouts only.</source>
+        <translation>Перебрана только часть компоновок.</translation>
     </message>
 </context>
 <context>

@@ -405,10 +405,6 @@
         <translation>Лучшая найденная компоновка</translation>
     </message>
     <message>
-        <source>Cluster — multicluster tool layout and launch schedule</source>
-        <translation>Кластер — компоновка многокластерной установки и порядок запуска</translation>
-    </message>
-    <message>
         <source>Description</source>
         <translation>Описание</translation>
     </message>
@@ -419,10 +415,6 @@
     <message>
         <source>Layout search</source>
         <translation>Поиск компоновки</translation>
-    </message>
-    <message>
-        <source>Layout search: lower bound and best lot time per layout index</source>
-        <translation>Поиск компоновки: нижняя граница и лучшее время партии по номеру компоновки</translation>
     </message>
     <message>
         <source>Layouts of the search</source>
@@ -461,18 +453,6 @@
         <translation>Исследование</translation>
     </message>
     <message>
-        <source>a layout is pruned when its lower bound exceeds the base layout&apos;s best lot time</source>
-        <translation>компоновка отсекается, если её нижняя граница больше лучшего времени партии базовой компоновки</translation>
-    </message>
-    <message>
-        <source>best lot time (evaluated layouts)</source>
-        <translation>лучшее время партии (рассчитанные компоновки)</translation>
-    </message>
-    <message>
-        <source>best lot time, s</source>
-        <translation>лучшее время партии, с</translation>
-    </message>
-    <message>
         <source>best order</source>
         <translation>лучший порядок</translation>
     </message>
@@ -491,10 +471,6 @@
     <message>
         <source>layout index</source>
         <translation>номер компоновки</translation>
-    </message>
-    <message>
-        <source>layouts evaluated / pruned / deadlocked</source>
-        <translation>компоновок рассчитано / отсечено / с взаимоблокировкой</translation>
     </message>
     <message>
         <source>lot time, s</source>
@@ -517,10 +493,6 @@
         <translation>макс. время партии, с</translation>
     </message>
     <message>
-        <source>min bound over the range, s</source>
-        <translation>мин. граница по диапазону, с</translation>
-    </message>
-    <message>
         <source>min lot time</source>
         <translation>мин. время партии</translation>
     </message>
@@ -529,24 +501,8 @@
         <translation>мин. время партии, с</translation>
     </message>
     <message>
-        <source>min/max lot time, best and worst order, histogram, lower bound, Gantt events</source>
-        <translation>мин./макс. время партии, лучший и худший порядок, гистограмма, нижняя граница, события Ганта</translation>
-    </message>
-    <message>
-        <source>no pruning (base deadlocks)</source>
-        <translation>без отсечения (базовая компоновка блокируется)</translation>
-    </message>
-    <message>
         <source>none of the searched layouts can finish the lot</source>
         <translation>ни одна из просмотренных компоновок не может завершить партию</translation>
-    </message>
-    <message>
-        <source>pruned above (base layout&apos;s lot time), s</source>
-        <translation>порог отсечения (время партии базовой компоновки), с</translation>
-    </message>
-    <message>
-        <source>random-restart local search</source>
-        <translation>локальный поиск со случайными перезапусками</translation>
     </message>
     <message>
         <source>routes (module(ring))</source>
@@ -1041,10 +997,6 @@
         <translation>номер</translation>
     </message>
     <message>
-        <source>layout</source>
-        <translation>компоновка</translation>
-    </message>
-    <message>
         <source>status</source>
         <translation>состояние</translation>
     </message>
@@ -1071,6 +1023,58 @@
     <message>
         <source>warning</source>
         <translation>предупреждение</translation>
+    </message>
+    <message>
+        <source>Event time</source>
+        <translation>Время событий</translation>
+    </message>
+    <message>
+        <source>Layout search: lower bound per layout index, lot times that beat the incumbent</source>
+        <translation>Поиск компоновки: нижняя граница по индексу компоновки, времена партии, улучшившие рекорд</translation>
+    </message>
+    <message>
+        <source>Rounded time</source>
+        <translation>Округлённое время</translation>
+    </message>
+    <message>
+        <source>Symmetries</source>
+        <translation>Симметрии</translation>
+    </message>
+    <message>
+        <source>bound for every layout (no turns, no links), s</source>
+        <translation>граница для любой компоновки (без поворотов и переходов), с</translation>
+    </message>
+    <message>
+        <source>cluster: launch orders of every layout</source>
+        <translation>кластер: порядки запуска всех компоновок</translation>
+    </message>
+    <message>
+        <source>equally near placements: the wafer launched first</source>
+        <translation>при равной удалённости укладок — пластина, запущенная раньше</translation>
+    </message>
+    <message>
+        <source>incumbent of the local search, s</source>
+        <translation>рекорд локального поиска, с</translation>
+    </message>
+    <message>
+        <source>launch orders simulated / cut</source>
+        <translation>порядков запуска смоделировано / отсечено</translation>
+    </message>
+    <message>
+        <source>layouts: symmetric / cut by bound / searched / improved / deadlocked</source>
+        <translation>компоновки: симметричные / отсечены границей / перебраны / улучшили / с блокировкой</translation>
+    </message>
+    <message>
+        <source>least bound over the searched layouts, s</source>
+        <translation>наименьшая граница по перебранным компоновкам, с</translation>
+    </message>
+    <message>
+        <source>new incumbent (lot time)</source>
+        <translation>новый рекорд (время партии)</translation>
+    </message>
+    <message>
+        <source>simulation events</source>
+        <translation>событий моделирования</translation>
     </message>
 </context>
 <context>
