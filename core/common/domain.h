@@ -20,7 +20,7 @@ struct CommandInput
     Json study;                                  ///< null unless the file is a JSON study
     std::map<std::string, std::string> options;
     /// Split commands: what Command::prepare returned (null without a prepare step).
-    Json prepared;
+    Json prepared = nullptr;
 };
 
 struct Command
