@@ -9,13 +9,16 @@ foreach(folder ${VERSTAK_APP_FOLDERS})
 endforeach()
 add_library(verstak_app_lib STATIC ${VERSTAK_APP_SOURCES})
 target_include_directories(verstak_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(verstak_app_lib PUBLIC verstak_widgets PRIVATE verstak_warnings)
+target_link_libraries(verstak_app_lib PUBLIC verstak_widgets Qt6::Multimedia PRIVATE verstak_warnings)
 
 # Example studies and translations are compiled in as Qt resources, so the binaries
 # work from any directory.
 file(GLOB_RECURSE VERSTAK_STUDY_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/resources
      ${CMAKE_SOURCE_DIR}/resources/studies/*.json)
-set(VERSTAK_RESOURCE_FILES ${VERSTAK_STUDY_FILES})
+# Short recordings the example studies replay (Plasma), extracted next to a copy of the study.
+file(GLOB_RECURSE VERSTAK_RECORDING_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/resources
+     ${CMAKE_SOURCE_DIR}/resources/recordings/*.h5)
+set(VERSTAK_RESOURCE_FILES ${VERSTAK_STUDY_FILES} ${VERSTAK_RECORDING_FILES})
 foreach(f ${VERSTAK_RESOURCE_FILES})
   set_source_files_properties(${CMAKE_SOURCE_DIR}/resources/${f} PROPERTIES QT_RESOURCE_ALIAS ${f})
 endforeach()
@@ -32,9 +35,13 @@ add_executable(verstak main.cpp)
 target_link_libraries(verstak PRIVATE verstak_app_lib verstak_warnings)
 vtk_module_autoinit(TARGETS verstak MODULES ${VTK_LIBRARIES})
 
-add_executable(verstak-cli cli/main.cpp cli/cli.cpp cli/cli.h cli/mpi.cpp cli/mpi.h cli/parts.cpp cli/parts.h)
+# The CLI needs the widgets (figures, report) and the study files, not the workspaces:
+# the sanitizer build (scripts/sanitize) compiles only the core, the widgets and this.
+add_executable(verstak-cli cli/main.cpp cli/cli.cpp cli/cli.h cli/interrupt.cpp cli/interrupt.h cli/mpi.cpp cli/mpi.h
+               cli/output_dir.cpp cli/output_dir.h cli/parts.cpp cli/parts.h shell/StudyFile.cpp shell/StudyFile.h)
+target_include_directories(verstak-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # MPI only here: under mpirun the CLI splits a command's work over the processes.
-target_link_libraries(verstak-cli PRIVATE verstak_app_lib verstak_warnings MPI::MPI_C)
+target_link_libraries(verstak-cli PRIVATE verstak_widgets verstak_warnings MPI::MPI_C)
 # The C API from C++: keep OpenMPI's deprecated C++ bindings (libmpi_cxx) out.
 target_compile_definitions(verstak-cli PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 vtk_module_autoinit(TARGETS verstak-cli MODULES ${VTK_LIBRARIES})

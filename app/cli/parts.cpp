@@ -3,6 +3,7 @@
 #include "cli/cli.h"
 
 #include "common/error.h"
+#include "common/text.h"
 
 #include <chrono>
 #include <cstdio>
@@ -111,14 +112,14 @@ public:
         verstak::Json header = header_;
         if (!prepared.is_null())
             header["prepared"] = prepared;
-        append(header.dump());
+        append(header.dump(-1, ' ', false, verstak::Json::error_handler_t::replace));
         hasHeader_ = true;
     }
 
     void add(int part, const verstak::Json& result)
     {
         if (!path_.empty())
-            append(verstak::Json{{"part", part}, {"result", result}}.dump());
+            append(verstak::Json{{"part", part}, {"result", result}}.dump(-1, ' ', false, verstak::Json::error_handler_t::replace));
     }
 
 private:
@@ -142,7 +143,22 @@ private:
 
 } // namespace
 
-int exitCodeOfCurrentException(std::string& message)
+namespace {
+
+/// `message` naming the input file, unless it already does (errors raised in a run
+/// often name only the field).
+std::string namingInput(const std::string& message, const std::string& input)
+{
+    const std::string name = verstak::toValidUtf8(input);
+    const std::string clipped = verstak::clipQuotedValues(message);
+    if (clipped.find(name) != std::string::npos)
+        return clipped;
+    return name + ": " + clipped;
+}
+
+} // namespace
+
+int exitCodeOfCurrentException(std::string& message, const std::string& input)
 {
     try
     {
@@ -150,7 +166,7 @@ int exitCodeOfCurrentException(std::string& message)
     }
     catch (const verstak::InputError& e)
     {
-        message = std::string("error: ") + e.what();
+        message = "error: " + namingInput(e.what(), input);
         return BadInput;
     }
     catch (const verstak::Cancelled&)
@@ -160,7 +176,7 @@ int exitCodeOfCurrentException(std::string& message)
     }
     catch (const std::exception& e)
     {
-        message = std::string("error: ") + e.what();
+        message = "error: " + namingInput(e.what(), input);
         return RunFailed;
     }
 }
@@ -181,7 +197,7 @@ int runSplit(mpi::Session& session, const verstak::Command& command, verstak::Co
         }
         catch (...)
         {
-            code = exitCodeOfCurrentException(message);
+            code = exitCodeOfCurrentException(message, input.path);
         }
         return false;
     };
@@ -214,7 +230,7 @@ int runSplit(mpi::Session& session, const verstak::Command& command, verstak::Co
             session.sendCancel();
     }
     const verstak::Json shared = {{"code", code}, {"message", message}, {"prepared", root ? input.prepared : nullptr}};
-    const verstak::Json received = verstak::Json::parse(session.broadcast(shared.dump()));
+    const verstak::Json received = verstak::Json::parse(session.broadcast(shared.dump(-1, ' ', false, verstak::Json::error_handler_t::replace)));
     // Dealing starts when rank 0 is ready; a process that failed before says so in its
     // first request, which stops the dealing.
     const bool dealing = received["code"].get<int>() == Ok;
@@ -292,7 +308,7 @@ int runSplit(mpi::Session& session, const verstak::Command& command, verstak::Co
         }
         catch (...)
         {
-            o.code = exitCodeOfCurrentException(o.message);
+            o.code = exitCodeOfCurrentException(o.message, input.path);
         }
         o.seconds = secondsSince(start);
         busy += o.seconds;
@@ -313,7 +329,7 @@ int runSplit(mpi::Session& session, const verstak::Command& command, verstak::Co
             }
             catch (...)
             {
-                code = exitCodeOfCurrentException(message); // the checkpoint cannot be written
+                code = exitCodeOfCurrentException(message, input.path); // the checkpoint cannot be written
             }
         }
     }
@@ -322,9 +338,9 @@ int runSplit(mpi::Session& session, const verstak::Command& command, verstak::Co
         Outcome first;
         first.code = code;
         first.message = message;
-        session.send(0, kRequestTag, outcomeJson(first).dump());
+        session.send(0, kRequestTag, outcomeJson(first).dump(-1, ' ', false, verstak::Json::error_handler_t::replace));
         for (int part; (part = session.receiveInt(0, kAssignTag)) >= 0;)
-            session.send(0, kRequestTag, outcomeJson(runPart(part)).dump());
+            session.send(0, kRequestTag, outcomeJson(runPart(part)).dump(-1, ' ', false, verstak::Json::error_handler_t::replace));
     }
     if (dealing && root)
         while (stopped < session.size())
@@ -335,13 +351,13 @@ int runSplit(mpi::Session& session, const verstak::Command& command, verstak::Co
             }
             catch (...)
             {
-                code = exitCodeOfCurrentException(message);
+                code = exitCodeOfCurrentException(message, input.path);
             }
         }
 
     // Every process meets here (also after a failure); rank 0 learns what each did.
     const verstak::Json stats = {{"rank", session.rank()}, {"parts", mine}, {"busy_s", busy}, {"wall_s", secondsSince(started)}};
-    const std::vector<std::string> gathered = session.gather(stats.dump());
+    const std::vector<std::string> gathered = session.gather(stats.dump(-1, ' ', false, verstak::Json::error_handler_t::replace));
     if (root && code == Ok && done == parts)
     {
         attempt([&] {

@@ -32,7 +32,8 @@ int runSplit(mpi::Session& session, const verstak::Command& command, verstak::Co
              verstak::Progress& progress, const std::string& checkpointPath, int code, verstak::RunOutput& output,
              std::string& message);
 
-/// The exit code and the one-line message for the exception being handled.
-int exitCodeOfCurrentException(std::string& message);
+/// The exit code and the one-line message for the exception being handled; the message
+/// names the input file if the error does not already (values in quotes clipped).
+int exitCodeOfCurrentException(std::string& message, const std::string& input);
 
 } // namespace cli

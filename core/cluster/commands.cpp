@@ -5,12 +5,14 @@
 #include "cluster/simulate_order.h"
 
 #include "common/error.h"
+#include "common/limits.h"
+#include "common/output.h"
+#include "common/text.h"
+#include "common/threads.h"
+#include "io/files.h"
 
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <tuple>
-#include <sys/stat.h>
 
 namespace verstak::cluster {
 
@@ -31,31 +33,49 @@ std::uint64_t optionIndex(const CommandInput& in, const std::string& name, std::
     catch (const std::exception&)
     {
     }
-    throw InputError("--" + name, "expected a non-negative integer, found '" + it->second + "'");
+    throw InputError("--" + name, "expected a non-negative integer, found '" + clipForMessage(it->second) + "'");
 }
 
 /// A file of launch orders, whole; refused when it is not a regular file or beyond 64 MiB.
 std::string readOrderFile(const std::string& path)
 {
-    struct stat info{};
-    if (stat(path.c_str(), &info) != 0)
-        throw InputError(path, "cannot open the file of launch orders");
-    if (!S_ISREG(info.st_mode))
-        throw InputError(path, "not a regular file (expected a text file with one launch order per line)");
-    constexpr long long limit = 64ll << 20;
-    if (info.st_size > limit)
-        throw InputError(path, "the file of launch orders is larger than 64 MiB");
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in.good() && !in.eof())
-        throw InputError(path, "cannot read the file of launch orders");
-    return text.str();
+    return readInputFile(path, 64ull << 20, "file of launch orders");
 }
 
 int optionThreads(const CommandInput& in)
 {
-    return static_cast<int>(optionIndex(in, "threads", 0));
+    const std::uint64_t threads = optionIndex(in, "threads", 0);
+    if (threads > static_cast<std::uint64_t>(kMaxThreads))
+        throw InputError("--threads", "expected 0…" + std::to_string(kMaxThreads) + " (0 = all hardware threads), found " +
+                                          std::to_string(threads));
+    return static_cast<int>(threads);
+}
+
+/// Refuse a run whose simulations would take too long or whose list of launch orders would
+/// not fit in memory, before any of it starts (an upper bound: the prefix tree and the
+/// bounds only cut it down).
+void checkWorkOf(const Study& study, const CommandInput& in)
+{
+    const double layouts = static_cast<double>(study.layouts.size());
+    const std::vector<int> counts = lotCounts(study);
+    const std::uint64_t distinct = countOrders(counts);
+    const bool exhaustive = distinct <= static_cast<std::uint64_t>(study.scheduleSearch.exhaustiveLimit);
+    const double orders = exhaustive ? static_cast<double>(distinct)
+                                     : static_cast<double>(study.scheduleSearch.restarts) *
+                                           static_cast<double>(study.scheduleSearch.localSearchEvaluations);
+    double operations = 0.0, wafers = 0.0;
+    for (std::size_t r = 0; r < study.recipes.size(); ++r)
+    {
+        wafers += counts[r];
+        operations += static_cast<double>(counts[r]) * static_cast<double>(study.recipes[r].route.size() + 1);
+    }
+    const std::string field = exhaustive ? "schedule_search.exhaustive_limit" : "schedule_search.restarts";
+    // A wafer move is a handful of events (pick, turn, place, process).
+    checkWork(layouts * orders * operations, kStepLimit, field,
+              "wafer moves simulated (" + formatNumber(layouts * orders, 3) + " lots)", in.allowLarge);
+    if (exhaustive) // every order, its time and its state are kept until the best and worst are known
+        checkWork(static_cast<double>(distinct) * (wafers * sizeof(int) + 64.0), kMemoryLimitBytes, field,
+                  "bytes of memory", in.allowLarge);
 }
 
 /// The layout index range [first, end) that --first/--count select.
@@ -64,6 +84,8 @@ std::pair<std::uint64_t, std::uint64_t> searchRange(const Study& study, const Co
     const std::uint64_t total = layoutCount(study);
     const std::uint64_t first = optionIndex(in, "first", 0);
     const std::uint64_t count = optionIndex(in, "count", total);
+    if (count == 0)
+        throw InputError("--count", "expected at least 1 layout, found 0");
     if (first >= total)
         throw InputError("--first", std::to_string(first) + " is beyond the last layout index " +
                                         std::to_string(total - 1));
@@ -180,6 +202,7 @@ Domain domain()
     run.options = {"threads"};
     run.run = [](const CommandInput& in, Progress& progress) {
         const Study study = parseStudy(in.study, in.path);
+        checkWorkOf(study, in);
         return makeRunOutput(study, runStudy(study, progress, optionThreads(in)));
     };
 

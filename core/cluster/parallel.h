@@ -3,13 +3,13 @@
 #pragma once
 
 #include "common/progress.h"
+#include "common/threads.h"
 
 #include <algorithm>
 #include <atomic>
 #include <exception>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace verstak::cluster {
@@ -64,12 +64,8 @@ void parallelFor(std::size_t count, int threads, Progress& progress, double from
             }
         }
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads && static_cast<std::size_t>(t) * chunk < count; ++t)
-        pool.emplace_back(worker, false);
-    worker(true);
-    for (auto& thread : pool)
-        thread.join();
+    const auto needed = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), (count + chunk - 1) / chunk));
+    runOnThreads(std::max(1, needed), [&](int t) { worker(t == 0); }, [&] { stop.store(true); });
     progress.checkCancelled();
     if (cancelled.load())
         throw Cancelled();

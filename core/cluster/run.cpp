@@ -4,6 +4,9 @@
 #include "cluster/report.h"
 
 #include "common/error.h"
+#include "common/limits.h"
+#include "common/text.h"
+#include "common/threads.h"
 
 #include <algorithm>
 #include <cmath>

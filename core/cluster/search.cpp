@@ -3,6 +3,7 @@
 #include "cluster/ordersearch.h"
 #include "cluster/parallel.h"
 #include "common/output.h"
+#include "common/threads.h"
 
 #include <algorithm>
 #include <atomic>
@@ -69,10 +70,7 @@ namespace {
 
 int searchThreads(const Study& study, int requested)
 {
-    int threads = requested > 0 ? requested : study.scheduleSearch.threads;
-    if (threads <= 0)
-        threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    return threads;
+    return resolveThreadCount(requested > 0 ? requested : study.scheduleSearch.threads);
 }
 
 namespace {

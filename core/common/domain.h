@@ -21,6 +21,8 @@ struct CommandInput
     std::map<std::string, std::string> options;
     /// Split commands: what Command::prepare returned (null without a prepare step).
     Json prepared = nullptr;
+    /// Run even if the work estimate exceeds its limit (CLI --allow-large); see common/limits.h.
+    bool allowLarge = false;
 };
 
 struct Command

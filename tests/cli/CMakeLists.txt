@@ -15,10 +15,31 @@ foreach(case cluster_simulate cluster_mpi cluster_checkpoint)
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 900 SKIP_RETURN_CODE 77)
 endforeach()
+# Bad input (issue 13): exit codes, one-line errors naming file and field, bounded memory.
+foreach(case utf8 numbers files messages help limits threads signals warnings)
+  add_test(NAME cli.hardening_${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_hardening.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-hardening-${case})
+  set_tests_properties(cli.hardening_${case} PROPERTIES LABELS "cli;hardening" TIMEOUT 600)
+endforeach()
+# Dock: plausibility warnings, the adjustment's residuals, points not measured.
+foreach(case dock_plausibility dock_adjustment dock_not_measured)
+  add_test(NAME cli.${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_dock.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 600)
+endforeach()
 # Plasma: the simulated run with its recording, the offline analysis, bad recordings.
 foreach(case run short bad)
   add_test(NAME cli.plasma_${case}
            COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_plasma.py ${case} $<TARGET_FILE:verstak-cli>
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-plasma_${case})
   set_tests_properties(cli.plasma_${case} PROPERTIES LABELS cli TIMEOUT 900)
+endforeach()
+# INS: the article's set-up, bad input, the Monte Carlo split under mpirun (77 = no mpirun).
+foreach(case ins_article ins_bad_input ins_mpi)
+  add_test(NAME cli.${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_ins.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
 endforeach()
