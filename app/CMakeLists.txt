@@ -38,7 +38,7 @@ vtk_module_autoinit(TARGETS verstak MODULES ${VTK_LIBRARIES})
 # The CLI needs the widgets (figures, report) and the study files, not the workspaces:
 # the sanitizer build (scripts/sanitize) compiles only the core, the widgets and this.
 add_executable(verstak-cli cli/main.cpp cli/cli.cpp cli/cli.h cli/interrupt.cpp cli/interrupt.h cli/mpi.cpp cli/mpi.h
-               cli/output_dir.cpp cli/output_dir.h shell/StudyFile.cpp shell/StudyFile.h)
+               cli/output_dir.cpp cli/output_dir.h cli/parts.cpp cli/parts.h shell/StudyFile.cpp shell/StudyFile.h)
 target_include_directories(verstak-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # MPI only here: under mpirun the CLI splits a command's work over the processes.
 target_link_libraries(verstak-cli PRIVATE verstak_widgets verstak_warnings MPI::MPI_C)

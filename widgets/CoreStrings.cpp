@@ -5,64 +5,100 @@
 namespace {
 [[maybe_unused]] const char* const kCoreStrings[] = {
     QT_TRANSLATE_NOOP("core", "Best layout found"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "Cluster — multicluster tool layout and launch schedule"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Description"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Dispatching rule"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Event time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Layout search"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "Layout search: lower bound and best lot time per layout index"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Layout search: lower bound per layout index, lot times that beat the incumbent"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Layouts of the search"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Load locks"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Lot time per layout (markers: min, max, lower bound)"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Lot times over launch orders (step outline of the histogram)"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Move model"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Rounded time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Schedule search"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Searched layout indices"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Simulation step bound"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Study"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "a layout is pruned when its lower bound exceeds the base layout's best lot time"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "best lot time (evaluated layouts)"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "best lot time, s"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Symmetries"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "best order"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "bottleneck of the bound"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "bytes of memory"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "bound for every layout (no turns, no links), s"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "cluster: launch orders of every layout"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "equally near placements: the wafer launched first"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "field"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "incumbent of the local search, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "index"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "its lower bound, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "launch orders"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "layout"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "launch orders simulated / cut"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "layout index"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "layouts evaluated / pruned / deadlocked"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "layouts: symmetric / cut by bound / searched / improved / deadlocked"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "least bound over the searched layouts, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "lot time, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "lower bound"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "lower bound, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "max lot time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "max lot time, s"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "min bound over the range, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "min lot time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "min lot time, s"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "min/max lot time, best and worst order, histogram, lower bound, Gantt events"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "no pruning (base deadlocks)"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "new incumbent (lot time)"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "none of the searched layouts can finish the lot"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "pruned above (base layout's lot time), s"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "random-restart local search"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "routes (module(ring))"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "simulation events"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "status"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "time, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "value"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "worst order"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "Column — ethanolamine rectification control"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "(mol/mol) per (kmol/h)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", ", kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", ", mol/mol"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "B, kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "D, kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Design steady state (open loop start)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "F, kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Identification at the design point"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "L, kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Steady-state gains, (mol/mol) per (kmol/min): ± steps | linearised (−C A⁻¹ B)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "V, kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Xd (light key)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Xw (light key)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "column"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "columns"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "condition number (linearised)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "condition number (± steps)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "constant relative volatility"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "design"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "experiment duration"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "feed stage"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "input"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "label"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "mode (slowest first)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "output"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "quantity"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "relative step size"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "stages"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "time constant of the L step's tail, min"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "time constant, min"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "time, min"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Δx, mol/mol"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Boil-up"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "Column — rectification control (ethanolamines, benchmark column A)"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "Combined scheme against feedback alone"), // core/column/run.cpp
-    QT_TRANSLATE_NOOP("core", "Disturbance: feed MEA fraction Xf (analyser)"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "Distillate flow D"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "Disturbance: feed flow F (transmitted)"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "Heating steam"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "Regulation violations"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "boil-up"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "by ± steps and the linearised model's eigenvalues"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "bytes of memory"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "controller sample"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "duration, min"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "end, h"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "limit"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "material balance closure (relative)"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "overflow to the slop tank, kmol"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "peak"), // core/column/run.cpp
-    QT_TRANSLATE_NOOP("core", "purities, steam per tonne, time out of spec, material balance closure"), // core/column/run.cpp
-    QT_TRANSLATE_NOOP("core", "quantity"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "regulation violations"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "scenario duration"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "scheme"), // core/column/run.cpp

@@ -2,6 +2,7 @@
 
 #include "cli/interrupt.h"
 #include "cli/mpi.h"
+#include "cli/parts.h"
 #include "cli/output_dir.h"
 
 #include "FigureExport.h"
@@ -241,17 +242,6 @@ std::string defaultOutDir(const Arguments& a)
     return std::filesystem::path(a.input).stem().string() + "-" + a.domain;
 }
 
-/// `message` naming the input file, unless it already does (errors raised in a run
-/// often name only the field).
-std::string namingInput(const std::string& message, const std::string& input)
-{
-    const std::string name = verstak::toValidUtf8(input);
-    const std::string clipped = verstak::clipQuotedValues(message);
-    if (clipped.find(name) != std::string::npos)
-        return clipped;
-    return name + ": " + clipped;
-}
-
 /// Qt's own chatter (e.g. about XDG_RUNTIME_DIR) must not break the one-line error
 /// contract on stderr; it is shown with VERSTAK_DEBUG=1.
 void qtMessages(QtMsgType type, const QMessageLogContext&, const QString& message)
@@ -289,6 +279,14 @@ int main(int argc, char** argv)
         usageError("domain '" + a.domain + "' has no command '" + verstak::clipForMessage(a.command) +
                    "' (known: " + known + ")");
     }
+    // --checkpoint FILE: for commands that split into parts (cli/parts.h).
+    const bool splits = command->runPart && command->mergeParts;
+    std::string checkpoint;
+    if (const auto it = a.options.find("checkpoint"); it != a.options.end() && splits)
+    {
+        checkpoint = it->second;
+        a.options.erase(it);
+    }
     for (const auto& [name, value] : a.options)
         if (std::find(command->options.begin(), command->options.end(), name) == command->options.end())
             usageError("unknown option --" + verstak::clipForMessage(name) + " for '" + a.domain + " " + a.command + "'");
@@ -296,7 +294,7 @@ int main(int argc, char** argv)
     // Under mpirun every process runs this; rank 0 alone prints and writes files.
     mpi::Session session;
     const bool root = session.rank() == 0;
-    const bool split = session.size() > 1 && command->runPart && command->mergeParts;
+    const bool split = splits && (session.size() > 1 || !checkpoint.empty());
     if (session.size() > 1 && !split && !root)
         return Ok; // a command that does not split runs on rank 0 only
     if (!root)
@@ -338,20 +336,9 @@ int main(int argc, char** argv)
             step();
             return true;
         }
-        catch (const verstak::InputError& e)
+        catch (...)
         {
-            code = BadInput;
-            message = "error: " + namingInput(e.what(), a.input);
-        }
-        catch (const verstak::Cancelled&)
-        {
-            code = Cancelled;
-            message = "cancelled";
-        }
-        catch (const std::exception& e)
-        {
-            code = RunFailed;
-            message = "error: " + namingInput(e.what(), a.input);
+            code = exitCodeOfCurrentException(message, a.input);
         }
         return false;
     };
@@ -372,42 +359,10 @@ int main(int argc, char** argv)
     });
     if (split)
     {
-        // Each process searches its share; rank 0 merges the shares in rank order, which
-        // gives exactly the single-process result. Every process reaches the gather,
-        // also after a failure, so none waits forever.
-        verstak::Json part;
-        ok = ok && attempt([&] { part = command->runPart(input, session.rank(), session.size(), progress); });
+        // Parts dealt out on demand, merged in part order on rank 0 (cli/parts.h).
         if (!ok)
             session.sendCancel();
-        const verstak::Json mine = {{"code", code}, {"message", message}, {"part", part}};
-        const std::vector<std::string> gathered =
-            session.gather(mine.dump(-1, ' ', false, verstak::Json::error_handler_t::replace));
-        if (root)
-        {
-            std::vector<verstak::Json> parts;
-            bool cancelled = false;
-            code = Ok;
-            for (const auto& text : gathered)
-            {
-                const verstak::Json envelope = verstak::Json::parse(text);
-                const int partCode = envelope["code"].get<int>();
-                cancelled |= partCode == Cancelled;
-                if (partCode != Ok && partCode != Cancelled && code == Ok)
-                {
-                    code = partCode; // the first real failure, in rank order
-                    message = envelope["message"].get<std::string>();
-                }
-                parts.push_back(envelope["part"]);
-            }
-            if (code == Ok && cancelled)
-            {
-                code = Cancelled;
-                message = "cancelled";
-            }
-            if (code == Ok)
-                attempt([&] { output = command->mergeParts(input, parts); });
-        }
-        code = session.broadcast(code);
+        code = runSplit(session, *command, input, progress, checkpoint, code, output, message);
         if (!root)
         {
             interrupt::finish();

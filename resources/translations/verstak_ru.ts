@@ -440,10 +440,6 @@
         <translation>Лучшая найденная компоновка</translation>
     </message>
     <message>
-        <source>Cluster — multicluster tool layout and launch schedule</source>
-        <translation>Кластер — компоновка многокластерной установки и порядок запуска</translation>
-    </message>
-    <message>
         <source>Description</source>
         <translation>Описание</translation>
     </message>
@@ -454,10 +450,6 @@
     <message>
         <source>Layout search</source>
         <translation>Поиск компоновки</translation>
-    </message>
-    <message>
-        <source>Layout search: lower bound and best lot time per layout index</source>
-        <translation>Поиск компоновки: нижняя граница и лучшее время партии по номеру компоновки</translation>
     </message>
     <message>
         <source>Layouts of the search</source>
@@ -496,18 +488,6 @@
         <translation>Исследование</translation>
     </message>
     <message>
-        <source>a layout is pruned when its lower bound exceeds the base layout&apos;s best lot time</source>
-        <translation>компоновка отсекается, если её нижняя граница больше лучшего времени партии базовой компоновки</translation>
-    </message>
-    <message>
-        <source>best lot time (evaluated layouts)</source>
-        <translation>лучшее время партии (рассчитанные компоновки)</translation>
-    </message>
-    <message>
-        <source>best lot time, s</source>
-        <translation>лучшее время партии, с</translation>
-    </message>
-    <message>
         <source>best order</source>
         <translation>лучший порядок</translation>
     </message>
@@ -526,10 +506,6 @@
     <message>
         <source>layout index</source>
         <translation>номер компоновки</translation>
-    </message>
-    <message>
-        <source>layouts evaluated / pruned / deadlocked</source>
-        <translation>компоновок рассчитано / отсечено / с взаимоблокировкой</translation>
     </message>
     <message>
         <source>lot time, s</source>
@@ -552,10 +528,6 @@
         <translation>макс. время партии, с</translation>
     </message>
     <message>
-        <source>min bound over the range, s</source>
-        <translation>мин. граница по диапазону, с</translation>
-    </message>
-    <message>
         <source>min lot time</source>
         <translation>мин. время партии</translation>
     </message>
@@ -564,24 +536,8 @@
         <translation>мин. время партии, с</translation>
     </message>
     <message>
-        <source>min/max lot time, best and worst order, histogram, lower bound, Gantt events</source>
-        <translation>мин./макс. время партии, лучший и худший порядок, гистограмма, нижняя граница, события Ганта</translation>
-    </message>
-    <message>
-        <source>no pruning (base deadlocks)</source>
-        <translation>без отсечения (базовая компоновка блокируется)</translation>
-    </message>
-    <message>
         <source>none of the searched layouts can finish the lot</source>
         <translation>ни одна из просмотренных компоновок не может завершить партию</translation>
-    </message>
-    <message>
-        <source>pruned above (base layout&apos;s lot time), s</source>
-        <translation>порог отсечения (время партии базовой компоновки), с</translation>
-    </message>
-    <message>
-        <source>random-restart local search</source>
-        <translation>локальный поиск со случайными перезапусками</translation>
     </message>
     <message>
         <source>routes (module(ring))</source>
@@ -596,16 +552,8 @@
         <translation>худший порядок</translation>
     </message>
     <message>
-        <source>Column — ethanolamine rectification control</source>
-        <translation>Колонна — управление ректификацией этаноламинов</translation>
-    </message>
-    <message>
         <source>Combined scheme against feedback alone</source>
         <translation>Комбинированная схема в сравнении с одной обратной связью</translation>
-    </message>
-    <message>
-        <source>Disturbance: feed MEA fraction Xf (analyser)</source>
-        <translation>Возмущение: доля МЭА в питании Xf (анализатор)</translation>
     </message>
     <message>
         <source>Disturbance: feed flow F (transmitted)</source>
@@ -638,10 +586,6 @@
     <message>
         <source>peak</source>
         <translation>пик</translation>
-    </message>
-    <message>
-        <source>purities, steam per tonne, time out of spec, material balance closure</source>
-        <translation>чистота продуктов, пар на тонну, время вне норм, невязка материального баланса</translation>
     </message>
     <message>
         <source>quantity</source>
@@ -1050,10 +994,6 @@
     <message>
         <source>index</source>
         <translation>номер</translation>
-    </message>
-    <message>
-        <source>layout</source>
-        <translation>компоновка</translation>
     </message>
     <message>
         <source>status</source>
@@ -1517,6 +1457,210 @@
     </message>
     <message>
         <source>velocity error δV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Event time</source>
+        <translation>Время событий</translation>
+    </message>
+    <message>
+        <source>Layout search: lower bound per layout index, lot times that beat the incumbent</source>
+        <translation>Поиск компоновки: нижняя граница по индексу компоновки, времена партии, улучшившие рекорд</translation>
+    </message>
+    <message>
+        <source>Rounded time</source>
+        <translation>Округлённое время</translation>
+    </message>
+    <message>
+        <source>Symmetries</source>
+        <translation>Симметрии</translation>
+    </message>
+    <message>
+        <source>bound for every layout (no turns, no links), s</source>
+        <translation>граница для любой компоновки (без поворотов и переходов), с</translation>
+    </message>
+    <message>
+        <source>cluster: launch orders of every layout</source>
+        <translation>кластер: порядки запуска всех компоновок</translation>
+    </message>
+    <message>
+        <source>equally near placements: the wafer launched first</source>
+        <translation>при равной удалённости укладок — пластина, запущенная раньше</translation>
+    </message>
+    <message>
+        <source>incumbent of the local search, s</source>
+        <translation>рекорд локального поиска, с</translation>
+    </message>
+    <message>
+        <source>launch orders simulated / cut</source>
+        <translation>порядков запуска смоделировано / отсечено</translation>
+    </message>
+    <message>
+        <source>layouts: symmetric / cut by bound / searched / improved / deadlocked</source>
+        <translation>компоновки: симметричные / отсечены границей / перебраны / улучшили / с блокировкой</translation>
+    </message>
+    <message>
+        <source>least bound over the searched layouts, s</source>
+        <translation>наименьшая граница по перебранным компоновкам, с</translation>
+    </message>
+    <message>
+        <source>new incumbent (lot time)</source>
+        <translation>новый рекорд (время партии)</translation>
+    </message>
+    <message>
+        <source>simulation events</source>
+        <translation>событий моделирования</translation>
+    </message>
+    <message>
+        <source>(mol/mol) per (kmol/h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, kmol/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, mol/mol</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>B, kmol/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>D, kmol/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Design steady state (open loop start)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F, kmol/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Identification at the design point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>L, kmol/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Steady-state gains, (mol/mol) per (kmol/min): ± steps | linearised (−C A⁻¹ B)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>V, kmol/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Xd (light key)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Xw (light key)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>column</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>columns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>condition number (linearised)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>condition number (± steps)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>constant relative volatility</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>design</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>experiment duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>feed stage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>input</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mode (slowest first)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>output</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>relative step size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time constant of the L step&apos;s tail, min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time constant, min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time, min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Δx, mol/mol</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Boil-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Column — rectification control (ethanolamines, benchmark column A)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distillate flow D</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Heating steam</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>boil-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>by ± steps and the linearised model&apos;s eigenvalues</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>overflow to the slop tank, kmol</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
