@@ -1293,171 +1293,171 @@
     </message>
     <message>
         <source>bytes of memory</source>
-        <translation type="unfinished"></translation>
+        <translation>байт памяти</translation>
     </message>
     <message>
         <source>GMDH models built (every renewal)</source>
-        <translation type="unfinished"></translation>
+        <translation>Модели МГУА (при каждом обновлении)</translation>
     </message>
     <message>
         <source>GMDH-NKF model</source>
-        <translation type="unfinished"></translation>
+        <translation>модель МГУА-НФК</translation>
     </message>
     <message>
         <source>GMDH-corrected</source>
-        <translation type="unfinished"></translation>
+        <translation>с коррекцией МГУА</translation>
     </message>
     <message>
         <source>GNSS outage</source>
-        <translation type="unfinished"></translation>
+        <translation>пропуск ГНСС</translation>
     </message>
     <message>
         <source>GNSS outages</source>
-        <translation type="unfinished"></translation>
+        <translation>пропуски ГНСС</translation>
     </message>
     <message>
         <source>INS study</source>
-        <translation type="unfinished"></translation>
+        <translation>Исследование ИНС</translation>
     </message>
     <message>
         <source>Model switches of the GMDH-NKF</source>
-        <translation type="unfinished"></translation>
+        <translation>Переключения моделей МГУА-НФК</translation>
     </message>
     <message>
         <source>Monte Carlo runs</source>
-        <translation type="unfinished"></translation>
+        <translation>Прогоны Монте-Карло</translation>
     </message>
     <message>
         <source>RMS velocity error, m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>СКО ошибки скорости, м/с</translation>
     </message>
     <message>
         <source>Time series</source>
-        <translation type="unfinished"></translation>
+        <translation>Временные ряды</translation>
     </message>
     <message>
         <source>Trajectory (GNSS outages in red)</source>
-        <translation type="unfinished"></translation>
+        <translation>Траектория (пропуски ГНСС красным)</translation>
     </message>
     <message>
         <source>accelerometer bias B</source>
-        <translation type="unfinished"></translation>
+        <translation>смещение акселерометра B</translation>
     </message>
     <message>
         <source>component</source>
-        <translation type="unfinished"></translation>
+        <translation>компонента</translation>
     </message>
     <message>
         <source>criterion</source>
-        <translation type="unfinished"></translation>
+        <translation>критерий</translation>
     </message>
     <message>
         <source>divergence events</source>
-        <translation type="unfinished"></translation>
+        <translation>случаи расходимости</translation>
     </message>
     <message>
         <source>driftE</source>
-        <translation type="unfinished"></translation>
+        <translation>дрейфE</translation>
     </message>
     <message>
         <source>driftH</source>
-        <translation type="unfinished"></translation>
+        <translation>дрейфH</translation>
     </message>
     <message>
         <source>driftN</source>
-        <translation type="unfinished"></translation>
+        <translation>дрейфN</translation>
     </message>
     <message>
         <source>duration, step</source>
-        <translation type="unfinished"></translation>
+        <translation>длительность, шаг</translation>
     </message>
     <message>
         <source>east, km</source>
-        <translation type="unfinished"></translation>
+        <translation>восток, км</translation>
     </message>
     <message>
         <source>error model</source>
-        <translation type="unfinished"></translation>
+        <translation>модель ошибок</translation>
     </message>
     <message>
         <source>estimator / model</source>
-        <translation type="unfinished"></translation>
+        <translation>оценщик / модель</translation>
     </message>
     <message>
         <source>filter&apos;s gyro model</source>
-        <translation type="unfinished"></translation>
+        <translation>модель гироскопа в фильтре</translation>
     </message>
     <message>
         <source>gyro drift ε</source>
-        <translation type="unfinished"></translation>
+        <translation>дрейф гироскопа ε</translation>
     </message>
     <message>
         <source>model</source>
-        <translation type="unfinished"></translation>
+        <translation>модель</translation>
     </message>
     <message>
         <source>model rebuilds</source>
-        <translation type="unfinished"></translation>
+        <translation>перестроения модели</translation>
     </message>
     <message>
         <source>north, km</source>
-        <translation type="unfinished"></translation>
+        <translation>север, км</translation>
     </message>
     <message>
         <source>ns / model rebuild</source>
-        <translation type="unfinished"></translation>
+        <translation>нс / перестроение модели</translation>
     </message>
     <message>
         <source>ns / prediction</source>
-        <translation type="unfinished"></translation>
+        <translation>нс / прогноз</translation>
     </message>
     <message>
         <source>ns / update</source>
-        <translation type="unfinished"></translation>
+        <translation>нс / коррекция</translation>
     </message>
     <message>
         <source>platform tilt Φ</source>
-        <translation type="unfinished"></translation>
+        <translation>наклон платформы Φ</translation>
     </message>
     <message>
         <source>reason</source>
-        <translation type="unfinished"></translation>
+        <translation>причина</translation>
     </message>
     <message>
         <source>runs</source>
-        <translation type="unfinished"></translation>
+        <translation>прогоны</translation>
     </message>
     <message>
         <source>terms</source>
-        <translation type="unfinished"></translation>
+        <translation>члены</translation>
     </message>
     <message>
         <source>tiltE</source>
-        <translation type="unfinished"></translation>
+        <translation>наклонE</translation>
     </message>
     <message>
         <source>tiltN</source>
-        <translation type="unfinished"></translation>
+        <translation>наклонN</translation>
     </message>
     <message>
         <source>true accelerometer bias</source>
-        <translation type="unfinished"></translation>
+        <translation>истинное смещение акселерометра</translation>
     </message>
     <message>
         <source>true error</source>
-        <translation type="unfinished"></translation>
+        <translation>истинная ошибка</translation>
     </message>
     <message>
         <source>true gyro drift</source>
-        <translation type="unfinished"></translation>
+        <translation>истинный дрейф гироскопа</translation>
     </message>
     <message>
         <source>true − estimate</source>
-        <translation type="unfinished"></translation>
+        <translation>истина − оценка</translation>
     </message>
     <message>
         <source>velocity error δV</source>
-        <translation type="unfinished"></translation>
+        <translation>ошибка скорости δV</translation>
     </message>
     <message>
         <source>Event time</source>
@@ -1513,155 +1513,155 @@
     </message>
     <message>
         <source>(mol/mol) per (kmol/h)</source>
-        <translation type="unfinished"></translation>
+        <translation>(моль/моль) на (кмоль/ч)</translation>
     </message>
     <message>
         <source>, kmol/h</source>
-        <translation type="unfinished"></translation>
+        <translation>, кмоль/ч</translation>
     </message>
     <message>
         <source>, mol/mol</source>
-        <translation type="unfinished"></translation>
+        <translation>, моль/моль</translation>
     </message>
     <message>
         <source>B, kmol/h</source>
-        <translation type="unfinished"></translation>
+        <translation>B, кмоль/ч</translation>
     </message>
     <message>
         <source>D, kmol/h</source>
-        <translation type="unfinished"></translation>
+        <translation>D, кмоль/ч</translation>
     </message>
     <message>
         <source>Design steady state (open loop start)</source>
-        <translation type="unfinished"></translation>
+        <translation>Расчётный стационарный режим (начало разомкнутого опыта)</translation>
     </message>
     <message>
         <source>F, kmol/h</source>
-        <translation type="unfinished"></translation>
+        <translation>F, кмоль/ч</translation>
     </message>
     <message>
         <source>Identification at the design point</source>
-        <translation type="unfinished"></translation>
+        <translation>Идентификация в расчётной точке</translation>
     </message>
     <message>
         <source>L, kmol/h</source>
-        <translation type="unfinished"></translation>
+        <translation>L, кмоль/ч</translation>
     </message>
     <message>
         <source>Steady-state gains, (mol/mol) per (kmol/min): ± steps | linearised (−C A⁻¹ B)</source>
-        <translation type="unfinished"></translation>
+        <translation>Статические коэффициенты усиления, (моль/моль) на (кмоль/мин): ± ступеньки | линеаризация (−C A⁻¹ B)</translation>
     </message>
     <message>
         <source>V, kmol/h</source>
-        <translation type="unfinished"></translation>
+        <translation>V, кмоль/ч</translation>
     </message>
     <message>
         <source>Xd (light key)</source>
-        <translation type="unfinished"></translation>
+        <translation>Xd (лёгкий ключевой)</translation>
     </message>
     <message>
         <source>Xw (light key)</source>
-        <translation type="unfinished"></translation>
+        <translation>Xw (лёгкий ключевой)</translation>
     </message>
     <message>
         <source>column</source>
-        <translation type="unfinished"></translation>
+        <translation>колонна</translation>
     </message>
     <message>
         <source>columns</source>
-        <translation type="unfinished"></translation>
+        <translation>колонны</translation>
     </message>
     <message>
         <source>condition number (linearised)</source>
-        <translation type="unfinished"></translation>
+        <translation>число обусловленности (линеаризация)</translation>
     </message>
     <message>
         <source>condition number (± steps)</source>
-        <translation type="unfinished"></translation>
+        <translation>число обусловленности (± ступеньки)</translation>
     </message>
     <message>
         <source>constant relative volatility</source>
-        <translation type="unfinished"></translation>
+        <translation>постоянная относительная летучесть</translation>
     </message>
     <message>
         <source>design</source>
-        <translation type="unfinished"></translation>
+        <translation>расчёт</translation>
     </message>
     <message>
         <source>experiment duration</source>
-        <translation type="unfinished"></translation>
+        <translation>длительность опыта</translation>
     </message>
     <message>
         <source>feed stage</source>
-        <translation type="unfinished"></translation>
+        <translation>тарелка питания</translation>
     </message>
     <message>
         <source>input</source>
-        <translation type="unfinished"></translation>
+        <translation>вход</translation>
     </message>
     <message>
         <source>label</source>
-        <translation type="unfinished"></translation>
+        <translation>метка</translation>
     </message>
     <message>
         <source>mode (slowest first)</source>
-        <translation type="unfinished"></translation>
+        <translation>мода (медленные первыми)</translation>
     </message>
     <message>
         <source>output</source>
-        <translation type="unfinished"></translation>
+        <translation>выход</translation>
     </message>
     <message>
         <source>relative step size</source>
-        <translation type="unfinished"></translation>
+        <translation>относительный размер ступеньки</translation>
     </message>
     <message>
         <source>stages</source>
-        <translation type="unfinished"></translation>
+        <translation>ступени</translation>
     </message>
     <message>
         <source>time constant of the L step&apos;s tail, min</source>
-        <translation type="unfinished"></translation>
+        <translation>постоянная времени хвоста ступеньки L, мин</translation>
     </message>
     <message>
         <source>time constant, min</source>
-        <translation type="unfinished"></translation>
+        <translation>постоянная времени, мин</translation>
     </message>
     <message>
         <source>time, min</source>
-        <translation type="unfinished"></translation>
+        <translation>время, мин</translation>
     </message>
     <message>
         <source>Δx, mol/mol</source>
-        <translation type="unfinished"></translation>
+        <translation>Δx, моль/моль</translation>
     </message>
     <message>
         <source>Boil-up</source>
-        <translation type="unfinished"></translation>
+        <translation>Паровой поток</translation>
     </message>
     <message>
         <source>Column — rectification control (ethanolamines, benchmark column A)</source>
-        <translation type="unfinished"></translation>
+        <translation>Колонна — управление ректификацией (этаноламины, эталонная колонна A)</translation>
     </message>
     <message>
         <source>Distillate flow D</source>
-        <translation type="unfinished"></translation>
+        <translation>Поток дистиллята D</translation>
     </message>
     <message>
         <source>Heating steam</source>
-        <translation type="unfinished"></translation>
+        <translation>Греющий пар</translation>
     </message>
     <message>
         <source>boil-up</source>
-        <translation type="unfinished"></translation>
+        <translation>паровой поток</translation>
     </message>
     <message>
         <source>by ± steps and the linearised model&apos;s eigenvalues</source>
-        <translation type="unfinished"></translation>
+        <translation>по ± ступенькам и собственным числам линеаризованной модели</translation>
     </message>
     <message>
         <source>overflow to the slop tank, kmol</source>
-        <translation type="unfinished"></translation>
+        <translation>перелив в сборник некондиции, кмоль</translation>
     </message>
 </context>
 <context>
