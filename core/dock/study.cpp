@@ -26,9 +26,9 @@ constexpr double kMillimetre = 1e-3;
 constexpr double kMinimumHorizontalDistance = 0.01; // m
 
 /// Ranges (issue 13: 1e308 passed and overflowed into a 51 m deviation or NaN): every
-/// coordinate and size within a dock site, every error limit below what any instrument
-/// or survey gets wrong.
-constexpr double kMaxCoordinate_m = 1e5;
+/// coordinate within grid coordinates (UTM northings reach 10⁷ m), every size within a
+/// dock site, every error limit below what any instrument or survey gets wrong.
+constexpr double kMaxCoordinate_m = 1e7;
 constexpr double kMaxSize_m = 1e4;
 constexpr double kMaxErrorLimit_mm = 1000.0;
 constexpr double kMaxErrorLimit_arcsec = 3600.0;
@@ -241,7 +241,12 @@ void parseBlocks(const JsonField& root, Study& study, std::vector<std::string>& 
         Block block;
         block.name = blockField["name"].string();
         block.corner = blockField.has("corner_m") ? readVec3(blockField["corner_m"]) : Vec3::Zero();
+        // Optional (a plain intersection study draws no block); when given, a real box.
         block.size = blockField.has("size_m") ? nonNegativeVec3(blockField["size_m"], kMaxSize_m) : Vec3::Zero();
+        if (blockField.has("size_m"))
+            for (std::size_t i = 0; i < 3; ++i)
+                if (!(block.size(static_cast<Eigen::Index>(i)) > 0.0))
+                    blockField["size_m"][i].fail("a block has a positive size, found 0");
         const JsonField points = blockField["points"];
         if (points.size() == 0)
             points.fail("a block needs at least one characteristic point");
