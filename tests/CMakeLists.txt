@@ -22,8 +22,10 @@ function(verstak_qt_test name source)
   target_compile_definitions(${name} PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
   add_test(NAME gui.${name} COMMAND ${name})
-  set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 600
-                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;LC_ALL=C.UTF-8;LANG=C.UTF-8")
+  # Qt Test's 300 s per-function watchdog is a hang guard, not a speed test: on a loaded
+  # machine the Column tab's two simulated hours take longer, so it is raised here.
+  set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 1200
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;LC_ALL=C.UTF-8;LANG=C.UTF-8;QTEST_FUNCTION_TIMEOUT=900000")
 endfunction()
 
 add_subdirectory(widgets)
