@@ -517,6 +517,9 @@ void parseMeasured(const JsonField& root, Study& study, const std::string& sourc
         study.measuredSource = toValidUtf8(path.string());
         study.measured = parseMeasuredAnglesCsv(text, study.measuredSource, study.measuredFormat);
     }
+    // An empty file is a wrong file, not a survey without observations (leave the field out).
+    if (study.measured.empty())
+        throw InputError(study.measuredSource, "no measured angles: expected rows of point, station and two angles");
     checkMeasured(study);
 }
 
