@@ -702,7 +702,10 @@ vtkActor* addTripod(vtkRenderer* renderer, const verstak::Glyph3D& glyph, const 
 
 // VTK's X render window calls abort() when it cannot open the display, so check the
 // display (and that it speaks GLX) ourselves first. libX11/libGL are loaded at run
-// time because VTK already depends on them and the build need not link them.
+// time because VTK already depends on them and the build need not link them. The
+// probe's connection stays open for the life of the process: an X server resets when
+// its last client disconnects, and VTK connecting during that reset failed (and
+// aborted) about every second CLI run on a loaded machine.
 bool displayCanRender(QString* why)
 {
     const QByteArray display = qgetenv("DISPLAY");
@@ -713,13 +716,13 @@ bool displayCanRender(QString* why)
     }
     QLibrary x11(QStringLiteral("X11"), 6);
     using OpenDisplay = void* (*)(const char*);
-    using CloseDisplay = int (*)(void*);
     using QueryGlx = int (*)(void*, int*, int*);
     const auto openDisplay = reinterpret_cast<OpenDisplay>(x11.resolve("XOpenDisplay"));
-    const auto closeDisplay = reinterpret_cast<CloseDisplay>(x11.resolve("XCloseDisplay"));
-    if (!openDisplay || !closeDisplay)
+    if (!openDisplay)
         return true; // cannot probe; VTK links libX11 itself, so let it try
-    void* connection = openDisplay(nullptr);
+    static void* connection = nullptr;
+    if (!connection)
+        connection = openDisplay(nullptr);
     if (!connection) {
         *why = SceneText::tr("Cannot connect to the X display \"%1\" to render the 3D scene.")
                    .arg(QString::fromLocal8Bit(display));
@@ -730,7 +733,6 @@ bool displayCanRender(QString* why)
     int errorBase = 0;
     int eventBase = 0;
     const bool hasGlx = !queryGlx || queryGlx(connection, &errorBase, &eventBase) != 0;
-    closeDisplay(connection);
     if (!hasGlx) {
         *why = SceneText::tr("The X display \"%1\" has no OpenGL (GLX) support; cannot render "
                              "the 3D scene.")
