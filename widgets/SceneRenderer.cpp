@@ -15,6 +15,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkClipPolyData.h>
 #include <vtkCommand.h>
 #include <vtkCoordinate.h>
 #include <vtkCubeAxesActor.h>
@@ -26,11 +27,13 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkPlane.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
@@ -449,6 +452,8 @@ std::vector<Rgb> colorMapStops(const std::string& name)
         const QColor color(QString::fromLatin1(hex));
         stops.push_back({color.redF(), color.greenF(), color.blueF()});
     }
+    if (name == "red-green") // small = red: e.g. clearances, where small is what matters
+        std::reverse(stops.begin(), stops.end());
     return stops;
 }
 
@@ -571,8 +576,8 @@ void addScalarPoints(vtkRenderer* renderer, const verstak::ScalarPoints3D& set, 
         const double value = i < set.values.size() ? set.values[i] : std::nan("");
         const std::string label = i < set.labels.size() ? set.labels[i] : std::string();
         // Smaller than plain markers: these usually sit inside ellipsoids or on other geometry.
-        vtkActor* actor = addMarker(renderer, label, set.points[i], sceneDiagonal * 0.6, dpiScale,
-                                    mappedColor(table, value));
+        vtkActor* actor = addMarker(renderer, set.labelsShown ? label : std::string(), set.points[i],
+                                    sceneDiagonal * 0.6, dpiScale, mappedColor(table, value));
         if (pickable)
             pickable->push_back({actor, label});
     }
@@ -655,6 +660,87 @@ void addScalarGrid(vtkRenderer* renderer, const verstak::ScalarGrid3D& grid, int
     actor->GetProperty()->LightingOff(); // the colours are the data: no shading
     renderer->AddActor(actor);
     addColorBar(renderer, table, grid.title, barSlot, dpiScale);
+}
+
+// A triangle mesh with smooth shading (normals split at sharp edges such as thread
+// crests), cut by its section planes after the normals are computed so that the cut keeps
+// them; per-vertex values are coloured through the mesh's map, vertices without a value
+// in the mesh's own colour.
+void addMesh(vtkRenderer* renderer, const verstak::Mesh3D& mesh, const Rgb& color, int* barSlot, double dpiScale)
+{
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    for (const Point& v : mesh.vertices)
+        points->InsertNextPoint(v.data());
+    const auto count = static_cast<int>(mesh.vertices.size());
+    vtkNew<vtkCellArray> triangles;
+    for (const auto& t : mesh.triangles) {
+        bool usable = true;
+        for (const int index : t)
+            usable = usable && index >= 0 && index < count && isFinite(mesh.vertices[static_cast<std::size_t>(index)]);
+        if (!usable)
+            continue;
+        const vtkIdType ids[3] = {t[0], t[1], t[2]};
+        triangles->InsertNextCell(3, ids);
+    }
+    if (triangles->GetNumberOfCells() == 0)
+        return;
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(points);
+    data->SetPolys(triangles);
+    const bool coloured = !mesh.values.empty() && mesh.values.size() == mesh.vertices.size();
+    ScalarRange range = coloured ? finiteRange(mesh.values, false) : ScalarRange{};
+    if (coloured && mesh.valueMax > mesh.valueMin)
+        range = {mesh.valueMin, mesh.valueMax, true};
+    if (coloured) {
+        vtkNew<vtkDoubleArray> scalars;
+        for (const double v : mesh.values)
+            scalars->InsertNextValue(std::isfinite(v) ? v : std::nan(""));
+        data->GetPointData()->SetScalars(scalars);
+    }
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputData(data);
+    normals->SetFeatureAngle(50.0);
+    normals->SplittingOn();
+    normals->ConsistencyOn();
+    vtkAlgorithm* last = normals;
+    std::vector<vtkSmartPointer<vtkClipPolyData>> clips;
+    for (const auto& section : mesh.sections) {
+        vtkNew<vtkPlane> plane;
+        plane->SetOrigin(section.origin[0], section.origin[1], section.origin[2]);
+        plane->SetNormal(section.normal[0], section.normal[1], section.normal[2]);
+        auto clip = vtkSmartPointer<vtkClipPolyData>::New();
+        clip->SetInputConnection(last->GetOutputPort());
+        clip->SetClipFunction(plane);
+        clips.push_back(clip);
+        last = clip;
+    }
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(last->GetOutputPort());
+    vtkSmartPointer<vtkLookupTable> table;
+    if (coloured && range.valid) {
+        table = lookupTable(mesh.colorMap, range, false);
+        table->SetNanColor(color[0], color[1], color[2], 1.0);
+        mapper->SetLookupTable(table);
+        mapper->SetScalarModeToUsePointData();
+        mapper->UseLookupTableScalarRangeOn();
+        mapper->InterpolateScalarsBeforeMappingOn();
+        mapper->ScalarVisibilityOn();
+    } else {
+        mapper->ScalarVisibilityOff();
+    }
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    vtkProperty* property = actor->GetProperty();
+    property->SetColor(color[0], color[1], color[2]);
+    property->SetOpacity(std::clamp(mesh.opacity, 0.05, 1.0));
+    property->SetAmbient(0.12);
+    property->SetDiffuse(0.85);
+    property->SetSpecular(0.25);
+    property->SetSpecularPower(30);
+    renderer->AddActor(actor);
+    if (table && !mesh.valueTitle.empty())
+        addColorBar(renderer, table, mesh.valueTitle, (*barSlot)++, dpiScale);
 }
 
 // A surveying instrument: a head (cylinder, vertical axis) at the working point on three
@@ -835,6 +921,9 @@ void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene, std:
         }
     for (const auto& glyph : scene.glyphs)
         bounds.add(glyph.position);
+    for (const auto& mesh : scene.meshes)
+        for (const Point& v : mesh.vertices)
+            bounds.add(v);
     const double diagonal = bounds.diagonal();
 
     std::vector<std::pair<std::string, Rgb>> legendEntries;
@@ -872,6 +961,12 @@ void populateRenderer(vtkRenderer* renderer, const verstak::Scene3D& scene, std:
         addScalarPoints(renderer, set, colorBars++, diagonal, dpiScale, pickable);
     for (const auto& grid : scene.grids)
         addScalarGrid(renderer, grid, colorBars++, dpiScale);
+    for (const auto& mesh : scene.meshes) {
+        const Rgb color = colorOf(mesh.color, &nextPaletteColor);
+        addMesh(renderer, mesh, color, &colorBars, dpiScale);
+        if (!mesh.name.empty())
+            legendEntries.emplace_back(verstak::coreText(mesh.name).toStdString(), color);
+    }
     if (bounds.valid)
         addCubeAxes(renderer, scene, bounds, dpiScale);
     addLegend(renderer, legendEntries, dpiScale);

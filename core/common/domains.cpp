@@ -4,6 +4,7 @@
 #include "column/run.h"
 #include "dock/run.h"
 #include "lamps/run.h"
+#include "prs/run.h"
 #include "sdre/run.h"
 
 namespace verstak {
@@ -11,7 +12,7 @@ namespace verstak {
 const std::vector<Domain>& domains()
 {
     static const std::vector<Domain> all = {sdre::domain(), lamps::domain(), dock::domain(), cluster::domain(),
-                                               column::domain()};
+                                               column::domain(), prs::domain()};
     return all;
 }
 

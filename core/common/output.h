@@ -52,7 +52,8 @@ struct ScalarPoints3D
     std::vector<std::string> labels;           ///< one per point: shown next to it, reported when picked
     std::vector<std::array<double, 3>> points;
     std::vector<double> values;                ///< one per point; non-finite = no value (drawn grey)
-    std::string colorMap = "green-red";        ///< "green-red" (small = green) or "viridis"
+    std::string colorMap = "green-red";        ///< "green-red" (small = green), "red-green" or "viridis"
+    bool labelsShown = true;                   ///< false: labels only reported when picked (dense sets)
 };
 
 /// A filled, translucent ellipsoid (e.g. an error ellipsoid): its centre and its three
@@ -87,6 +88,30 @@ struct Glyph3D
     std::string color;                         ///< "#rrggbb"
 };
 
+/// A plane that cuts meshes (a section): the part on the side its normal points to is kept.
+struct SectionPlane3D
+{
+    std::array<double, 3> origin{0, 0, 0};
+    std::array<double, 3> normal{1, 0, 0};
+};
+
+/// A triangle mesh (e.g. a machine part's surface), shaded smoothly, in one colour or
+/// coloured per vertex by a scalar through a colour map with its own colour bar; vertices
+/// whose value is not finite take the mesh colour. Section planes cut it open.
+struct Mesh3D
+{
+    std::string name;                          ///< legend entry; empty = none
+    std::vector<std::array<double, 3>> vertices;
+    std::vector<std::array<int, 3>> triangles; ///< vertex indices
+    std::string color = "#b4bcc8";             ///< "#rrggbb"
+    double opacity = 1.0;
+    std::vector<double> values;                ///< empty, or one per vertex
+    std::string valueTitle;                    ///< colour bar title; empty = no colour bar
+    std::string colorMap = "green-red";
+    double valueMin = 0.0, valueMax = 0.0;     ///< colour range; equal = the values' own range
+    std::vector<SectionPlane3D> sections;
+};
+
 struct Scene3D
 {
     std::string id;
@@ -98,6 +123,7 @@ struct Scene3D
     std::vector<Ellipsoid3D> ellipsoids;
     std::vector<ScalarGrid3D> grids;
     std::vector<Glyph3D> glyphs;
+    std::vector<Mesh3D> meshes;
 };
 
 struct Table

@@ -12,3 +12,10 @@ add_test(NAME cli.cluster_mpi
          COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py cluster_mpi $<TARGET_FILE:verstak-cli>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-cluster_mpi)
 set_tests_properties(cli.cluster_mpi PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
+# PRS: `prs run` on the published standard PRS, bad input, mpirun -n 2 = one process.
+foreach(case published bad_input mpi)
+  add_test(NAME cli.prs_${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_prs.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-prs_${case})
+  set_tests_properties(cli.prs_${case} PROPERTIES LABELS cli TIMEOUT 900 SKIP_RETURN_CODE 77)
+endforeach()
