@@ -152,6 +152,116 @@ namespace {
     QT_TRANSLATE_NOOP("core", "flux, lm"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "life, h"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "note"), // core/lamps/run.cpp
+    QT_TRANSLATE_NOOP("core", "Amplitude spectrum of each state (its last record)"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Analysis time and latency per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Band powers per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Features per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Plasma — monitoring channel of low-temperature plasma hardening"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Process state per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "RMS in band, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Run summary"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Scripted state changes and their detection"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Spectral features per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "State changes (alarms)"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "alarm"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "amplitude, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "analysis per record, mean / max"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "centroid, kHz"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "delay, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "detected at, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "distance"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "dropped samples"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "frequency, Hz"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "from"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "latency per record, mean / max"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "mean current, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "missed"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "nearest"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "power, mA²"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "sample rate"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "scripted at, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "state"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "state index"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "yes"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", ", truncated"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Axial load carried by each roller (from the screw)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Axial load per thread turn of every roller at the study load"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Axial section in the plane of the axes: profiles and contact points"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Axial stiffness against load"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Backlash (free axial play)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Contact ellipse there (a × b)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Convergence of the equilibrium at the study load"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Engaged length"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Equilibrium iterations, residual"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Force–displacement of the screw (loading and unloading)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Kinematic lead (nut travel per screw turn)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "LM evaluations"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Largest thread contact load"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Lead angles screw / roller / nut"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Load"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Load of every thread contact at the study load"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Material"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Model"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo samples"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo: axial stiffness"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo: backlash (free axial play)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo: largest thread contact load"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo: load of the most loaded roller over F/n"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Most loaded roller / (F/n)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Newton (elastic bodies)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Peak contact pressure"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Pitch"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Profile angle"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Rollers"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Screw"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Stiffness at the given loads"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Summary"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Tolerances"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Turns per roller and side"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Type"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "angle about roller axis, °"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "angle about screw axis, °"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "axial clearance, mm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "axial load, N"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "backlash, mm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "backlash, µm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "contact angle, °"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "contacts with the nut"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "contacts with the screw (turned into the plane)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "curvatures at the contact points"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "distance from the screw axis, mm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ellipse a, mm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ellipse b, mm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "equal share F/n"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "free play (backlash)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "helix tilt, °"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "largest force residual, N"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "load per roller"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "load share"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "load, N"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "loading towards +x"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "loading towards −x"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "lost motion, mm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "normal clearance, mm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "normal load, N"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "nut–roller"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "peak pressure, MPa"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "peak thread load, N"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "radius on part, mm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "radius on roller, mm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "roller flank"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "roller share"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "screw displacement, µm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "screw position root (rigid bodies)"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "screw–roller"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "stiffness, N/mm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "stiffness, N/µm"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "tangent dF/dX"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "thread turn from the loaded end"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "unloading from +x"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "unloading from −x"), // core/prs/figures.cpp
+    QT_TRANSLATE_NOOP("core", "z (off the axes plane), mm"), // core/prs/figures.cpp
     QT_TRANSLATE_NOOP("core", "Accumulated cost J(t) = ½∫(xᵀQx + uᵀRu)dt"), // core/sdre/run.cpp
     QT_TRANSLATE_NOOP("core", "Closed-loop spectral abscissa max Re λ(A(x) − B(x)K(x))"), // core/sdre/run.cpp
     QT_TRANSLATE_NOOP("core", "Control u(t)"), // core/sdre/run.cpp

@@ -39,3 +39,9 @@ target_compile_definitions(bench_column PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOUR
 add_executable(bench_plasma bench_plasma.cpp)
 target_link_libraries(bench_plasma PRIVATE verstak_core verstak_warnings)
 target_compile_definitions(bench_plasma PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# PRS: contact-point solves/s against SciPy's least_squares (LM), equilibrium solves/s with
+# rigid and elastic bodies, Monte Carlo samples/s on 1 and 2 threads.
+add_executable(bench_prs bench_prs.cpp)
+target_link_libraries(bench_prs PRIVATE verstak_core verstak_warnings)
+target_compile_definitions(bench_prs PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -19,7 +19,7 @@ foreach(case run short bad)
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-plasma_${case})
   set_tests_properties(cli.plasma_${case} PROPERTIES LABELS cli TIMEOUT 900)
 endforeach()
-# PRS: `prs run` on the published standard PRS, bad input, mpirun -n 2 = one process.
+# PRS: `prs run` on the published standard PRS, bad input, mpirun -n 2 and -n 3 = one process.
 foreach(case published bad_input mpi)
   add_test(NAME cli.prs_${case}
            COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_prs.py ${case} $<TARGET_FILE:verstak-cli>

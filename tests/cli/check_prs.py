@@ -3,7 +3,7 @@
 
 usage: check_prs.py CASE CLI SOURCE_DIR WORK_DIR
 Cases: published (files, result.json, the numbers against their definitions),
-       bad_input (exit 65 naming the file and the field), mpi (mpirun -n 2 = one process).
+       bad_input (exit 65 naming the file and the field), mpi (mpirun -n 2 and -n 3 = one process, byte for byte).
 """
 import json
 import math
@@ -95,18 +95,21 @@ def case_mpi(cli, src, work):
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
     args = ["prs", "run", study, "--set", "monte_carlo.samples=30", "--no-figures", "--json"]
-    single_out, mpi_out = os.path.join(work, "one"), os.path.join(work, "mpi")
+    single_out = os.path.join(work, "one")
     single = run(cli, *args, "--out", single_out, "--quiet")
-    proc = subprocess.run([mpirun, "-n", "2", cli, *args, "--out", mpi_out], capture_output=True, text=True,
-                          timeout=900, env=env)
-    if proc.returncode != 0:
-        sys.exit(f"FAIL: mpirun -n 2 exited {proc.returncode}\nstderr: {proc.stderr[-3000:]}")
-    if proc.stdout != single.stdout:
-        sys.exit("FAIL: mpirun -n 2 result differs from one process")
-    with open(os.path.join(single_out, "result.json")) as a, open(os.path.join(mpi_out, "result.json")) as b:
-        if a.read() != b.read():
-            sys.exit("FAIL: result.json differs between mpirun -n 2 and one process")
-
+    with open(os.path.join(single_out, "result.json")) as f:
+        single_result = f.read()
+    for processes in (2, 3):
+        mpi_out = os.path.join(work, f"mpi{processes}")
+        proc = subprocess.run([mpirun, "-n", str(processes), cli, *args, "--out", mpi_out], capture_output=True,
+                              text=True, timeout=900, env=env)
+        if proc.returncode != 0:
+            sys.exit(f"FAIL: mpirun -n {processes} exited {proc.returncode}\nstderr: {proc.stderr[-3000:]}")
+        if proc.stdout != single.stdout:
+            sys.exit(f"FAIL: mpirun -n {processes} result differs from one process")
+        with open(os.path.join(mpi_out, "result.json")) as f:
+            if f.read() != single_result:
+                sys.exit(f"FAIL: result.json differs between mpirun -n {processes} and one process")
 
 if __name__ == "__main__":
     case, cli, src, work = sys.argv[1:5]
