@@ -143,6 +143,9 @@ QWidget* PrsWorkspace::buildResults()
     loads->addWidget(screwMap_);
     loads->addWidget(nutMap_);
     loads->addWidget(loadPlots);
+    loads->setStretchFactor(0, 1);
+    loads->setStretchFactor(1, 1);
+    loads->setStretchFactor(2, 2);
     tabs_->addTab(loads, tr("Loads"));
 
     auto* stiffness = new QSplitter(Qt::Horizontal, tabs_);

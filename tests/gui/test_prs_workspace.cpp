@@ -2,7 +2,8 @@
 // the thread surfaces as helicoid meshes (screw, five rollers, nut: tens of thousands of
 // triangles each, not cylinders) and one marker per loaded contact; the heat maps carry the
 // core's loads (they add up to the axial load); a section plane cuts the meshes; a bad edit
-// marks the field it names; the report is a valid PDF.
+// marks the field it names; the report is a valid PDF; a long Monte Carlo shows progress
+// and stops on Cancel.
 #include "HeatMapView.h"
 #include "PlotView.h"
 #include "SceneRenderer.h"
@@ -14,6 +15,7 @@
 
 #include <QApplication>
 #include <QFile>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTabWidget>
@@ -62,6 +64,7 @@ class TestPrsWorkspace : public QObject
 private slots:
     void publishedExampleRunsAndShowsTheThreads();
     void badEditMarksTheField();
+    void monteCarloShowsProgressAndCancels();
 };
 
 void TestPrsWorkspace::publishedExampleRunsAndShowsTheThreads()
@@ -130,10 +133,19 @@ void TestPrsWorkspace::publishedExampleRunsAndShowsTheThreads()
     QVERIFY(pdf.size() > 100000);
     if (const QByteArray shot = qgetenv("VERSTAK_SCREENSHOT"); !shot.isEmpty())
     {
+        // Every result tab next to the screenshot (shot_tab1.png …), to look at.
+        const QString path = QString::fromLocal8Bit(shot);
+        for (int tab = 1; tab < workspace.tabs()->count(); ++tab)
+        {
+            workspace.tabs()->setCurrentIndex(tab);
+            QTest::qWait(300);
+            workspace.grab().save(QString(path).replace(QStringLiteral(".png"), QStringLiteral("_tab%1.png").arg(tab)));
+        }
         workspace.setSection(1);
         workspace.tabs()->setCurrentIndex(0);
         QTest::qWait(1500);
-        workspace.grab().save(QString::fromLocal8Bit(shot));
+        workspace.grab().save(path);
+        QFile::copy(report, QString(path).replace(QStringLiteral(".png"), QStringLiteral(".pdf")));
     }
 }
 
@@ -151,6 +163,29 @@ void TestPrsWorkspace::badEditMarksTheField()
     workspace.undoStack()->undo();
     QCOMPARE(count->value(), 5);
     QVERIFY(count->styleSheet().isEmpty());
+}
+
+void TestPrsWorkspace::monteCarloShowsProgressAndCancels()
+{
+    PrsWorkspace workspace;
+    workspace.show();
+    verstak::Json study = example("standard_published.json");
+    study["monte_carlo"]["samples"] = 4500; // about half a minute: it must stop on Cancel well before
+    workspace.loadStudy(study, QStringLiteral("standard_published.json"));
+    QSignalSpy progress(workspace.taskRunner(), &TaskRunner::progressChanged);
+    QSignalSpy cancelled(workspace.taskRunner(), &TaskRunner::cancelled);
+    workspace.runStudy();
+    // Progress moves on within the Monte Carlo (not only at its start and end).
+    QTRY_VERIFY_WITH_TIMEOUT(std::any_of(progress.cbegin(), progress.cend(),
+                                         [](const QList<QVariant>& args) {
+                                             const double f = args.at(0).toDouble();
+                                             return f > 0.0 && f < 1.0;
+                                         }),
+                             60000);
+    workspace.taskRunner()->cancel();
+    QTRY_COMPARE_WITH_TIMEOUT(cancelled.count(), 1, 30000);
+    QVERIFY(!workspace.taskRunner()->isRunning());
+    QVERIFY(!workspace.hasOutput());
 }
 
 int main(int argc, char** argv)
