@@ -6,6 +6,7 @@
 #include "ins/run.h"
 #include "lamps/run.h"
 #include "plasma/run.h"
+#include "prs/run.h"
 #include "sdre/run.h"
 
 namespace verstak {
@@ -13,7 +14,7 @@ namespace verstak {
 const std::vector<Domain>& domains()
 {
     static const std::vector<Domain> all = {sdre::domain(), lamps::domain(), dock::domain(), cluster::domain(),
-                                               column::domain(), plasma::domain(), ins::domain()};
+                                               column::domain(), plasma::domain(), prs::domain(), ins::domain()};
     return all;
 }
 

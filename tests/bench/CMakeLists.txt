@@ -45,6 +45,12 @@ add_executable(bench_plasma bench_plasma.cpp)
 target_link_libraries(bench_plasma PRIVATE verstak_core verstak_warnings)
 target_compile_definitions(bench_plasma PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# PRS: contact-point solves/s against SciPy's least_squares (LM), equilibrium solves/s with
+# rigid and elastic bodies, Monte Carlo samples/s on 1 and 2 threads.
+add_executable(bench_prs bench_prs.cpp)
+target_link_libraries(bench_prs PRIVATE verstak_core verstak_warnings)
+target_compile_definitions(bench_prs PRIVATE VERSTAK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # INS: steps/s of every estimator on the article's simulation vs a NumPy KF peer,
 # run as: bench_ins [--python-peer tests/bench/ins_numpy.py]
 add_executable(bench_ins bench_ins.cpp)

@@ -33,6 +33,13 @@ foreach(case run short bad)
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-plasma_${case})
   set_tests_properties(cli.plasma_${case} PROPERTIES LABELS cli TIMEOUT 900)
 endforeach()
+# PRS: `prs run` on the published standard PRS, bad input, mpirun -n 2 and -n 3 = one process.
+foreach(case published bad_input mpi)
+  add_test(NAME cli.prs_${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_prs.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-prs_${case})
+  set_tests_properties(cli.prs_${case} PROPERTIES LABELS cli TIMEOUT 900 SKIP_RETURN_CODE 77)
+endforeach()
 # INS: the article's set-up, bad input, the Monte Carlo split under mpirun (77 = no mpirun).
 foreach(case ins_article ins_bad_input ins_mpi)
   add_test(NAME cli.${case}
