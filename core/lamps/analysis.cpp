@@ -86,6 +86,20 @@ LampAnalysis analyzeLamp(const Spectrum& spectrum, const Electrical& electrical,
     else if (electrical.powerW || electrical.voltageV || electrical.currentA)
         a.notes.push_back("no power factor: it needs all of P, U and I");
 
+    try
+    {
+        a.photon = photonQuantities(spectrum, electrical.powerW);
+        if (!spectrum.isAbsolute())
+            a.notes.push_back("relative spectrum: PPF, the band photon fluxes and µmol/J need an absolute spectrum "
+                              "(or a measured luminous or radiant flux to scale it); fractions and PPFD/klx are given");
+        else if (!electrical.powerW)
+            a.notes.push_back("no PPF efficacy: the measured power P is not given");
+    }
+    catch (const NumericError& e)
+    {
+        a.notes.push_back(std::string("no photon quantities: ") + e.what());
+    }
+
     if (options.renderColours)
     {
         std::optional<Spectrum> reference;
@@ -131,7 +145,7 @@ Json analysisJson(const LampAnalysis& a)
         note += (note.empty() ? "" : "; ") + std::string("dominant_wavelength_nm is a complementary wavelength (purple side)");
     note += (note.empty() ? "" : "; ") + std::string("CCT/Duv by Ohno 2013; dominant wavelength against ") +
             whitePointName(a.white);
-    return {
+    Json result = {
         {"x", a.xy.x},
         {"y", a.xy.y},
         {"u_prime", a.uvPrime.u},
@@ -149,6 +163,18 @@ Json analysisJson(const LampAnalysis& a)
         {"power_factor", optionalNumber(a.powerFactor)},
         {"note", note},
     };
+    const auto& bands = photonBands();
+    const PhotonQuantities* q = a.photon ? &*a.photon : nullptr;
+    result["ppf_umol_per_s"] = q ? optionalNumber(q->ppfUmolPerS) : Json(nullptr);
+    for (std::size_t b = 0; b < bands.size(); ++b)
+    {
+        result[std::string(bands[b].id) + "_umol_per_s"] = q ? optionalNumber(q->bandUmolPerS[b]) : Json(nullptr);
+        result[std::string(bands[b].id) + "_fraction"] = q ? Json(q->bandFraction[b]) : Json(nullptr);
+    }
+    result["par_fraction"] = q ? Json(q->parFraction) : Json(nullptr);
+    result["ppf_efficacy_umol_per_J"] = q ? optionalNumber(q->ppfEfficacyUmolPerJ) : Json(nullptr);
+    result["ppfd_per_klx"] = q ? optionalNumber(q->ppfdPerKlx) : Json(nullptr);
+    return result;
 }
 
 } // namespace verstak::lamps

@@ -7,6 +7,7 @@
 #include "lamps/appearance.h"
 #include "lamps/colorimetry.h"
 #include "lamps/cri.h"
+#include "lamps/photon.h"
 #include "lamps/spectrum.h"
 #include "lamps/tm30.h"
 
@@ -15,6 +16,18 @@
 #include <vector>
 
 namespace verstak::lamps {
+
+/// The ranges a lamp's electrical data and measured fluxes may take (study fields, CLI
+/// options and the editor alike): from an indicator LED to a stadium floodlight.
+struct ValueRange
+{
+    double lo, hi;
+};
+inline constexpr ValueRange kPowerRangeW{1e-3, 1e5};
+inline constexpr ValueRange kVoltageRangeV{0.1, 1e5};
+inline constexpr ValueRange kCurrentRangeA{1e-6, 1e4};
+inline constexpr ValueRange kLuminousFluxRangeLm{1e-3, 1e7};
+inline constexpr ValueRange kRadiantFluxRangeW{1e-6, 1e5};
 
 /// Measured electrical quantities of the lamp (any of them may be missing).
 struct Electrical
@@ -45,6 +58,7 @@ struct LampAnalysis
     std::optional<double> fluxLm;
     std::optional<double> efficacyLmPerW;
     std::optional<double> powerFactor;
+    std::optional<PhotonQuantities> photon; ///< PPF, bands, µmol/J, PPFD per klx
     std::string colourReference;   ///< the illuminant the test colours are compared with
     std::vector<RenderedColour> colours;
     std::vector<std::string> notes;
@@ -61,7 +75,9 @@ double powerFactorOf(double powerW, double voltageV, double currentA);
 
 /// The result.json of "lamps analyze": exactly x, y, u_prime, v_prime, cct_K, duv, Ra, R
 /// (R1…R14), Rf, Rg, dominant_wavelength_nm, purity, flux_lm, efficacy_lm_per_W,
-/// power_factor (null where not available) and note.
+/// power_factor, the photon quantities ppf_umol_per_s, blue/green/red/far_red_umol_per_s,
+/// blue/green/red/far_red_fraction, par_fraction, ppf_efficacy_umol_per_J,
+/// ppfd_per_klx (null where not available) and note.
 Json analysisJson(const LampAnalysis& analysis);
 
 } // namespace verstak::lamps

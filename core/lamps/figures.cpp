@@ -30,6 +30,19 @@ std::string orDash(const std::optional<double>& value, int decimals)
     return value ? fixed(*value, decimals) : "—";
 }
 
+/// "F2 · B 19 % G 50 % R 29 % FR 2 %": the photon shares of the 400–780 nm flux.
+std::string labelWithFractions(const LampAnalysis& lamp)
+{
+    std::string label = lampLabel(lamp);
+    if (!lamp.photon)
+        return label;
+    static const char* const shortNames[4] = {"B", "G", "R", "FR"};
+    label += " ·";
+    for (std::size_t b = 0; b < 4; ++b)
+        label += std::string(" ") + shortNames[b] + " " + fixed(100.0 * lamp.photon->bandFraction[b], 0) + " %";
+    return label;
+}
+
 } // namespace
 
 std::string lampLabel(const LampAnalysis& lamp)
@@ -73,13 +86,91 @@ Figure spectrumFigure(const std::vector<const LampAnalysis*>& lamps)
     {
         const Spectrum& s = lamps[k]->spectrum;
         const double peak = s.maxValue();
-        Series series{lampLabel(*lamps[k]), s.wavelengths(), {}, colourFor(k), false, false};
+        Series series{labelWithFractions(*lamps[k]), s.wavelengths(), {}, colourFor(k), false, false};
         for (double v : s.values())
             series.y.push_back(v / peak);
         figure.series.push_back(std::move(series));
     }
     requireFinite(figure);
     return figure;
+}
+
+bool anyAbsolute(const std::vector<const LampAnalysis*>& lamps)
+{
+    return std::any_of(lamps.begin(), lamps.end(), [](const LampAnalysis* a) { return a->spectrum.isAbsolute(); });
+}
+
+namespace {
+
+/// One series per absolute lamp (in the lamps' colours), values from `value(W/nm, λ)`.
+template <typename Value>
+Figure absoluteFigure(const std::vector<const LampAnalysis*>& lamps, Figure figure, Value value)
+{
+    for (std::size_t k = 0; k < lamps.size(); ++k)
+    {
+        const Spectrum& s = lamps[k]->spectrum;
+        if (!s.isAbsolute())
+            continue;
+        Series series{labelWithFractions(*lamps[k]), s.wavelengths(), {}, colourFor(k), false, false};
+        for (std::size_t i = 0; i < s.size(); ++i)
+            series.y.push_back(value(s.values()[i], s.wavelengths()[i]));
+        figure.series.push_back(std::move(series));
+    }
+    requireFinite(figure);
+    return figure;
+}
+
+} // namespace
+
+Figure absoluteSpectrumFigure(const std::vector<const LampAnalysis*>& lamps)
+{
+    return absoluteFigure(lamps,
+                          {"spectrum_absolute", "Spectral radiant flux of the lamps with an absolute spectrum",
+                           "wavelength λ, nm", "Φe,λ, W/nm", {}, false, false},
+                          [](double watts, double) { return watts; });
+}
+
+Figure photonSpectrumFigure(const std::vector<const LampAnalysis*>& lamps)
+{
+    return absoluteFigure(lamps,
+                          {"photon_spectrum", "Spectral photon flux of the lamps with an absolute spectrum", "wavelength λ, nm",
+                           "photon flux, µmol s⁻¹ nm⁻¹", {}, false, false},
+                          [](double watts, double nm) { return spectralPhotonFlux(watts, nm); });
+}
+
+Table photonTable(const std::vector<const LampAnalysis*>& lamps)
+{
+    // Headers without digits, so that the GUI can translate them (the ranges are in the README
+    // and the summary table).
+    Table table{"photosynthetic",
+                "Photosynthetic photon quantities (PPF: the photon flux of the PAR range)",
+                {"lamp", "PPF, µmol/s", "blue (B), µmol/s", "green (G), µmol/s", "red (R), µmol/s",
+                 "far-red (FR), µmol/s", "B : G : R : FR, %", "PPF efficacy, µmol/J", "PPFD per klx, µmol m⁻² s⁻¹",
+                 "flux, lm", "efficacy, lm/W"},
+                {},
+                true};
+    for (const auto* lamp : lamps)
+    {
+        std::vector<std::string> row = {lampLabel(*lamp)};
+        const PhotonQuantities* q = lamp->photon ? &*lamp->photon : nullptr;
+        row.push_back(q ? orDash(q->ppfUmolPerS, 2) : "—");
+        for (std::size_t b = 0; b < 4; ++b)
+            row.push_back(q ? orDash(q->bandUmolPerS[b], 2) : "—");
+        std::string shares = "—";
+        if (q)
+        {
+            shares.clear();
+            for (std::size_t b = 0; b < 4; ++b)
+                shares += (b ? " : " : "") + fixed(100.0 * q->bandFraction[b], 1);
+        }
+        row.push_back(shares);
+        row.push_back(q ? orDash(q->ppfEfficacyUmolPerJ, 3) : "—");
+        row.push_back(q ? orDash(q->ppfdPerKlx, 2) : "—");
+        row.push_back(orDash(lamp->fluxLm, 1));
+        row.push_back(orDash(lamp->efficacyLmPerW, 2));
+        table.rows.push_back(std::move(row));
+    }
+    return table;
 }
 
 Figure criBarsFigure(const std::vector<const LampAnalysis*>& lamps)
@@ -278,6 +369,19 @@ Table summaryTable(const LampAnalysis& lamp)
         lamp.spectrum.isAbsolute() ? "683 lm/W · Σ Φe,λ V(λ) Δλ" : "relative spectrum: no flux");
     row("efficacy", lamp.efficacyLmPerW ? fixed(*lamp.efficacyLmPerW, 2) + " lm/W" : "—", "flux / measured P");
     row("power factor", orDash(lamp.powerFactor, 4), "P / (U·I)");
+    const PhotonQuantities* q = lamp.photon ? &*lamp.photon : nullptr;
+    row("PPF", q && q->ppfUmolPerS ? fixed(*q->ppfUmolPerS, 3) + " µmol/s" : "—",
+        "photon flux 400–700 nm (E = h·c/λ, CODATA 2018)");
+    for (std::size_t b = 0; b < photonBands().size(); ++b)
+        row(photonBands()[b].label,
+            q ? (q->bandUmolPerS[b] ? fixed(*q->bandUmolPerS[b], 3) + " µmol/s, " : std::string()) +
+                    fixed(100.0 * q->bandFraction[b], 1) + " %"
+              : "—",
+            "share of the 400–780 nm photon flux");
+    row("PPF efficacy", q && q->ppfEfficacyUmolPerJ ? fixed(*q->ppfEfficacyUmolPerJ, 3) + " µmol/J" : "—",
+        "PPF / measured P");
+    row("PPFD per klx", q && q->ppfdPerKlx ? fixed(*q->ppfdPerKlx, 2) + " µmol m⁻² s⁻¹" : "—",
+        "a lux meter reading E_v in klx × this = PPFD under this lamp");
     row("peak wavelength", fixed(lamp.spectrum.peakWavelength(), 1) + " nm", "");
     for (const auto& note : lamp.notes)
         row("note", "", note);

@@ -11,8 +11,22 @@
 namespace verstak::lamps {
 
 /// "spectrum": each lamp normalised to its peak, with the CIE 1931 x̄ ȳ z̄ (scaled by
-/// 1/max z̄ so that all lie in [0, 1]) dashed behind them.
+/// 1/max z̄ so that all lie in [0, 1]) dashed behind them. Each lamp's legend entry
+/// carries its band photon shares ("· B 19 % G 50 % R 29 % FR 2 %"); the tab shades the
+/// bands behind the spectrum figures (photonBands()).
 Figure spectrumFigure(const std::vector<const LampAnalysis*>& lamps);
+
+/// True when at least one lamp has an absolute spectrum (W/nm), so the two figures below
+/// have something to show.
+bool anyAbsolute(const std::vector<const LampAnalysis*>& lamps);
+/// "spectrum_absolute": spectral radiant flux Φe,λ in W/nm of the absolute lamps.
+Figure absoluteSpectrumFigure(const std::vector<const LampAnalysis*>& lamps);
+/// "photon_spectrum": spectral photon flux in µmol s⁻¹ nm⁻¹ of the absolute lamps.
+Figure photonSpectrumFigure(const std::vector<const LampAnalysis*>& lamps);
+
+/// "photosynthetic": PPF, band fluxes and fractions, µmol/J, PPFD per klx, next to the
+/// luminous flux and efficacy.
+Table photonTable(const std::vector<const LampAnalysis*>& lamps);
 
 /// "cri_bars": R1…R14 as bars (one outline polyline per lamp, grouped side by side) with
 /// the values as markers on top.

@@ -276,7 +276,7 @@ Spectrum parseSpectrumText(const std::string& bytes, const std::string& source, 
             throw InputError(where(it->number), "the value is not a finite number (\"" + clipForMessage(it->cells[valueColumn]) + "\")");
         if (*wavelength <= 0.0)
             throw InputError(where(it->number), "the wavelength " + formatNumber(*wavelength) + " nm is not positive");
-        wavelengths.push_back(*wavelength);
+        wavelengths.push_back(options.wavelengthsInMicrometres ? 1000.0 * *wavelength : *wavelength);
         values.push_back(*value);
         lineNumbers.push_back(it->number);
     }
@@ -305,7 +305,7 @@ Spectrum parseSpectrumText(const std::string& bytes, const std::string& source, 
     const double lowest = wavelengths.front(), highest = wavelengths.back();
     if (highest < 10.0)
         throw InputError(where(lineNumbers.back()), "wavelengths " + formatNumber(lowest) + "…" + formatNumber(highest) +
-                                                        " look like µm: the first column must be in nm");
+                                                        " look like µm: the first column must be in nm (or say the wavelengths are in µm)");
     if (lowest > kMinimumCoverageStartNm || highest < kMinimumCoverageEndNm)
         throw InputError(source, "the wavelength range " + formatNumber(lowest) + "–" + formatNumber(highest) +
                                      " nm is too narrow: at least 400–700 nm is needed (380–780 nm for CIE 13.3 "
@@ -360,6 +360,8 @@ Spectrum parseSpectrumText(const std::string& bytes, const std::string& source, 
 
     Spectrum spectrum(std::move(wavelengths), std::move(values), unit,
                       std::filesystem::path(source).stem().string());
+    if (options.wavelengthsInMicrometres)
+        notes.push_back("wavelengths read in µm and converted to nm");
     notes.insert(notes.begin(), "imported from " + source + " (" + std::to_string(spectrum.size()) + " samples, " +
                                     formatNumber(lowest) + "–" + formatNumber(highest) + " nm, data from line " +
                                     std::to_string(lineNumbers.front()) + ")");

@@ -22,6 +22,8 @@ struct ImportOptions
     /// Force the unit; by default W/nm (or mW/nm, µW/nm, nW/nm) is recognised in the
     /// header or metadata, anything else is relative.
     std::optional<SpectrumUnit> unit;
+    /// The unit of the wavelength column: nm (default) or µm (multiplied by 1000).
+    bool wavelengthsInMicrometres = false;
 };
 
 /// The shortest range a spectrum must cover; CIE 13.3 and TM-30 want 380–780 nm, and a

@@ -31,20 +31,73 @@ std::string methodsText()
 
 } // namespace
 
+namespace {
+
+/// "--name VALUE" as a number in `range`; nullopt when the option is not given.
+std::optional<double> optionNumber(const std::map<std::string, std::string>& options, const std::string& name,
+                                   ValueRange range)
+{
+    const auto it = options.find(name);
+    if (it == options.end())
+        return std::nullopt;
+    const std::string& text = it->second;
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+        throw InputError("--" + name, "expected a number, found '" + text + "'");
+    if (!(value >= range.lo && value <= range.hi))
+        throw InputError("--" + name, "expected " + formatNumber(range.lo) + "…" + formatNumber(range.hi) + ", found " +
+                                          formatNumber(value, 17));
+    return value;
+}
+
+} // namespace
+
 Electrical electricalFromOptions(const std::map<std::string, std::string>& options)
 {
-    auto read = [&](const std::string& name) -> std::optional<double> {
-        const auto it = options.find(name);
-        if (it == options.end())
-            return std::nullopt;
-        const std::string& text = it->second;
-        double value = 0.0;
-        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || !(value > 0))
-            throw InputError("--" + name, "expected a positive number, found '" + text + "'");
-        return value;
-    };
-    return {read("power"), read("voltage"), read("current")};
+    return {optionNumber(options, "power", kPowerRangeW), optionNumber(options, "voltage", kVoltageRangeV),
+            optionNumber(options, "current", kCurrentRangeA)};
+}
+
+ImportOptions importOptionsFromOptions(const std::map<std::string, std::string>& options)
+{
+    ImportOptions import;
+    if (const auto column = optionNumber(options, "column", {1, 1000}))
+    {
+        if (*column != std::floor(*column))
+            throw InputError("--column", "expected a whole column number, found " + formatNumber(*column));
+        import.valueColumn = static_cast<std::size_t>(*column);
+    }
+    if (const auto it = options.find("wavelength-unit"); it != options.end())
+    {
+        if (it->second == "um" || it->second == "µm")
+            import.wavelengthsInMicrometres = true;
+        else if (it->second != "nm")
+            throw InputError("--wavelength-unit", "expected nm or um, found '" + it->second + "'");
+    }
+    if (const auto it = options.find("unit"); it != options.end())
+    {
+        if (it->second == "relative")
+            import.unit = SpectrumUnit::Relative;
+        else if (it->second == "W/nm")
+            import.unit = SpectrumUnit::WattsPerNanometre;
+        else
+            throw InputError("--unit", "expected relative or W/nm, found '" + it->second + "'");
+    }
+    return import;
+}
+
+Spectrum scaledByOptions(const Spectrum& spectrum, const std::map<std::string, std::string>& options)
+{
+    const auto flux = optionNumber(options, "flux", kLuminousFluxRangeLm);
+    const auto radiant = optionNumber(options, "radiant-flux", kRadiantFluxRangeW);
+    if (flux && radiant)
+        throw InputError("--radiant-flux", "give --flux or --radiant-flux, not both");
+    if (flux)
+        return scaledToLuminousFlux(spectrum, *flux);
+    if (radiant)
+        return scaledToRadiantFlux(spectrum, *radiant);
+    return spectrum;
 }
 
 RunOutput makeAnalyzeOutput(const LampAnalysis& a, const std::string& input)
@@ -64,8 +117,12 @@ RunOutput makeAnalyzeOutput(const LampAnalysis& a, const std::string& input)
     out.result = analysisJson(a);
     out.warnings = a.warnings;
     const std::vector<const LampAnalysis*> one = {&a};
-    out.figures = {spectrumFigure(one), criBarsFigure(one), chromaticityFigure(one), colourVectorFigure(one)};
-    out.tables = {summaryTable(a), rValuesTable(one), tm30BinsTable(a), testColoursTable(one), spectrumDataTable(a)};
+    out.figures = {spectrumFigure(one)};
+    if (anyAbsolute(one))
+        out.figures.insert(out.figures.end(), {absoluteSpectrumFigure(one), photonSpectrumFigure(one)});
+    out.figures.insert(out.figures.end(), {criBarsFigure(one), chromaticityFigure(one), colourVectorFigure(one)});
+    out.tables = {summaryTable(a),      photonTable(one),        rValuesTable(one), tm30BinsTable(a),
+                  testColoursTable(one), spectrumDataTable(a)};
     return out;
 }
 
@@ -240,8 +297,11 @@ RunOutput makeRunOutput(const Study& study, const StudyResult& result)
 
     if (!analyses.empty())
     {
-        out.figures = {spectrumFigure(analyses), chromaticityFigure(analyses), criBarsFigure(analyses),
-                       colourVectorFigure(analyses)};
+        out.figures = {spectrumFigure(analyses)};
+        if (anyAbsolute(analyses))
+            out.figures.insert(out.figures.end(), {absoluteSpectrumFigure(analyses), photonSpectrumFigure(analyses)});
+        out.figures.insert(out.figures.end(),
+                           {chromaticityFigure(analyses), criBarsFigure(analyses), colourVectorFigure(analyses)});
         Table comparison{"comparison", "Lamps side by side",
                          {"lamp", "x", "y", "u'", "v'", "CCT, K", "Duv", "Ra", "Rf", "Rg", "dominant λ, nm", "purity",
                           "flux, lm", "efficacy, lm/W", "cos φ"},
@@ -260,6 +320,7 @@ RunOutput makeRunOutput(const Study& study, const StudyResult& result)
                  opt(a->powerFactor, 4)});
         }
         out.tables.push_back(std::move(comparison));
+        out.tables.push_back(photonTable(analyses));
         out.tables.push_back(rValuesTable(analyses));
         if (study.renderColours)
             out.tables.push_back(testColoursTable(analyses));
@@ -287,14 +348,17 @@ Domain domain()
     analyze.name = "analyze";
     analyze.usage = "SPECTRUM.csv";
     analyze.summary = "import a measured spectrum (CSV/TSV/text, W/nm or relative) and compute x y, u' v', CCT/Duv, "
-                      "dominant wavelength, CIE 13.3 Ra/R1–R14, TM-30 Rf/Rg, flux, efficacy (--power) and power factor "
-                      "(--power --voltage --current)";
+                      "dominant wavelength, CIE 13.3 Ra/R1–R14, TM-30 Rf/Rg, flux, efficacy (--power), power factor "
+                      "(--power --voltage --current) and the photon quantities: PPF 400–700 nm, blue/green/red/far-red "
+                      "bands, µmol/J, PPFD per klx (--flux LM or --radiant-flux W scale a relative spectrum; --column N, "
+                      "--wavelength-unit nm|um, --unit relative|W/nm for the import, column 1 by default)";
     analyze.inputIsStudy = false;
-    analyze.options = {"power", "voltage", "current"};
+    analyze.options = {"power", "voltage", "current", "flux", "radiant-flux", "column", "wavelength-unit", "unit"};
     analyze.run = [](const CommandInput& in, Progress& progress) {
         const Electrical electrical = electricalFromOptions(in.options);
+        const ImportOptions import = importOptionsFromOptions(in.options);
         progress.report(0.0, "importing " + toValidUtf8(in.path));
-        const Spectrum spectrum = importSpectrum(in.path);
+        const Spectrum spectrum = scaledByOptions(importSpectrum(in.path, import), in.options);
         progress.report(0.2, "analysing the spectrum");
         const LampAnalysis analysis = analyzeLamp(spectrum, electrical);
         progress.report(0.9, "building figures");

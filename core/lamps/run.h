@@ -25,8 +25,12 @@ StudyResult runStudy(const Study& study, Progress& progress);
 RunOutput makeRunOutput(const Study& study, const StudyResult& result);
 
 /// "--power 21.19" etc. read into Electrical; InputError("--power", …) when not a
-/// positive number.
+/// number in its range (kPowerRangeW …).
 Electrical electricalFromOptions(const std::map<std::string, std::string>& options);
+/// "--column N", "--wavelength-unit nm|um", "--unit relative|W/nm".
+ImportOptions importOptionsFromOptions(const std::map<std::string, std::string>& options);
+/// The spectrum scaled by "--flux LM" or "--radiant-flux W" (unchanged without either).
+Spectrum scaledByOptions(const Spectrum& spectrum, const std::map<std::string, std::string>& options);
 
 /// The "lamps" entry of the domain registry.
 Domain domain();

@@ -63,17 +63,10 @@ PrintedNumber positivePrinted(const JsonField& row, const std::string& key)
     return n;
 }
 
-double positiveNumber(const JsonField& field)
-{
-    const double v = field.number();
-    if (!(v > 0))
-        field.fail("must be positive");
-    return v;
-}
-
 LampSource parseSource(const JsonField& field, const std::filesystem::path& folder)
 {
-    rejectUnknownFields(field, {"cie", "file", "column", "column_name", "unit", "model", "planckian_K", "daylight_K"});
+    rejectUnknownFields(field, {"cie", "file", "column", "column_name", "unit", "wavelength_unit", "model",
+                                "planckian_K", "daylight_K", "scale_to_flux_lm", "scale_to_radiant_W"});
     int kinds = 0;
     for (const char* key : {"cie", "file", "model", "planckian_K", "daylight_K"})
         kinds += field.has(key) ? 1 : 0;
@@ -108,6 +101,14 @@ LampSource parseSource(const JsonField& field, const std::filesystem::path& fold
         }
         if (auto name = field.optional("column_name"))
             source.import.valueColumnName = name->string();
+        if (auto unit = field.optional("wavelength_unit"))
+        {
+            const std::string text = unit->string();
+            if (text == "um" || text == "µm")
+                source.import.wavelengthsInMicrometres = true;
+            else if (text != "nm")
+                unit->fail("expected \"nm\" or \"um\", found \"" + clipForMessage(text) + "\"");
+        }
         if (auto unit = field.optional("unit"))
         {
             const std::string text = unit->string();
@@ -117,6 +118,16 @@ LampSource parseSource(const JsonField& field, const std::filesystem::path& fold
                 source.import.unit = SpectrumUnit::WattsPerNanometre;
             else
                 unit->fail("expected \"relative\" or \"W/nm\"");
+        }
+        // Read the file now, so that a wrong column or unit is refused as an edit of this
+        // field (the editor's validation), not only when the study runs.
+        try
+        {
+            (void)importSpectrum(source.resolvedFile, source.import);
+        }
+        catch (const InputError& e)
+        {
+            field.fail(e.what());
         }
     }
     else if (field.has("model"))
@@ -135,8 +146,14 @@ LampSource parseSource(const JsonField& field, const std::filesystem::path& fold
         if (!planck && (source.temperatureK < 4000.0 || source.temperatureK > 25000.0))
             t.fail("CIE daylight is defined for 4000…25000 K");
     }
+    if (field.has("scale_to_flux_lm") && field.has("scale_to_radiant_W"))
+        field["scale_to_radiant_W"].fail("give scale_to_flux_lm or scale_to_radiant_W, not both");
+    if (auto f = field.optional("scale_to_flux_lm"))
+        source.scaleToFluxLm = f->numberIn(kLuminousFluxRangeLm.lo, kLuminousFluxRangeLm.hi);
+    if (auto f = field.optional("scale_to_radiant_W"))
+        source.scaleToRadiantW = f->numberIn(kRadiantFluxRangeW.lo, kRadiantFluxRangeW.hi);
     if (source.kind != LampSource::Kind::File)
-        for (const char* key : {"column", "column_name", "unit"})
+        for (const char* key : {"column", "column_name", "unit", "wavelength_unit"})
             if (field.has(key))
                 field[key].fail("only applies to a spectrum file");
     return source;
@@ -229,11 +246,11 @@ Study parseStudy(const Json& json, const std::string& source)
                 lamp["name"].fail("'" + entry.name + "' is used by two lamps");
             entry.source = parseSource(lamp["spectrum"], folder);
             if (auto f = lamp.optional("power_W"))
-                entry.electrical.powerW = positiveNumber(*f);
+                entry.electrical.powerW = f->numberIn(kPowerRangeW.lo, kPowerRangeW.hi);
             if (auto f = lamp.optional("voltage_V"))
-                entry.electrical.voltageV = positiveNumber(*f);
+                entry.electrical.voltageV = f->numberIn(kVoltageRangeV.lo, kVoltageRangeV.hi);
             if (auto f = lamp.optional("current_A"))
-                entry.electrical.currentA = positiveNumber(*f);
+                entry.electrical.currentA = f->numberIn(kCurrentRangeA.lo, kCurrentRangeA.hi);
             study.lamps.push_back(std::move(entry));
         }
     if (auto article = root.optional("article"))
@@ -273,6 +290,10 @@ Spectrum loadSpectrum(const LampEntry& lamp)
         spectrum = daylight(s.temperatureK);
         break;
     }
+    if (s.scaleToFluxLm)
+        spectrum = scaledToLuminousFlux(spectrum, *s.scaleToFluxLm);
+    else if (s.scaleToRadiantW)
+        spectrum = scaledToRadiantFlux(spectrum, *s.scaleToRadiantW);
     spectrum.setName(lamp.name);
     return spectrum;
 }

@@ -4,8 +4,10 @@
 //
 // {"verstak": 1, "domain": "lamps", "name": "...", "description": "...",
 //  "white_point": "E" | "D65", "render_colours": true,
-//  "lamps": [{"name": "...", "spectrum": {"cie": "F2"} | {"file": "a.csv", "column": 1}
+//  "lamps": [{"name": "...", "spectrum": {"cie": "F2"} | {"file": "a.csv", "column": 1,
+//                                                  "wavelength_unit": "nm" | "um", "unit": "relative" | "W/nm"}
 //                                        | {"model": {...}} | {"planckian_K": 3000} | {"daylight_K": 6500},
+//                          (any of them, optionally: "scale_to_flux_lm": 609.24 | "scale_to_radiant_W": 4.1)
 //             "power_W": 15.2, "voltage_V": 220, "current_A": 0.1166}],
 //  "article": {"citation": "...",
 //              "declared":   [{"lamp", "power_W", "flux_lm", "Ra", "cct_K", "life_h", "base"}],
@@ -44,6 +46,9 @@ struct LampSource
     ImportOptions import;
     LampModel model;
     double temperatureK = 0.0;
+    /// Scale the spectrum to W/nm by a measured luminous or radiant flux (at most one).
+    std::optional<double> scaleToFluxLm;
+    std::optional<double> scaleToRadiantW;
 };
 
 struct LampEntry

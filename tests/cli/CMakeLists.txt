@@ -50,3 +50,10 @@ foreach(case ins_article ins_bad_input ins_mpi)
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
 endforeach()
+# Lamps: photon quantities (PPF, bands, µmol/J, PPFD per klx) against closed forms.
+foreach(case line blackbody options article)
+  add_test(NAME cli.lamps_photon_${case}
+           COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_lamps.py ${case} $<TARGET_FILE:verstak-cli>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-lamps_photon_${case})
+  set_tests_properties(cli.lamps_photon_${case} PROPERTIES LABELS cli TIMEOUT 600)
+endforeach()

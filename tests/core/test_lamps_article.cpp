@@ -113,7 +113,7 @@ TEST(LampsArticle, RunTheArticleStudy)
     Progress progress;
     const StudyResult result = runStudy(study, progress);
     EXPECT_DOUBLE_EQ(progress.fraction(), 1.0);
-    ASSERT_EQ(result.lamps.size(), 3u);
+    ASSERT_EQ(result.lamps.size(), 5u);
     const RunOutput out = makeRunOutput(study, result);
     expectNoNonFinite(out);
     const Json& flagged = out.result["article"]["flagged"];
@@ -122,13 +122,47 @@ TEST(LampsArticle, RunTheArticleStudy)
     std::set<std::string> tables;
     for (const auto& t : out.tables)
         tables.insert(t.id);
-    for (const char* id : {"comparison", "r_values", "test_colours", "article_table1", "article_table2", "article_table3",
-                           "article_declared_vs_measured", "article_checks"})
+    for (const char* id : {"comparison", "photosynthetic", "r_values", "test_colours", "article_table1", "article_table2",
+                           "article_table3", "article_declared_vs_measured", "article_checks"})
         EXPECT_TRUE(tables.contains(id)) << id;
-    // The stand-ins are the CIE lamps: their numbers are the published ones.
-    EXPECT_NEAR(out.result["lamps"][0]["Rf"].get<double>(), 80.6, 0.05);
-    EXPECT_TRUE(out.result["lamps"][2]["model"].get<bool>());
-    EXPECT_NE(out.result["lamps"][2]["note"].get<std::string>().find("MODEL"), std::string::npos);
+    std::set<std::string> figures;
+    for (const auto& f : out.figures)
+        figures.insert(f.id);
+    EXPECT_TRUE(figures.contains("spectrum_absolute"));
+    EXPECT_TRUE(figures.contains("photon_spectrum"));
+
+    // Every lamp is scaled to its Table 3 flux and carries its Table 2 P, U, I.
+    const Json& lamps = out.result["lamps"];
+    ASSERT_EQ(lamps.size(), 5u);
+    for (std::size_t i = 0; i < lamps.size(); ++i)
+    {
+        const auto& printedFlux = study.article->lighting[i].fluxLm;
+        const auto& electrical = study.article->electrical[i];
+        ASSERT_TRUE(printedFlux);
+        EXPECT_NEAR(lamps[i]["flux_lm"].get<double>(), printedFlux->value, 1e-9) << i;
+        EXPECT_NEAR(lamps[i]["efficacy_lm_per_W"].get<double>(), printedFlux->value / electrical.powerW.value, 1e-9);
+        EXPECT_NEAR(lamps[i]["power_factor"].get<double>(),
+                    electrical.powerW.value / (electrical.voltageV.value * electrical.currentA.value), 1e-12);
+        const double ppf = lamps[i]["ppf_umol_per_s"].get<double>();
+        EXPECT_NEAR(lamps[i]["ppf_efficacy_umol_per_J"].get<double>(), ppf / electrical.powerW.value, 1e-12);
+        EXPECT_NEAR(ppf, printedFlux->value * lamps[i]["ppfd_per_klx"].get<double>() / 1000.0, 1e-9 * ppf);
+    }
+    // The two 765 lamps share the CIE F1 shape: the same PPFD per klx, PPF in the ratio of
+    // their fluxes.
+    EXPECT_NEAR(lamps[2]["ppfd_per_klx"].get<double>(), lamps[3]["ppfd_per_klx"].get<double>(), 1e-12);
+    EXPECT_NEAR(lamps[2]["ppf_umol_per_s"].get<double>() / lamps[3]["ppf_umol_per_s"].get<double>(), 609.24 / 602.94,
+                1e-12);
+    // Blue and red photons carry few lumens: per lux, the blue/red aquarium model gives
+    // more photosynthetic photons than the halophosphate lamps.
+    EXPECT_GT(lamps[0]["ppfd_per_klx"].get<double>(), lamps[2]["ppfd_per_klx"].get<double>());
+    EXPECT_GT(lamps[0]["ppfd_per_klx"].get<double>(), lamps[4]["ppfd_per_klx"].get<double>());
+    // The stand-ins are the CIE lamps: their numbers are the published ones (F1: Rf 80.6).
+    EXPECT_NEAR(lamps[2]["Rf"].get<double>(), 80.6, 0.05);
+    for (std::size_t i : {0u, 1u})
+    {
+        EXPECT_TRUE(lamps[i]["model"].get<bool>());
+        EXPECT_NE(lamps[i]["note"].get<std::string>().find("MODEL"), std::string::npos);
+    }
 }
 
 TEST(LampsArticle, FSeriesVersusModelStudy)
@@ -169,7 +203,8 @@ TEST(LampsAnalyze, ResultHasExactlyTheDocumentedFields)
     ASSERT_TRUE(analyze);
     EXPECT_FALSE(analyze->inputIsStudy);
     EXPECT_EQ(analyze->usage, "SPECTRUM.csv");
-    EXPECT_EQ(analyze->options, (std::vector<std::string>{"power", "voltage", "current"}));
+    EXPECT_EQ(analyze->options, (std::vector<std::string>{"power", "voltage", "current", "flux", "radiant-flux",
+                                                          "column", "wavelength-unit", "unit"}));
     ASSERT_TRUE(findCommand(d, "run"));
     EXPECT_TRUE(findCommand(d, "run")->inputIsStudy);
 
@@ -185,11 +220,19 @@ TEST(LampsAnalyze, ResultHasExactlyTheDocumentedFields)
         keys.insert(item.key());
     EXPECT_EQ(keys, (std::set<std::string>{"x", "y", "u_prime", "v_prime", "cct_K", "duv", "Ra", "R", "Rf", "Rg",
                                            "dominant_wavelength_nm", "purity", "flux_lm", "efficacy_lm_per_W",
-                                           "power_factor", "note"}));
+                                           "power_factor", "note", "ppf_umol_per_s", "blue_umol_per_s",
+                                           "green_umol_per_s", "red_umol_per_s", "far_red_umol_per_s",
+                                           "blue_fraction", "green_fraction", "red_fraction", "far_red_fraction",
+                                           "par_fraction", "ppf_efficacy_umol_per_J", "ppfd_per_klx"}));
     const double flux = 683.0 * 0.01 * 106.8569171011719;
     EXPECT_NEAR(out.result["flux_lm"].get<double>(), flux, 1e-6);
     EXPECT_NEAR(out.result["efficacy_lm_per_W"].get<double>(), flux / 10.0, 1e-6);
     EXPECT_NEAR(out.result["power_factor"].get<double>(), 10.0 / 22.0, 1e-12);
+    // 0.01 W/nm: PPF = Φ (700² − 400²)/2 nm² · 1e-9 m/nm / (h c N_A) · 1e6 µmol.
+    const double ppf = 0.01 * (700.0 * 700.0 - 400.0 * 400.0) / 2.0 * 1e-9 / (6.62607015e-34 * 299792458.0) /
+                       6.02214076e23 * 1e6;
+    EXPECT_NEAR(out.result["ppf_umol_per_s"].get<double>(), ppf, 1e-12 * ppf);
+    EXPECT_NEAR(out.result["ppf_efficacy_umol_per_J"].get<double>(), ppf / 10.0, 1e-12 * ppf);
     EXPECT_EQ(out.result["R"].size(), 14u);
     // Equal-energy light: x ≈ y ≈ 1/3 (the CMF sums differ in the 4th digit), so against
     // E its purity is almost 0.
@@ -199,7 +242,8 @@ TEST(LampsAnalyze, ResultHasExactlyTheDocumentedFields)
     std::set<std::string> figures;
     for (const auto& f : out.figures)
         figures.insert(f.id);
-    EXPECT_EQ(figures, (std::set<std::string>{"spectrum", "cri_bars", "chromaticity", "tm30_cvg"}));
+    EXPECT_EQ(figures, (std::set<std::string>{"spectrum", "spectrum_absolute", "photon_spectrum", "cri_bars",
+                                              "chromaticity", "tm30_cvg"}));
     for (const auto& f : out.figures)
     {
         if (f.id == "chromaticity")
@@ -213,6 +257,7 @@ TEST(LampsAnalyze, ResultHasExactlyTheDocumentedFields)
         tables.insert(t.id);
     EXPECT_TRUE(tables.contains("summary"));
     EXPECT_TRUE(tables.contains("r_values"));
+    EXPECT_TRUE(tables.contains("photosynthetic"));
 }
 
 TEST(LampsAnalyze, RelativeSpectrumHasNoFluxAndSaysSo)
