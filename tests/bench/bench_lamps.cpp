@@ -1,6 +1,8 @@
 // bench_lamps: time the full analysis of a 1 nm lamp spectrum — CCT/Duv, CIE 13.3 Ra and
-// R1…R14, TM-30 Rf/Rg — for one spectrum and for a batch, and run the NumPy peer
-// (tests/bench/lamps_numpy.py) on the very same spectra in the same run.
+// R1…R14, TM-30 Rf/Rg and the photon quantities (PAR share, PPFD per klx) — for one
+// spectrum and for a batch, and run the NumPy peer (tests/bench/lamps_numpy.py) on the
+// very same spectra in the same run. The chain without the photon quantities is timed
+// too, so their cost shows next to the rest.
 //
 //   bench_lamps [--python-peer tests/bench/lamps_numpy.py] [--python EXE] [--min-time S]
 //               [--batch N]
@@ -13,6 +15,7 @@
 #include "lamps/colorimetry.h"
 #include "lamps/cri.h"
 #include "lamps/illuminants.h"
+#include "lamps/photon.h"
 #include "lamps/tm30.h"
 
 #include <algorithm>
@@ -30,11 +33,11 @@ namespace {
 
 struct Numbers
 {
-    double cct = 0, duv = 0, Ra = 0, R9 = 0, Rf = 0, Rg = 0;
+    double cct = 0, duv = 0, Ra = 0, R9 = 0, Rf = 0, Rg = 0, par = 0, ppfdPerKlx = 0;
 };
 
-/// The chain being timed: tristimulus → CCT (Ohno 2013) → CIE 13.3 → TM-30.
-Numbers analyse(const Spectrum& spectrum)
+/// The chain being timed: tristimulus → CCT (Ohno 2013) → CIE 13.3 → TM-30 → photons.
+Numbers analyse(const Spectrum& spectrum, bool photons = true)
 {
     Numbers n;
     const auto cct = cctOhno2013(uv1960(tristimulus(spectrum)));
@@ -48,7 +51,30 @@ Numbers analyse(const Spectrum& spectrum)
     const Tm30Result t = tm30(spectrum);
     n.Rf = t.Rf;
     n.Rg = t.Rg;
+    if (photons)
+    {
+        const PhotonQuantities q = photonQuantities(spectrum, std::nullopt);
+        n.par = q.parFraction;
+        n.ppfdPerKlx = *q.ppfdPerKlx;
+    }
     return n;
+}
+
+/// Seconds per analysis of `spectrum`, repeated for at least `minTime` s.
+double timeSingle(const Spectrum& spectrum, double minTime, bool photons)
+{
+    using Clock = std::chrono::steady_clock;
+    int runs = 0;
+    const auto start = Clock::now();
+    double elapsed = 0.0;
+    while (elapsed < minTime || runs < 3)
+    {
+        volatile double sink = analyse(spectrum, photons).Rf;
+        (void)sink;
+        ++runs;
+        elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    }
+    return elapsed / runs;
 }
 
 std::vector<Spectrum> makeSpectra(int batch)
@@ -134,17 +160,13 @@ int main(int argc, char** argv)
     const Numbers first = analyse(spectra.front()); // also builds the cached tables
 
     using Clock = std::chrono::steady_clock;
-    int runs = 0;
-    const auto start = Clock::now();
-    double elapsed = 0.0;
-    while (elapsed < minTime || runs < 3)
+    // Interleaved, so a change of the machine's load hits both variants alike.
+    double single = 0.0, withoutPhotons = 0.0;
+    for (int round = 0; round < 3; ++round)
     {
-        volatile double sink = analyse(spectra.front()).Rf;
-        (void)sink;
-        ++runs;
-        elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+        withoutPhotons += timeSingle(spectra.front(), minTime / 3, false) / 3;
+        single += timeSingle(spectra.front(), minTime / 3, true) / 3;
     }
-    const double single = elapsed / runs;
     const auto batchStart = Clock::now();
     for (std::size_t k = 1; k < spectra.size(); ++k)
     {
@@ -181,6 +203,9 @@ int main(int argc, char** argv)
     std::printf("%-22s %9s %9s %7s %7s %7s %7s %12s %12s\n", "# implementation", "CCT, K", "Duv", "Ra", "R9", "Rf", "Rg",
                 "µs/spectrum", "spectra/s");
     row("Verstak C++", first, single, batch / batchSeconds);
+    std::printf("# photon quantities: PAR share %.6f, PPFD %.4f µmol m⁻² s⁻¹ per klx; the chain without them "
+                "%.1f µs, so they add %.1f %%\n",
+                first.par, first.ppfdPerKlx, withoutPhotons * 1e6, 100.0 * (single / withoutPhotons - 1.0));
     if (!peerOutput.empty())
     {
         try
@@ -191,9 +216,12 @@ int main(int argc, char** argv)
             const std::string name = "NumPy " + j["numpy"].get<std::string>();
             row(name.c_str(), n, j["seconds_per_spectrum"].get<double>(),
                 j["batch_spectra"].get<double>() / j["batch_seconds"].get<double>());
-            std::printf("# speed-up of C++ over NumPy: %.1f× per spectrum; |ΔRa| = %.2g, |ΔRf| = %.2g, |ΔCCT| = %.2g K\n",
+            std::printf("# speed-up of C++ over NumPy: %.1f× per spectrum; |ΔRa| = %.2g, |ΔRf| = %.2g, |ΔCCT| = %.2g K, "
+                        "|ΔPAR share| = %.2g, |ΔPPFD/klx| = %.2g\n",
                         j["seconds_per_spectrum"].get<double>() / single, std::abs(n.Ra - first.Ra),
-                        std::abs(n.Rf - first.Rf), std::abs(n.cct - first.cct));
+                        std::abs(n.Rf - first.Rf), std::abs(n.cct - first.cct),
+                        std::abs(f["par_fraction"].get<double>() - first.par),
+                        std::abs(f["ppfd_per_klx"].get<double>() - first.ppfdPerKlx));
         }
         catch (const std::exception& e)
         {

@@ -214,24 +214,37 @@ def tm30(t, spd, T):
     return rf(dE.mean()), 100 * area(at) / area(ar)
 
 
-def analyse(t, spd):
+UMOL_PER_J_NM = 1e-9 / (6.62607015e-34 * 299792458.0) / 6.02214076e23 * 1e6  # CODATA 2018
+
+
+def photons(nm, spd, Y):
+    """Photon shares of the 400–780 nm flux and PPFD per klx: ∫ Φ λ dλ exact for Φ linear
+    between samples (Simpson per interval), the bands' edges on the 1 nm grid."""
+    a, b, fa, fb = nm[:-1], nm[1:], spd[:-1], spd[1:]
+    seg = (b - a) / 6 * (fa * a + (fa + fb) * (a + b) + fb * b)
+    band = lambda lo, hi: seg[(a >= lo) & (b <= hi)].sum()
+    par, total = band(400, 700), band(400, 780)
+    return {"par_fraction": float(par / total), "ppfd_per_klx": float(1000 * UMOL_PER_J_NM * par / (683.0 * Y))}
+
+
+def analyse(t, spd, nm):
     XYZ = spd @ t.cmf2
     T, duv = cct_ohno(t, uv60(XYZ))
     Ra, R = cri(t, spd, T)
     Rf, Rg = tm30(t, spd, T)
     return {"cct_K": float(T), "duv": float(duv), "Ra": float(Ra), "R": [float(r) for r in R],
-            "Rf": float(Rf), "Rg": float(Rg)}
+            "Rf": float(Rf), "Rg": float(Rg), **photons(nm, spd, XYZ[1])}
 
 
 def main():
     folder, spectra_path, min_time = sys.argv[1], sys.argv[2], float(sys.argv[3])
     t = Tables(folder)
-    _, spectra = load(spectra_path)
-    first = analyse(t, spectra[:, 0])
+    nm, spectra = load(spectra_path)
+    first = analyse(t, spectra[:, 0], nm)
     # Single spectrum, repeated until min_time has passed.
     runs, start = 0, time.perf_counter()
     while True:
-        analyse(t, spectra[:, 0])
+        analyse(t, spectra[:, 0], nm)
         runs += 1
         elapsed = time.perf_counter() - start
         if elapsed >= min_time and runs >= 3:
@@ -239,7 +252,7 @@ def main():
     single = elapsed / runs
     start = time.perf_counter()
     for k in range(spectra.shape[1]):
-        analyse(t, spectra[:, k])
+        analyse(t, spectra[:, k], nm)
     batch = time.perf_counter() - start
     print(json.dumps({"numpy": np.__version__, "first": first, "seconds_per_spectrum": single,
                       "batch_spectra": spectra.shape[1], "batch_seconds": batch}))
