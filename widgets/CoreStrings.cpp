@@ -208,7 +208,16 @@ namespace {
     QT_TRANSLATE_NOOP("core", "true gyro drift"), // core/ins/figures.cpp
     QT_TRANSLATE_NOOP("core", "true − estimate"), // core/ins/figures.cpp
     QT_TRANSLATE_NOOP("core", "velocity error δV"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPF / measured P"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPF efficacy"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPF efficacy, µmol/J"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPF, µmol/s"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPFD per klx"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPFD per klx, µmol m⁻² s⁻¹"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Photosynthetic photon quantities (PPF: the photon flux of the PAR range)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "Rhs,hj (rad)"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Spectral photon flux of the lamps with an absolute spectrum"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Spectral radiant flux of the lamps with an absolute spectrum"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' / C'ref (normalised)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' ref"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' test"), // core/lamps/figures.cpp
@@ -217,13 +226,16 @@ namespace {
     QT_TRANSLATE_NOOP("core", "b' test"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "complementary wavelength"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "dominant wavelength"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "efficacy, lm/W"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "excitation purity"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "flux / measured P"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "flux, lm"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "hue angle"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "luminous flux"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "method / note"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "out of sRGB gamut"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "peak wavelength"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "photon flux, µmol s⁻¹ nm⁻¹"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "power factor"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "relative spectral power"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "relative spectrum: no flux"), // core/lamps/figures.cpp
@@ -255,9 +267,7 @@ namespace {
     QT_TRANSLATE_NOOP("core", "dominant λ, nm"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "efficacy declared, lm/W"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "efficacy measured (flux/P), lm/W"), // core/lamps/run.cpp
-    QT_TRANSLATE_NOOP("core", "efficacy, lm/W"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "flux measured / declared"), // core/lamps/run.cpp
-    QT_TRANSLATE_NOOP("core", "flux, lm"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "life, h"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "note"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "Amplitude spectrum of each state (its last record)"), // core/plasma/run.cpp

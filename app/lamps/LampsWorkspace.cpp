@@ -1,7 +1,9 @@
 #include "lamps/LampsWorkspace.h"
 
 #include "ResultsView.h"
+#include "PlotView.h"
 #include "lamps/ColourPerceptionPanel.h"
+#include "lamps/PhotonBandShading.h"
 #include "shell/StudyFile.h"
 
 #include <QCheckBox>
@@ -13,6 +15,9 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QLineEdit>
+#include <QLocale>
+#include <QSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -26,6 +31,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 
 namespace {
 
@@ -146,6 +152,7 @@ QWidget* LampsWorkspace::buildEditor()
     sourceDetails_->setForegroundRole(QPalette::PlaceholderText);
     lampLayout->addWidget(sourceDetails_);
     column->addWidget(lampBox);
+    column->addWidget(buildLampDataBox(panel));
 
     auto* optionsBox = new QGroupBox(tr("Options"), panel);
     auto* optionsForm = new QFormLayout(optionsBox);
@@ -181,6 +188,90 @@ QWidget* LampsWorkspace::buildEditor()
         commitIfValid(edited, on ? tr("Render test colours") : tr("Do not render test colours"));
     });
     return panel;
+}
+
+QGroupBox* LampsWorkspace::buildLampDataBox(QWidget* parent)
+{
+    lampData_ = new QGroupBox(tr("Selected lamp — measured data"), parent);
+    auto* form = new QFormLayout(lampData_);
+    auto numberEdit = [this](const char* name, const QString& placeholder, const QString& tip) {
+        auto* edit = new QLineEdit(lampData_);
+        edit->setObjectName(QLatin1String(name));
+        edit->setPlaceholderText(placeholder);
+        edit->setToolTip(tip);
+        return edit;
+    };
+    power_ = numberEdit("lampPower", tr("not measured"), tr("Active electrical power P drawn by the lamp (with its ballast), W"));
+    voltage_ = numberEdit("lampVoltage", tr("not measured"), tr("Supply voltage U, V (RMS)"));
+    current_ = numberEdit("lampCurrent", tr("not measured"), tr("Supply current I, A (RMS)"));
+    powerFactor_ = new QLabel(lampData_);
+    powerFactor_->setObjectName(QStringLiteral("lampPowerFactor"));
+    form->addRow(tr("Power P, W"), power_);
+    form->addRow(tr("Voltage U, V"), voltage_);
+    form->addRow(tr("Current I, A"), current_);
+    form->addRow(tr("Power factor"), powerFactor_);
+    const std::pair<QLineEdit*, const char*> electrical[] = {{power_, "power_W"}, {voltage_, "voltage_V"}, {current_, "current_A"}};
+    for (const auto& [edit, field] : electrical)
+        connect(edit, &QLineEdit::editingFinished, this, [this, edit = edit, field = QLatin1String(field)] {
+            if (!updating_ && edit->isModified())
+                setLampNumber(lamps_->currentRow(), field, edit->text());
+        });
+
+    scaleKind_ = new QComboBox(lampData_);
+    scaleKind_->setObjectName(QStringLiteral("lampScale"));
+    scaleKind_->addItem(tr("as given (relative or W/nm)"), QString());
+    scaleKind_->addItem(tr("to a measured luminous flux, lm"), QStringLiteral("scale_to_flux_lm"));
+    scaleKind_->addItem(tr("to a measured radiant flux, W"), QStringLiteral("scale_to_radiant_W"));
+    scaleKind_->setToolTip(tr("A relative spectrum becomes absolute (W/nm) when scaled to the flux a sphere or "
+                              "goniophotometer measured: then PPF, µmol/J and luminous flux are known"));
+    scaleValue_ = numberEdit("lampScaleValue", tr("measured flux"), tr("The measured luminous (lm) or radiant (W) flux"));
+    form->addRow(tr("Scale spectrum"), scaleKind_);
+    form->addRow(tr("Measured flux"), scaleValue_);
+    connect(scaleKind_, &QComboBox::activated, this, [this] {
+        const QString field = scaleKind_->currentData().toString();
+        scaleValue_->setEnabled(!field.isEmpty());
+        if (field.isEmpty() || !scaleValue_->text().trimmed().isEmpty())
+            setLampScale(lamps_->currentRow(), field, scaleValue_->text());
+        else
+            scaleValue_->setFocus(); // the scale applies once the measured value is entered
+    });
+    connect(scaleValue_, &QLineEdit::editingFinished, this, [this] {
+        if (!updating_ && scaleValue_->isModified() && !scaleKind_->currentData().toString().isEmpty())
+            setLampScale(lamps_->currentRow(), scaleKind_->currentData().toString(), scaleValue_->text());
+    });
+
+    importBox_ = new QGroupBox(tr("Spectrum file import"), lampData_);
+    auto* importForm = new QFormLayout(importBox_);
+    column_ = new QSpinBox(importBox_);
+    column_->setObjectName(QStringLiteral("importColumn"));
+    column_->setRange(1, 1000);
+    column_->setToolTip(tr("The column holding the values (the wavelengths are column 0)"));
+    wavelengthUnit_ = new QComboBox(importBox_);
+    wavelengthUnit_->setObjectName(QStringLiteral("importWavelengthUnit"));
+    wavelengthUnit_->addItem(tr("nm"), QStringLiteral("nm"));
+    wavelengthUnit_->addItem(tr("µm"), QStringLiteral("um"));
+    valueUnit_ = new QComboBox(importBox_);
+    valueUnit_->setObjectName(QStringLiteral("importUnit"));
+    valueUnit_->addItem(tr("from the file's header (W/nm, mW/nm … or relative)"), QString());
+    valueUnit_->addItem(tr("relative"), QStringLiteral("relative"));
+    valueUnit_->addItem(tr("W/nm"), QStringLiteral("W/nm"));
+    importForm->addRow(tr("Value column"), column_);
+    importForm->addRow(tr("Wavelengths in"), wavelengthUnit_);
+    importForm->addRow(tr("Values"), valueUnit_);
+    form->addRow(importBox_);
+    connect(column_, &QSpinBox::editingFinished, this, [this] {
+        if (!updating_)
+            setImportOption(lamps_->currentRow(), QStringLiteral("column"), column_->value() == 1 ? QVariant() : QVariant(column_->value()));
+    });
+    connect(wavelengthUnit_, &QComboBox::activated, this, [this] {
+        const QString unit = wavelengthUnit_->currentData().toString();
+        setImportOption(lamps_->currentRow(), QStringLiteral("wavelength_unit"), unit == QLatin1String("nm") ? QVariant() : QVariant(unit));
+    });
+    connect(valueUnit_, &QComboBox::activated, this, [this] {
+        const QString unit = valueUnit_->currentData().toString();
+        setImportOption(lamps_->currentRow(), QStringLiteral("unit"), unit.isEmpty() ? QVariant() : QVariant(unit));
+    });
+    return lampData_;
 }
 
 verstak::Json LampsWorkspace::newStudy() const
@@ -315,6 +406,89 @@ bool LampsWorkspace::setWhitePoint(const QString& white)
     return commitIfValid(edited, tr("White point %1").arg(white));
 }
 
+std::optional<double> LampsWorkspace::parseNumberText(const QString& text, const QString& what)
+{
+    // A decimal point, or a decimal comma as Russian users write it (never a digit group).
+    QString plain = text.trimmed();
+    if (!plain.contains(QLatin1Char('.')))
+        plain.replace(QLatin1Char(','), QLatin1Char('.'));
+    bool ok = false;
+    const double value = QLocale::c().toDouble(plain, &ok);
+    if (!ok || !std::isfinite(value))
+    {
+        rejectEdit(tr("%1: “%2” is not a number").arg(what, text.trimmed().left(40)));
+        return std::nullopt;
+    }
+    return value;
+}
+
+bool LampsWorkspace::setLampNumber(int index, const QString& field, const QString& text)
+{
+    verstak::Json edited = study();
+    if (index < 0 || index >= static_cast<int>(edited.value("lamps", verstak::Json::array()).size()))
+        return false;
+    verstak::Json& lamp = edited["lamps"][static_cast<std::size_t>(index)];
+    const QString name = QString::fromStdString(lamp.value("name", std::string()));
+    const std::string key = field.toStdString();
+    if (text.trimmed().isEmpty())
+    {
+        if (!lamp.contains(key))
+            return true;
+        lamp.erase(key);
+        return commitIfValid(edited, tr("Clear %1 of %2").arg(field, name));
+    }
+    const auto value = parseNumberText(text, QStringLiteral("lamps[%1].%2").arg(index).arg(field));
+    if (!value)
+        return false;
+    lamp[key] = *value;
+    return commitIfValid(edited, tr("Set %1 of %2 to %3").arg(field, name, text.trimmed()));
+}
+
+bool LampsWorkspace::setLampScale(int index, const QString& field, const QString& text)
+{
+    verstak::Json edited = study();
+    if (index < 0 || index >= static_cast<int>(edited.value("lamps", verstak::Json::array()).size()))
+        return false;
+    verstak::Json& lamp = edited["lamps"][static_cast<std::size_t>(index)];
+    const QString name = QString::fromStdString(lamp.value("name", std::string()));
+    verstak::Json& spectrum = lamp["spectrum"];
+    const bool had = spectrum.contains("scale_to_flux_lm") || spectrum.contains("scale_to_radiant_W");
+    spectrum.erase("scale_to_flux_lm");
+    spectrum.erase("scale_to_radiant_W");
+    if (field.isEmpty())
+        return !had || commitIfValid(edited, tr("Use the spectrum of %1 as given").arg(name));
+    const auto value = parseNumberText(text, QStringLiteral("lamps[%1].spectrum.%2").arg(index).arg(field));
+    if (!value)
+        return false;
+    spectrum[field.toStdString()] = *value;
+    return commitIfValid(edited, tr("Scale %1 to %2 %3")
+                                     .arg(name, text.trimmed(),
+                                          field == QLatin1String("scale_to_flux_lm") ? tr("lm") : tr("W")));
+}
+
+bool LampsWorkspace::setImportOption(int index, const QString& key, const QVariant& value)
+{
+    verstak::Json edited = study();
+    if (index < 0 || index >= static_cast<int>(edited.value("lamps", verstak::Json::array()).size()))
+        return false;
+    verstak::Json& lamp = edited["lamps"][static_cast<std::size_t>(index)];
+    verstak::Json& spectrum = lamp["spectrum"];
+    const std::string k = key.toStdString();
+    if (!value.isValid())
+    {
+        if (!spectrum.contains(k))
+            return true;
+        spectrum.erase(k);
+    }
+    else if (value.typeId() == QMetaType::Int)
+        spectrum[k] = value.toInt();
+    else
+        spectrum[k] = value.toString().toStdString();
+    if (edited == study())
+        return true; // e.g. the column spin box left without a change
+    return commitIfValid(edited, tr("Import option %1 of %2").arg(key, QString::fromStdString(lamp.value("name", std::string()))));
+}
+
 bool LampsWorkspace::eventFilter(QObject* watched, QEvent* event)
 {
     // Spectrum files dropped on the lamp list are imported (study files still go to the
@@ -407,11 +581,56 @@ void LampsWorkspace::showSelectedSource()
     else if (spectrum.contains("daylight_K"))
         text = tr("Spectrum: CIE daylight at %1 K").arg(spectrum["daylight_K"].get<double>());
     sourceDetails_->setText(text);
+    showSelectedLampData();
+}
+
+void LampsWorkspace::showSelectedLampData()
+{
+    const verstak::Json lamps = study().value("lamps", verstak::Json::array());
+    const int row = lamps_->currentRow();
+    const bool selected = row >= 0 && row < static_cast<int>(lamps.size());
+    lampData_->setEnabled(selected);
+    const verstak::Json lamp = selected ? lamps[static_cast<std::size_t>(row)] : verstak::Json::object();
+    const verstak::Json spectrum = lamp.value("spectrum", verstak::Json::object());
+    const bool wasUpdating = updating_;
+    updating_ = true;
+    auto number = [&](const verstak::Json& object, const char* key) {
+        return object.contains(key) && object[key].is_number() ? QLocale().toString(object[key].get<double>(), 'g', 10)
+                                                               : QString();
+    };
+    power_->setText(number(lamp, "power_W"));
+    voltage_->setText(number(lamp, "voltage_V"));
+    current_->setText(number(lamp, "current_A"));
+    for (QLineEdit* edit : {power_, voltage_, current_})
+        edit->setModified(false);
+    if (lamp.contains("power_W") && lamp.contains("voltage_V") && lamp.contains("current_A"))
+        powerFactor_->setText(tr("λ = P/(U·I) = %1")
+                                  .arg(QLocale().toString(lamp["power_W"].get<double>() /
+                                                              (lamp["voltage_V"].get<double>() * lamp["current_A"].get<double>()),
+                                                          'f', 4)));
+    else
+        powerFactor_->setText(tr("needs P, U and I"));
+    const QString scale = spectrum.contains("scale_to_flux_lm")    ? QStringLiteral("scale_to_flux_lm")
+                          : spectrum.contains("scale_to_radiant_W") ? QStringLiteral("scale_to_radiant_W")
+                                                                    : QString();
+    scaleKind_->setCurrentIndex(std::max(scaleKind_->findData(scale), 0));
+    scaleValue_->setText(scale.isEmpty() ? QString() : number(spectrum, scale.toLatin1().constData()));
+    scaleValue_->setEnabled(!scale.isEmpty());
+    scaleValue_->setModified(false);
+    const bool file = spectrum.contains("file");
+    importBox_->setVisible(file);
+    column_->setValue(spectrum.contains("column") && spectrum["column"].is_number_integer() ? spectrum["column"].get<int>() : 1);
+    const QString wavelengthUnit = QString::fromStdString(spectrum.value("wavelength_unit", std::string("nm")));
+    wavelengthUnit_->setCurrentIndex(std::max(wavelengthUnit_->findData(wavelengthUnit == QLatin1String("µm") ? QStringLiteral("um") : wavelengthUnit), 0));
+    valueUnit_->setCurrentIndex(std::max(valueUnit_->findData(QString::fromStdString(spectrum.value("unit", std::string()))), 0));
+    updating_ = wasUpdating;
 }
 
 void LampsWorkspace::showOutput(const verstak::RunOutput& output)
 {
     results_->setOutput(output);
+    for (const char* id : {"spectrum", "spectrum_absolute", "photon_spectrum"})
+        shadePhotonBands(results_->plot(QLatin1String(id)));
     const auto colours = std::find_if(output.tables.begin(), output.tables.end(),
                                       [](const verstak::Table& t) { return t.id == "test_colours"; });
     if (colours != output.tables.end())

@@ -6,10 +6,15 @@
 
 #include "shell/Workspace.h"
 
+#include <optional>
+
 class ColourPerceptionPanel;
 class QCheckBox;
 class QComboBox;
+class QGroupBox;
 class QLabel;
+class QLineEdit;
+class QSpinBox;
 class QListWidget;
 class QListWidgetItem;
 class QPushButton;
@@ -37,6 +42,15 @@ public:
     bool moveLamp(int from, int to);
     bool renameLamp(int index, const QString& name);
     bool setWhitePoint(const QString& white);
+    /// A lamp's electrical datum ("power_W", "voltage_V", "current_A") from the text of an
+    /// editor (point or the locale's decimal comma); empty text removes it.
+    bool setLampNumber(int index, const QString& field, const QString& text);
+    /// Scale the lamp's spectrum to W/nm by a measured "scale_to_flux_lm" or
+    /// "scale_to_radiant_W"; an empty `field` keeps the spectrum as given.
+    bool setLampScale(int index, const QString& field, const QString& text);
+    /// An import option of a file lamp: "column" (int), "wavelength_unit" ("nm", "um"),
+    /// "unit" ("relative", "W/nm"); an invalid QVariant removes the option.
+    bool setImportOption(int index, const QString& key, const QVariant& value);
 
 protected:
     bool runsOnLoad() const override { return true; }
@@ -50,6 +64,10 @@ private:
     void importDialog();
     void updateButtons();
     void showSelectedSource();
+    QGroupBox* buildLampDataBox(QWidget* parent);
+    void showSelectedLampData();
+    /// The numeric text of an editor as a number, or nullopt with the reason shown.
+    std::optional<double> parseNumberText(const QString& text, const QString& what);
     /// `wanted`, or "wanted (2)", "wanted (3)"… if another lamp already has that name.
     QString uniqueLampName(const QString& wanted) const;
     /// The path to store for a spectrum file: relative to the study's folder when the
@@ -63,6 +81,17 @@ private:
     QPushButton* up_;
     QPushButton* down_;
     QLabel* sourceDetails_;
+    QGroupBox* lampData_;
+    QLineEdit* power_;
+    QLineEdit* voltage_;
+    QLineEdit* current_;
+    QLabel* powerFactor_;
+    QComboBox* scaleKind_;
+    QLineEdit* scaleValue_;
+    QGroupBox* importBox_;
+    QSpinBox* column_;
+    QComboBox* wavelengthUnit_;
+    QComboBox* valueUnit_;
     QComboBox* whitePoint_;
     QCheckBox* renderColours_;
     ResultsView* results_;

@@ -144,9 +144,8 @@ Table photonTable(const std::vector<const LampAnalysis*>& lamps)
     // and the summary table).
     Table table{"photosynthetic",
                 "Photosynthetic photon quantities (PPF: the photon flux of the PAR range)",
-                {"lamp", "PPF, µmol/s", "blue (B), µmol/s", "green (G), µmol/s", "red (R), µmol/s",
-                 "far-red (FR), µmol/s", "B : G : R : FR, %", "PPF efficacy, µmol/J", "PPFD per klx, µmol m⁻² s⁻¹",
-                 "flux, lm", "efficacy, lm/W"},
+                {"lamp", "PPF, µmol/s", "B : G : R : FR, %", "PPF efficacy, µmol/J", "PPFD per klx, µmol m⁻² s⁻¹",
+                 "flux, lm", "efficacy, lm/W", "Ra"},
                 {},
                 true};
     for (const auto* lamp : lamps)
@@ -154,8 +153,6 @@ Table photonTable(const std::vector<const LampAnalysis*>& lamps)
         std::vector<std::string> row = {lampLabel(*lamp)};
         const PhotonQuantities* q = lamp->photon ? &*lamp->photon : nullptr;
         row.push_back(q ? orDash(q->ppfUmolPerS, 2) : "—");
-        for (std::size_t b = 0; b < 4; ++b)
-            row.push_back(q ? orDash(q->bandUmolPerS[b], 2) : "—");
         std::string shares = "—";
         if (q)
         {
@@ -168,6 +165,7 @@ Table photonTable(const std::vector<const LampAnalysis*>& lamps)
         row.push_back(q ? orDash(q->ppfdPerKlx, 2) : "—");
         row.push_back(orDash(lamp->fluxLm, 1));
         row.push_back(orDash(lamp->efficacyLmPerW, 2));
+        row.push_back(lamp->cri ? fixed(lamp->cri->Ra, 1) : "—");
         table.rows.push_back(std::move(row));
     }
     return table;

@@ -24,8 +24,8 @@ Figure absoluteSpectrumFigure(const std::vector<const LampAnalysis*>& lamps);
 /// "photon_spectrum": spectral photon flux in µmol s⁻¹ nm⁻¹ of the absolute lamps.
 Figure photonSpectrumFigure(const std::vector<const LampAnalysis*>& lamps);
 
-/// "photosynthetic": PPF, band fluxes and fractions, µmol/J, PPFD per klx, next to the
-/// luminous flux and efficacy.
+/// "photosynthetic": PPF, the band shares, µmol/J, PPFD per klx, next to the luminous flux,
+/// efficacy and Ra (the band fluxes in µmol/s are in result.json and the summary).
 Table photonTable(const std::vector<const LampAnalysis*>& lamps);
 
 /// "cri_bars": R1…R14 as bars (one outline polyline per lamp, grouped side by side) with

@@ -242,5 +242,172 @@
         <source>This run has no lamps, so there are no test colours to show.</source>
         <translation>В этом расчёте нет ламп, поэтому показывать образцы цвета не для чего.</translation>
     </message>
+    <message>
+        <source>Selected lamp — measured data</source>
+        <translation>Выбранная лампа — измеренные данные</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>не измерено</translation>
+    </message>
+    <message>
+        <source>Active electrical power P drawn by the lamp (with its ballast), W</source>
+        <translation>Активная электрическая мощность P, потребляемая лампой (с пускорегулирующим аппаратом), Вт</translation>
+    </message>
+    <message>
+        <source>Supply voltage U, V (RMS)</source>
+        <translation>Напряжение питания U, В (действующее)</translation>
+    </message>
+    <message>
+        <source>Supply current I, A (RMS)</source>
+        <translation>Ток питания I, А (действующий)</translation>
+    </message>
+    <message>
+        <source>Power P, W</source>
+        <translation>Мощность P, Вт</translation>
+    </message>
+    <message>
+        <source>Voltage U, V</source>
+        <translation>Напряжение U, В</translation>
+    </message>
+    <message>
+        <source>Current I, A</source>
+        <translation>Ток I, А</translation>
+    </message>
+    <message>
+        <source>Power factor</source>
+        <translation>Коэффициент мощности</translation>
+    </message>
+    <message>
+        <source>as given (relative or W/nm)</source>
+        <translation>как задан (относительный или Вт/нм)</translation>
+    </message>
+    <message>
+        <source>to a measured luminous flux, lm</source>
+        <translation>по измеренному световому потоку, лм</translation>
+    </message>
+    <message>
+        <source>to a measured radiant flux, W</source>
+        <translation>по измеренному потоку излучения, Вт</translation>
+    </message>
+    <message>
+        <source>A relative spectrum becomes absolute (W/nm) when scaled to the flux a sphere or goniophotometer measured: then PPF, µmol/J and luminous flux are known</source>
+        <translation>Относительный спектр становится абсолютным (Вт/нм), если его масштабировать по потоку, измеренному фотометрическим шаром или гониофотометром: тогда известны PPF, мкмоль/Дж и световой поток</translation>
+    </message>
+    <message>
+        <source>measured flux</source>
+        <translation>измеренный поток</translation>
+    </message>
+    <message>
+        <source>The measured luminous (lm) or radiant (W) flux</source>
+        <translation>Измеренный световой (лм) или энергетический (Вт) поток</translation>
+    </message>
+    <message>
+        <source>Scale spectrum</source>
+        <translation>Масштаб спектра</translation>
+    </message>
+    <message>
+        <source>Measured flux</source>
+        <translation>Измеренный поток</translation>
+    </message>
+    <message>
+        <source>Spectrum file import</source>
+        <translation>Импорт файла спектра</translation>
+    </message>
+    <message>
+        <source>The column holding the values (the wavelengths are column 0)</source>
+        <translation>Столбец со значениями (длины волн — столбец 0)</translation>
+    </message>
+    <message>
+        <source>nm</source>
+        <translation>нм</translation>
+    </message>
+    <message>
+        <source>µm</source>
+        <translation>мкм</translation>
+    </message>
+    <message>
+        <source>from the file&apos;s header (W/nm, mW/nm … or relative)</source>
+        <translation>по заголовку файла (Вт/нм, мВт/нм … или относительные)</translation>
+    </message>
+    <message>
+        <source>relative</source>
+        <translation>относительные</translation>
+    </message>
+    <message>
+        <source>W/nm</source>
+        <translation>Вт/нм</translation>
+    </message>
+    <message>
+        <source>Value column</source>
+        <translation>Столбец значений</translation>
+    </message>
+    <message>
+        <source>Wavelengths in</source>
+        <translation>Длины волн в</translation>
+    </message>
+    <message>
+        <source>Values</source>
+        <translation>Значения</translation>
+    </message>
+    <message>
+        <source>%1: “%2” is not a number</source>
+        <translation>%1: «%2» — не число</translation>
+    </message>
+    <message>
+        <source>Clear %1 of %2</source>
+        <translation>очистка %1 у %2</translation>
+    </message>
+    <message>
+        <source>Set %1 of %2 to %3</source>
+        <translation>%1 у %2 = %3</translation>
+    </message>
+    <message>
+        <source>Use the spectrum of %1 as given</source>
+        <translation>спектр %1 как задан</translation>
+    </message>
+    <message>
+        <source>Scale %1 to %2 %3</source>
+        <translation>масштаб %1 по %2 %3</translation>
+    </message>
+    <message>
+        <source>lm</source>
+        <translation>лм</translation>
+    </message>
+    <message>
+        <source>W</source>
+        <translation>Вт</translation>
+    </message>
+    <message>
+        <source>Import option %1 of %2</source>
+        <translation>параметр импорта %1 у %2</translation>
+    </message>
+    <message>
+        <source>λ = P/(U·I) = %1</source>
+        <translation>λ = P/(U·I) = %1</translation>
+    </message>
+    <message>
+        <source>needs P, U and I</source>
+        <translation>нужны P, U и I</translation>
+    </message>
+</context>
+<context>
+    <name>PhotonBandShading</name>
+    <message>
+        <source>blue</source>
+        <translation>синий</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>зелёный</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>красный</translation>
+    </message>
+    <message>
+        <source>far-red</source>
+        <translation>дальний красный</translation>
+    </message>
 </context>
 </TS>

@@ -1663,6 +1663,46 @@
         <source>overflow to the slop tank, kmol</source>
         <translation>перелив в сборник некондиции, кмоль</translation>
     </message>
+    <message>
+        <source>PPF / measured P</source>
+        <translation>PPF / измеренная P</translation>
+    </message>
+    <message>
+        <source>PPF efficacy</source>
+        <translation>Фотосинтетическая эффективность (PPF/P)</translation>
+    </message>
+    <message>
+        <source>PPF efficacy, µmol/J</source>
+        <translation>Эффективность PPF, мкмоль/Дж</translation>
+    </message>
+    <message>
+        <source>PPF, µmol/s</source>
+        <translation>PPF, мкмоль/с</translation>
+    </message>
+    <message>
+        <source>PPFD per klx</source>
+        <translation>PPFD на 1 клк</translation>
+    </message>
+    <message>
+        <source>PPFD per klx, µmol m⁻² s⁻¹</source>
+        <translation>PPFD на 1 клк, мкмоль·м⁻²·с⁻¹</translation>
+    </message>
+    <message>
+        <source>Spectral radiant flux of the lamps with an absolute spectrum</source>
+        <translation>Спектральный поток излучения ламп с абсолютным спектром</translation>
+    </message>
+    <message>
+        <source>photon flux, µmol s⁻¹ nm⁻¹</source>
+        <translation>поток фотонов, мкмоль·с⁻¹·нм⁻¹</translation>
+    </message>
+    <message>
+        <source>Photosynthetic photon quantities (PPF: the photon flux of the PAR range)</source>
+        <translation>Фотосинтетические фотонные величины (PPF — поток фотонов в диапазоне ФАР)</translation>
+    </message>
+    <message>
+        <source>Spectral photon flux of the lamps with an absolute spectrum</source>
+        <translation>Спектральный поток фотонов ламп с абсолютным спектром</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -9,8 +9,12 @@
 #include "shell/MainWindow.h"
 
 #include <QFile>
+#include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMimeData>
+#include <QSpinBox>
+#include <QTableWidget>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -35,6 +39,20 @@ bool startsWith(const QString& path, const QByteArray& magic)
 int colourDistance(QRgb a, QRgb b)
 {
     return std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
+}
+
+/// Shaded rectangles and labels on the plot's photon band layer.
+std::pair<int, int> bandItems(verstak::PlotView* plot)
+{
+    QCPLayer* bands = plot->customPlot()->layer(QStringLiteral("photon_bands"));
+    int rects = 0, labels = 0;
+    for (int i = 0; bands && i < plot->customPlot()->itemCount(); ++i)
+        if (plot->customPlot()->item(i)->layer() == bands)
+        {
+            rects += qobject_cast<QCPItemRect*>(plot->customPlot()->item(i)) != nullptr;
+            labels += qobject_cast<QCPItemText*>(plot->customPlot()->item(i)) != nullptr;
+        }
+    return {rects, labels};
 }
 
 int lampCount(const Workspace& w)
@@ -138,6 +156,137 @@ private slots:
         QString error;
         QVERIFY2(lamps->writeReport(dir.filePath("report.pdf"), &error), qPrintable(error));
         QVERIFY(startsWith(dir.filePath("report.pdf"), "%PDF-"));
+    }
+
+    void articlePhotonViewsAndLampData()
+    {
+        MainWindow window;
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openStudy(studyPath("article.json"), false));
+        auto* lamps = qobject_cast<LampsWorkspace*>(window.currentWorkspace());
+        QVERIFY(lamps);
+        QTRY_VERIFY_WITH_TIMEOUT(lamps->hasOutput() && !lamps->taskRunner()->isRunning() &&
+                                     lamps->results()->plot(QStringLiteral("photon_spectrum")),
+                                 60000);
+        const verstak::Json original = lamps->study();
+
+        // Absolute and photon spectra of the five lamps (scaled to Table 3), PAR bands shaded
+        // behind them, band shares in the legend.
+        for (const char* id : {"spectrum", "spectrum_absolute", "photon_spectrum"})
+        {
+            verstak::PlotView* plot = lamps->results()->plot(QLatin1String(id));
+            QVERIFY2(plot, id);
+            QCOMPARE(bandItems(plot), std::make_pair(4, 4)); // blue, green, red, far-red
+            int lampsShown = 0;
+            for (const auto& series : plot->figure().series)
+                lampsShown += series.name.find(" · B ") != std::string::npos;
+            QCOMPARE(lampsShown, 5);
+        }
+        // The photon spectrum is Φe,λ·λ/(h c N_A): at a sample of the Osram stand-in.
+        const auto& watts = lamps->results()->plot(QStringLiteral("spectrum_absolute"))->figure().series[2];
+        const auto& photons = lamps->results()->plot(QStringLiteral("photon_spectrum"))->figure().series[2];
+        const std::size_t i = watts.x.size() / 2;
+        QCOMPARE(photons.x[i], watts.x[i]);
+        QVERIFY(std::abs(photons.y[i] - watts.y[i] * watts.x[i] * 1e-9 / (6.62607015e-34 * 299792458.0) /
+                                             6.02214076e23 * 1e6) <= 1e-12 * photons.y[i]);
+        QTableWidget* table = lamps->results()->table(QStringLiteral("photosynthetic"));
+        QVERIFY(table);
+        QCOMPARE(table->rowCount(), 5);
+        bool ok = false;
+        QVERIFY(table->item(0, 1)->text().toDouble(&ok) > 0.0 && ok);
+
+        // The lamp editor: P, U, I with the power factor, the flux scale; each edit undoable.
+        lamps->lampList()->setCurrentRow(2);
+        auto* power = lamps->findChild<QLineEdit*>(QStringLiteral("lampPower"));
+        auto* factor = lamps->findChild<QLabel*>(QStringLiteral("lampPowerFactor"));
+        QVERIFY(power && factor);
+        QCOMPARE(power->text(), QStringLiteral("15.37"));
+        QVERIFY2(factor->text().contains(QStringLiteral("0.5936")), qPrintable(factor->text()));
+        power->setText(QStringLiteral("16,5")); // a decimal comma is read too
+        power->setModified(true);
+        emit power->editingFinished();
+        QCOMPARE(lamps->study()["lamps"][2]["power_W"].get<double>(), 16.5);
+        QVERIFY2(factor->text().contains(QStringLiteral("0.6372")), qPrintable(factor->text()));
+        QVERIFY(!lamps->setLampNumber(2, QStringLiteral("power_W"), QStringLiteral("-1")));
+        QVERIFY2(lamps->validationMessage().contains(QStringLiteral("lamps[2].power_W: expected 0.001…100000, found -1")),
+                 qPrintable(lamps->validationMessage()));
+        QCOMPARE(lamps->study()["lamps"][2]["power_W"].get<double>(), 16.5);
+        QVERIFY(!lamps->setLampNumber(2, QStringLiteral("current_A"), QStringLiteral("abc")));
+        QVERIFY(lamps->setLampNumber(2, QStringLiteral("voltage_V"), QString()));
+        QVERIFY(!lamps->study()["lamps"][2].contains("voltage_V"));
+        QCOMPARE(factor->text(), QStringLiteral("needs P, U and I"));
+        QVERIFY(lamps->setLampScale(2, QStringLiteral("scale_to_radiant_W"), QStringLiteral("4.5")));
+        QVERIFY(lamps->study()["lamps"][2]["spectrum"]["scale_to_radiant_W"] == 4.5);
+        QVERIFY(!lamps->study()["lamps"][2]["spectrum"].contains("scale_to_flux_lm"));
+        QVERIFY(!lamps->setLampScale(2, QStringLiteral("scale_to_flux_lm"), QStringLiteral("1e9")));
+        QVERIFY2(lamps->validationMessage().contains(QStringLiteral("scale_to_flux_lm: expected 0.001…1e+07")),
+                 qPrintable(lamps->validationMessage()));
+        QVERIFY(lamps->setLampScale(2, QString(), QString()));
+        QVERIFY(!lamps->study()["lamps"][2]["spectrum"].contains("scale_to_radiant_W"));
+        // Without a scale the CIE F1 stand-in is relative: it leaves the absolute views.
+        QTRY_VERIFY_WITH_TIMEOUT(!lamps->taskRunner()->isRunning() &&
+                                     lamps->results()->plot(QStringLiteral("spectrum_absolute"))->figure().series.size() == 4,
+                                 60000);
+        while (lamps->undoStack()->canUndo())
+            lamps->undoStack()->undo();
+        QCOMPARE(lamps->study(), original);
+        QCOMPARE(power->text(), QStringLiteral("15.37"));
+        QTRY_VERIFY_WITH_TIMEOUT(!lamps->taskRunner()->isRunning(), 60000);
+        // Reruns replace the shading; they do not pile it up.
+        QCOMPARE(bandItems(lamps->results()->plot(QStringLiteral("photon_spectrum"))), std::make_pair(4, 4));
+
+        if (const QByteArray shot = qgetenv("VERSTAK_SCREENSHOT"); !shot.isEmpty())
+        {
+            verstak::PlotView* plot = lamps->results()->plot(QStringLiteral("photon_spectrum"));
+            for (int tab = 0; tab < lamps->results()->count(); ++tab)
+                if (lamps->results()->widget(tab) == plot || lamps->results()->widget(tab)->isAncestorOf(plot))
+                    lamps->results()->setCurrentIndex(tab);
+            QTest::qWait(300);
+            QVERIFY(window.grab().save(QString::fromLocal8Bit(shot)));
+        }
+        QTemporaryDir dir;
+        QString error;
+        QVERIFY2(lamps->writeReport(dir.filePath("report.pdf"), &error), qPrintable(error));
+        QVERIFY(startsWith(dir.filePath("report.pdf"), "%PDF-"));
+    }
+
+    void importOptionsOfAFileLamp()
+    {
+        QTemporaryDir dir;
+        const QString path = writeSpectrumCsv(dir, QStringLiteral("measured.csv"));
+        MainWindow window;
+        window.show();
+        QVERIFY(window.openStudy(studyPath("fseries_vs_model.json"), false));
+        auto* lamps = qobject_cast<LampsWorkspace*>(window.currentWorkspace());
+        QVERIFY(lamps);
+        QVERIFY(lamps->importSpectrumFile(path));
+        const int row = lampCount(*lamps) - 1;
+        QCOMPARE(lamps->lampList()->currentRow(), row);
+        QVERIFY(lamps->findChild<QSpinBox*>(QStringLiteral("importColumn"))->isVisibleTo(lamps));
+
+        // The file has one value column: column 2 is refused with the core's reason.
+        QVERIFY(!lamps->setImportOption(row, QStringLiteral("column"), 2));
+        QVERIFY2(lamps->validationMessage().contains(QStringLiteral("no value column 2")) ||
+                     lamps->validationMessage().contains(QStringLiteral("column")),
+                 qPrintable(lamps->validationMessage()));
+        QVERIFY(!lamps->study()["lamps"][row]["spectrum"].contains("column"));
+        // Read as W/nm, the measured lamp gets a luminous flux and a PPF.
+        QVERIFY(lamps->setImportOption(row, QStringLiteral("unit"), QStringLiteral("W/nm")));
+        QVERIFY(lamps->study()["lamps"][row]["spectrum"]["unit"] == "W/nm");
+        QTRY_VERIFY_WITH_TIMEOUT(!lamps->taskRunner()->isRunning() && lamps->results()->table(QStringLiteral("photosynthetic")) &&
+                                     lamps->results()->table(QStringLiteral("photosynthetic"))->rowCount() == row + 1,
+                                 60000);
+        QTableWidget* table = lamps->results()->table(QStringLiteral("photosynthetic"));
+        bool ok = false;
+        QVERIFY(table->item(row, 1)->text().toDouble(&ok) > 0.0 && ok);
+        QVERIFY(lamps->setImportOption(row, QStringLiteral("wavelength_unit"), QStringLiteral("nm")));
+        QVERIFY(lamps->setImportOption(row, QStringLiteral("unit"), QVariant()));
+        QVERIFY(!lamps->study()["lamps"][row]["spectrum"].contains("unit"));
+        lamps->undoStack()->undo();
+        QVERIFY(lamps->study()["lamps"][row]["spectrum"]["unit"] == "W/nm");
+        QTRY_VERIFY_WITH_TIMEOUT(!lamps->taskRunner()->isRunning(), 60000);
     }
 
     void lampEditsAreUndoable()
