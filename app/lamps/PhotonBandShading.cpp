@@ -51,9 +51,11 @@ void shadePhotonBands(verstak::PlotView* plot)
         text->setSelectable(false);
         text->position->setTypeX(QCPItemPosition::ptPlotCoords);
         text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-        text->position->setCoords(0.5 * (bands[b].fromNm + bands[b].toNm), 0.0);
-        text->setPositionAlignment(Qt::AlignHCenter | Qt::AlignTop);
-        text->setPadding(QMargins(2, 4, 2, 2));
+        // At the foot of the band: the legend sits at the top right, over the red bands.
+        text->position->setCoords(0.5 * (bands[b].fromNm + bands[b].toNm), 1.0);
+        text->setPositionAlignment(Qt::AlignHCenter | Qt::AlignBottom);
+        text->setPadding(QMargins(3, 1, 3, 1));
+        text->setBrush(QColor(255, 255, 255, 190));
         text->setColor(colour.darker(130));
         text->setText(QCoreApplication::translate("PhotonBandShading", labels[b]));
     }

@@ -1,5 +1,5 @@
 // The blue, green, red and far-red photon bands (core photonBands()) shaded behind the
-// Lamps tab's spectrum plots, each labelled at the top, so the eye reads a lamp's photon
+// Lamps tab's spectrum plots, each labelled at its foot, so the eye reads a lamp's photon
 // budget off the spectrum. Drawn as QCustomPlot items on a layer of their own below the
 // grid; exports of the plot from the tab include them.
 #pragma once

@@ -233,7 +233,10 @@ private slots:
             lamps->undoStack()->undo();
         QCOMPARE(lamps->study(), original);
         QCOMPARE(power->text(), QStringLiteral("15.37"));
-        QTRY_VERIFY_WITH_TIMEOUT(!lamps->taskRunner()->isRunning(), 60000);
+        // The rerun after the undos (edits rerun after a short delay) brings the lamp back.
+        QTRY_VERIFY_WITH_TIMEOUT(!lamps->taskRunner()->isRunning() &&
+                                     lamps->results()->plot(QStringLiteral("spectrum_absolute"))->figure().series.size() == 5,
+                                 60000);
         // Reruns replace the shading; they do not pile it up.
         QCOMPARE(bandItems(lamps->results()->plot(QStringLiteral("photon_spectrum"))), std::make_pair(4, 4));
 
