@@ -1665,319 +1665,319 @@
     </message>
     <message>
         <source>, truncated</source>
-        <translation type="unfinished"></translation>
+        <translation>, усечено</translation>
     </message>
     <message>
         <source>Axial load carried by each roller (from the screw)</source>
-        <translation type="unfinished"></translation>
+        <translation>Осевая нагрузка на каждый ролик (со стороны винта)</translation>
     </message>
     <message>
         <source>Axial load per thread turn of every roller at the study load</source>
-        <translation type="unfinished"></translation>
+        <translation>Осевая нагрузка на виток каждого ролика при расчётной нагрузке</translation>
     </message>
     <message>
         <source>Axial section in the plane of the axes: profiles and contact points</source>
-        <translation type="unfinished"></translation>
+        <translation>Осевое сечение в плоскости осей: профили и точки контакта</translation>
     </message>
     <message>
         <source>Axial stiffness against load</source>
-        <translation type="unfinished"></translation>
+        <translation>Осевая жёсткость в зависимости от нагрузки</translation>
     </message>
     <message>
         <source>Backlash (free axial play)</source>
-        <translation type="unfinished"></translation>
+        <translation>Люфт (свободный осевой ход)</translation>
     </message>
     <message>
         <source>Contact ellipse there (a × b)</source>
-        <translation type="unfinished"></translation>
+        <translation>Эллипс контакта в ней (a × b)</translation>
     </message>
     <message>
         <source>Convergence of the equilibrium at the study load</source>
-        <translation type="unfinished"></translation>
+        <translation>Сходимость равновесия при расчётной нагрузке</translation>
     </message>
     <message>
         <source>Engaged length</source>
-        <translation type="unfinished"></translation>
+        <translation>Длина зацепления</translation>
     </message>
     <message>
         <source>Equilibrium iterations, residual</source>
-        <translation type="unfinished"></translation>
+        <translation>Итерации равновесия, невязка</translation>
     </message>
     <message>
         <source>Force–displacement of the screw (loading and unloading)</source>
-        <translation type="unfinished"></translation>
+        <translation>Сила–перемещение винта (нагружение и разгрузка)</translation>
     </message>
     <message>
         <source>Kinematic lead (nut travel per screw turn)</source>
-        <translation type="unfinished"></translation>
+        <translation>Кинематический ход (перемещение гайки за оборот винта)</translation>
     </message>
     <message>
         <source>LM evaluations</source>
-        <translation type="unfinished"></translation>
+        <translation>вычисления ЛМ</translation>
     </message>
     <message>
         <source>Largest thread contact load</source>
-        <translation type="unfinished"></translation>
+        <translation>Наибольшая нагрузка в контакте витка</translation>
     </message>
     <message>
         <source>Lead angles screw / roller / nut</source>
-        <translation type="unfinished"></translation>
+        <translation>Углы подъёма винт / ролик / гайка</translation>
     </message>
     <message>
         <source>Load</source>
-        <translation type="unfinished"></translation>
+        <translation>Нагрузка</translation>
     </message>
     <message>
         <source>Load of every thread contact at the study load</source>
-        <translation type="unfinished"></translation>
+        <translation>Нагрузка каждого контакта витков при расчётной нагрузке</translation>
     </message>
     <message>
         <source>Material</source>
-        <translation type="unfinished"></translation>
+        <translation>Материал</translation>
     </message>
     <message>
         <source>Model</source>
-        <translation type="unfinished"></translation>
+        <translation>Модель</translation>
     </message>
     <message>
         <source>Monte Carlo</source>
-        <translation type="unfinished"></translation>
+        <translation>Монте-Карло</translation>
     </message>
     <message>
         <source>Monte Carlo samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Выборки Монте-Карло</translation>
     </message>
     <message>
         <source>Monte Carlo: axial stiffness</source>
-        <translation type="unfinished"></translation>
+        <translation>Монте-Карло: осевая жёсткость</translation>
     </message>
     <message>
         <source>Monte Carlo: backlash (free axial play)</source>
-        <translation type="unfinished"></translation>
+        <translation>Монте-Карло: люфт (свободный осевой ход)</translation>
     </message>
     <message>
         <source>Monte Carlo: largest thread contact load</source>
-        <translation type="unfinished"></translation>
+        <translation>Монте-Карло: наибольшая нагрузка в контакте витка</translation>
     </message>
     <message>
         <source>Monte Carlo: load of the most loaded roller over F/n</source>
-        <translation type="unfinished"></translation>
+        <translation>Монте-Карло: нагрузка самого нагруженного ролика к F/n</translation>
     </message>
     <message>
         <source>Most loaded roller / (F/n)</source>
-        <translation type="unfinished"></translation>
+        <translation>Самый нагруженный ролик / (F/n)</translation>
     </message>
     <message>
         <source>Newton (elastic bodies)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ньютон (упругие тела)</translation>
     </message>
     <message>
         <source>Peak contact pressure</source>
-        <translation type="unfinished"></translation>
+        <translation>Наибольшее контактное давление</translation>
     </message>
     <message>
         <source>Pitch</source>
-        <translation type="unfinished"></translation>
+        <translation>Шаг</translation>
     </message>
     <message>
         <source>Profile angle</source>
-        <translation type="unfinished"></translation>
+        <translation>Угол профиля</translation>
     </message>
     <message>
         <source>Rollers</source>
-        <translation type="unfinished"></translation>
+        <translation>Ролики</translation>
     </message>
     <message>
         <source>Screw</source>
-        <translation type="unfinished"></translation>
+        <translation>Винт</translation>
     </message>
     <message>
         <source>Stiffness at the given loads</source>
-        <translation type="unfinished"></translation>
+        <translation>Жёсткость при заданных нагрузках</translation>
     </message>
     <message>
         <source>Summary</source>
-        <translation type="unfinished"></translation>
+        <translation>Сводка</translation>
     </message>
     <message>
         <source>Tolerances</source>
-        <translation type="unfinished"></translation>
+        <translation>Допуски</translation>
     </message>
     <message>
         <source>Turns per roller and side</source>
-        <translation type="unfinished"></translation>
+        <translation>Витков на ролик и сторону</translation>
     </message>
     <message>
         <source>Type</source>
-        <translation type="unfinished"></translation>
+        <translation>Тип</translation>
     </message>
     <message>
         <source>angle about roller axis, °</source>
-        <translation type="unfinished"></translation>
+        <translation>угол вокруг оси ролика, °</translation>
     </message>
     <message>
         <source>angle about screw axis, °</source>
-        <translation type="unfinished"></translation>
+        <translation>угол вокруг оси винта, °</translation>
     </message>
     <message>
         <source>axial clearance, mm</source>
-        <translation type="unfinished"></translation>
+        <translation>осевой зазор, мм</translation>
     </message>
     <message>
         <source>axial load, N</source>
-        <translation type="unfinished"></translation>
+        <translation>осевая нагрузка, Н</translation>
     </message>
     <message>
         <source>backlash, mm</source>
-        <translation type="unfinished"></translation>
+        <translation>люфт, мм</translation>
     </message>
     <message>
         <source>backlash, µm</source>
-        <translation type="unfinished"></translation>
+        <translation>люфт, мкм</translation>
     </message>
     <message>
         <source>contact angle, °</source>
-        <translation type="unfinished"></translation>
+        <translation>угол контакта, °</translation>
     </message>
     <message>
         <source>contacts with the nut</source>
-        <translation type="unfinished"></translation>
+        <translation>контакты с гайкой</translation>
     </message>
     <message>
         <source>contacts with the screw (turned into the plane)</source>
-        <translation type="unfinished"></translation>
+        <translation>контакты с винтом (повёрнуты в плоскость)</translation>
     </message>
     <message>
         <source>curvatures at the contact points</source>
-        <translation type="unfinished"></translation>
+        <translation>кривизны в точках контакта</translation>
     </message>
     <message>
         <source>distance from the screw axis, mm</source>
-        <translation type="unfinished"></translation>
+        <translation>расстояние от оси винта, мм</translation>
     </message>
     <message>
         <source>ellipse a, mm</source>
-        <translation type="unfinished"></translation>
+        <translation>эллипс a, мм</translation>
     </message>
     <message>
         <source>ellipse b, mm</source>
-        <translation type="unfinished"></translation>
+        <translation>эллипс b, мм</translation>
     </message>
     <message>
         <source>equal share F/n</source>
-        <translation type="unfinished"></translation>
+        <translation>равная доля F/n</translation>
     </message>
     <message>
         <source>free play (backlash)</source>
-        <translation type="unfinished"></translation>
+        <translation>свободный ход (люфт)</translation>
     </message>
     <message>
         <source>helix tilt, °</source>
-        <translation type="unfinished"></translation>
+        <translation>наклон винтовой линии, °</translation>
     </message>
     <message>
         <source>largest force residual, N</source>
-        <translation type="unfinished"></translation>
+        <translation>наибольшая невязка сил, Н</translation>
     </message>
     <message>
         <source>load per roller</source>
-        <translation type="unfinished"></translation>
+        <translation>нагрузка на ролик</translation>
     </message>
     <message>
         <source>load share</source>
-        <translation type="unfinished"></translation>
+        <translation>доля нагрузки</translation>
     </message>
     <message>
         <source>load, N</source>
-        <translation type="unfinished"></translation>
+        <translation>нагрузка, Н</translation>
     </message>
     <message>
         <source>loading towards +x</source>
-        <translation type="unfinished"></translation>
+        <translation>нагружение в сторону +x</translation>
     </message>
     <message>
         <source>loading towards −x</source>
-        <translation type="unfinished"></translation>
+        <translation>нагружение в сторону −x</translation>
     </message>
     <message>
         <source>lost motion, mm</source>
-        <translation type="unfinished"></translation>
+        <translation>мёртвый ход, мм</translation>
     </message>
     <message>
         <source>normal clearance, mm</source>
-        <translation type="unfinished"></translation>
+        <translation>нормальный зазор, мм</translation>
     </message>
     <message>
         <source>normal load, N</source>
-        <translation type="unfinished"></translation>
+        <translation>нормальная нагрузка, Н</translation>
     </message>
     <message>
         <source>nut–roller</source>
-        <translation type="unfinished"></translation>
+        <translation>гайка–ролик</translation>
     </message>
     <message>
         <source>peak pressure, MPa</source>
-        <translation type="unfinished"></translation>
+        <translation>наибольшее давление, МПа</translation>
     </message>
     <message>
         <source>peak thread load, N</source>
-        <translation type="unfinished"></translation>
+        <translation>наибольшая нагрузка на виток, Н</translation>
     </message>
     <message>
         <source>radius on part, mm</source>
-        <translation type="unfinished"></translation>
+        <translation>радиус на детали, мм</translation>
     </message>
     <message>
         <source>radius on roller, mm</source>
-        <translation type="unfinished"></translation>
+        <translation>радиус на ролике, мм</translation>
     </message>
     <message>
         <source>roller flank</source>
-        <translation type="unfinished"></translation>
+        <translation>боковая сторона ролика</translation>
     </message>
     <message>
         <source>roller share</source>
-        <translation type="unfinished"></translation>
+        <translation>доля ролика</translation>
     </message>
     <message>
         <source>screw displacement, µm</source>
-        <translation type="unfinished"></translation>
+        <translation>перемещение винта, мкм</translation>
     </message>
     <message>
         <source>screw position root (rigid bodies)</source>
-        <translation type="unfinished"></translation>
+        <translation>корень для положения винта (жёсткие тела)</translation>
     </message>
     <message>
         <source>screw–roller</source>
-        <translation type="unfinished"></translation>
+        <translation>винт–ролик</translation>
     </message>
     <message>
         <source>stiffness, N/mm</source>
-        <translation type="unfinished"></translation>
+        <translation>жёсткость, Н/мм</translation>
     </message>
     <message>
         <source>stiffness, N/µm</source>
-        <translation type="unfinished"></translation>
+        <translation>жёсткость, Н/мкм</translation>
     </message>
     <message>
         <source>tangent dF/dX</source>
-        <translation type="unfinished"></translation>
+        <translation>касательная dF/dX</translation>
     </message>
     <message>
         <source>thread turn from the loaded end</source>
-        <translation type="unfinished"></translation>
+        <translation>виток от нагруженного конца</translation>
     </message>
     <message>
         <source>unloading from +x</source>
-        <translation type="unfinished"></translation>
+        <translation>разгрузка от +x</translation>
     </message>
     <message>
         <source>unloading from −x</source>
-        <translation type="unfinished"></translation>
+        <translation>разгрузка от −x</translation>
     </message>
     <message>
         <source>z (off the axes plane), mm</source>
-        <translation type="unfinished"></translation>
+        <translation>z (от плоскости осей), мм</translation>
     </message>
     <message>
         <source>PPF / measured P</source>
@@ -2184,27 +2184,27 @@
     <name>verstak::HeatMapView</name>
     <message>
         <source>%1 %2, %3 %4: %5 %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2, %3 %4: %5 %6</translation>
     </message>
     <message>
         <source>no value</source>
-        <translation type="unfinished"></translation>
+        <translation>нет значения</translation>
     </message>
     <message>
         <source>Export image…</source>
-        <translation type="unfinished">Экспорт изображения…</translation>
+        <translation>Экспорт изображения…</translation>
     </message>
     <message>
         <source>Export values as CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>Экспорт значений в CSV…</translation>
     </message>
     <message>
         <source>Cannot render a %1×%2 image</source>
-        <translation type="unfinished">Не удалось отрисовать изображение %1×%2</translation>
+        <translation>Не удаётся построить изображение %1×%2</translation>
     </message>
     <message>
         <source>Export values as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Экспорт значений в CSV</translation>
     </message>
 </context>
 <context>
