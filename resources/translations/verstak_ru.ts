@@ -1099,6 +1099,446 @@
         <source>warning</source>
         <translation>предупреждение</translation>
     </message>
+    <message>
+        <source>Amplitude spectrum of each state (its last record)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analysis time and latency per record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Band powers per record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Features per record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plasma — monitoring channel of low-temperature plasma hardening</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Process state per record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS in band, mA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scripted state changes and their detection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spectral features per record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>State changes (alarms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alarm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>amplitude, mA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>analysis per record, mean / max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>centroid, kHz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>delay, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>detected at, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dropped samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frequency, Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>latency per record, mean / max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean current, mA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nearest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>power, mA²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sample rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>scripted at, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>state index</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, truncated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Axial load carried by each roller (from the screw)</source>
+        <translation>Осевая нагрузка на каждый ролик (со стороны винта)</translation>
+    </message>
+    <message>
+        <source>Axial load per thread turn of every roller at the study load</source>
+        <translation>Осевая нагрузка на виток каждого ролика при расчётной нагрузке</translation>
+    </message>
+    <message>
+        <source>Axial section in the plane of the axes: profiles and contact points</source>
+        <translation>Осевое сечение плоскостью осей: профили и точки контакта</translation>
+    </message>
+    <message>
+        <source>Axial stiffness against load</source>
+        <translation>Осевая жёсткость в зависимости от нагрузки</translation>
+    </message>
+    <message>
+        <source>Backlash (free axial play)</source>
+        <translation>Люфт (свободный осевой зазор)</translation>
+    </message>
+    <message>
+        <source>Contact ellipse there (a × b)</source>
+        <translation>Эллипс контакта в ней (a × b)</translation>
+    </message>
+    <message>
+        <source>Convergence of the equilibrium at the study load</source>
+        <translation>Сходимость расчёта равновесия при расчётной нагрузке</translation>
+    </message>
+    <message>
+        <source>Engaged length</source>
+        <translation>Длина зацепления</translation>
+    </message>
+    <message>
+        <source>Equilibrium iterations, residual</source>
+        <translation>Итерации равновесия, невязка</translation>
+    </message>
+    <message>
+        <source>Force–displacement of the screw (loading and unloading)</source>
+        <translation>Сила — перемещение винта (нагружение и разгрузка)</translation>
+    </message>
+    <message>
+        <source>Kinematic lead (nut travel per screw turn)</source>
+        <translation>Кинематический ход (перемещение гайки за оборот винта)</translation>
+    </message>
+    <message>
+        <source>LM evaluations</source>
+        <translation>Вычислений ЛМ</translation>
+    </message>
+    <message>
+        <source>Largest thread contact load</source>
+        <translation>Наибольшая нагрузка на контакт витков</translation>
+    </message>
+    <message>
+        <source>Lead angles screw / roller / nut</source>
+        <translation>Углы подъёма винт / ролик / гайка</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation>Нагрузка</translation>
+    </message>
+    <message>
+        <source>Load of every thread contact at the study load</source>
+        <translation>Нагрузка каждого контакта витков при расчётной нагрузке</translation>
+    </message>
+    <message>
+        <source>Material</source>
+        <translation>Материал</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Модель</translation>
+    </message>
+    <message>
+        <source>Monte Carlo</source>
+        <translation>Монте-Карло</translation>
+    </message>
+    <message>
+        <source>Monte Carlo samples</source>
+        <translation>Выборки Монте-Карло</translation>
+    </message>
+    <message>
+        <source>Monte Carlo: axial stiffness</source>
+        <translation>Монте-Карло: осевая жёсткость</translation>
+    </message>
+    <message>
+        <source>Monte Carlo: backlash (free axial play)</source>
+        <translation>Монте-Карло: люфт (свободный осевой зазор)</translation>
+    </message>
+    <message>
+        <source>Monte Carlo: largest thread contact load</source>
+        <translation>Монте-Карло: наибольшая нагрузка на контакт витков</translation>
+    </message>
+    <message>
+        <source>Monte Carlo: load of the most loaded roller over F/n</source>
+        <translation>Монте-Карло: нагрузка самого нагруженного ролика к F/n</translation>
+    </message>
+    <message>
+        <source>Most loaded roller / (F/n)</source>
+        <translation>Самый нагруженный ролик / (F/n)</translation>
+    </message>
+    <message>
+        <source>Newton (elastic bodies)</source>
+        <translation>Ньютон (упругие тела)</translation>
+    </message>
+    <message>
+        <source>Peak contact pressure</source>
+        <translation>Наибольшее контактное давление</translation>
+    </message>
+    <message>
+        <source>Pitch</source>
+        <translation>Шаг</translation>
+    </message>
+    <message>
+        <source>Profile angle</source>
+        <translation>Угол профиля</translation>
+    </message>
+    <message>
+        <source>Rollers</source>
+        <translation>Ролики</translation>
+    </message>
+    <message>
+        <source>Screw</source>
+        <translation>Винт</translation>
+    </message>
+    <message>
+        <source>Stiffness at the given loads</source>
+        <translation>Жёсткость при заданных нагрузках</translation>
+    </message>
+    <message>
+        <source>Summary</source>
+        <translation>Сводка</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>Допуски</translation>
+    </message>
+    <message>
+        <source>Turns per roller and side</source>
+        <translation>Витков на ролик и сторону</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Тип</translation>
+    </message>
+    <message>
+        <source>angle about roller axis, °</source>
+        <translation>угол вокруг оси ролика, °</translation>
+    </message>
+    <message>
+        <source>angle about screw axis, °</source>
+        <translation>угол вокруг оси винта, °</translation>
+    </message>
+    <message>
+        <source>axial clearance, mm</source>
+        <translation>осевой зазор, мм</translation>
+    </message>
+    <message>
+        <source>axial load, N</source>
+        <translation>осевая нагрузка, Н</translation>
+    </message>
+    <message>
+        <source>backlash, mm</source>
+        <translation>люфт, мм</translation>
+    </message>
+    <message>
+        <source>backlash, µm</source>
+        <translation>люфт, мкм</translation>
+    </message>
+    <message>
+        <source>contact angle, °</source>
+        <translation>угол контакта, °</translation>
+    </message>
+    <message>
+        <source>contacts with the nut</source>
+        <translation>контакты с гайкой</translation>
+    </message>
+    <message>
+        <source>contacts with the screw (turned into the plane)</source>
+        <translation>контакты с винтом (повёрнуты в плоскость)</translation>
+    </message>
+    <message>
+        <source>curvatures at the contact points</source>
+        <translation>кривизны в точках контакта</translation>
+    </message>
+    <message>
+        <source>distance from the screw axis, mm</source>
+        <translation>расстояние от оси винта, мм</translation>
+    </message>
+    <message>
+        <source>ellipse a, mm</source>
+        <translation>эллипс a, мм</translation>
+    </message>
+    <message>
+        <source>ellipse b, mm</source>
+        <translation>эллипс b, мм</translation>
+    </message>
+    <message>
+        <source>equal share F/n</source>
+        <translation>равная доля F/n</translation>
+    </message>
+    <message>
+        <source>free play (backlash)</source>
+        <translation>свободный ход (люфт)</translation>
+    </message>
+    <message>
+        <source>helix tilt, °</source>
+        <translation>наклон к осевой плоскости, °</translation>
+    </message>
+    <message>
+        <source>largest force residual, N</source>
+        <translation>наибольшая невязка сил, Н</translation>
+    </message>
+    <message>
+        <source>load per roller</source>
+        <translation>нагрузка на ролик</translation>
+    </message>
+    <message>
+        <source>load share</source>
+        <translation>доля нагрузки</translation>
+    </message>
+    <message>
+        <source>load, N</source>
+        <translation>нагрузка, Н</translation>
+    </message>
+    <message>
+        <source>loading towards +x</source>
+        <translation>нагружение в сторону +x</translation>
+    </message>
+    <message>
+        <source>loading towards −x</source>
+        <translation>нагружение в сторону −x</translation>
+    </message>
+    <message>
+        <source>lost motion, mm</source>
+        <translation>упругий мёртвый ход, мм</translation>
+    </message>
+    <message>
+        <source>normal clearance, mm</source>
+        <translation>нормальный зазор, мм</translation>
+    </message>
+    <message>
+        <source>normal load, N</source>
+        <translation>нормальная нагрузка, Н</translation>
+    </message>
+    <message>
+        <source>nut–roller</source>
+        <translation>гайка — ролик</translation>
+    </message>
+    <message>
+        <source>peak pressure, MPa</source>
+        <translation>наибольшее давление, МПа</translation>
+    </message>
+    <message>
+        <source>peak thread load, N</source>
+        <translation>наибольшая нагрузка на виток, Н</translation>
+    </message>
+    <message>
+        <source>radius on part, mm</source>
+        <translation>радиус на детали, мм</translation>
+    </message>
+    <message>
+        <source>radius on roller, mm</source>
+        <translation>радиус на ролике, мм</translation>
+    </message>
+    <message>
+        <source>roller flank</source>
+        <translation>боковая сторона ролика</translation>
+    </message>
+    <message>
+        <source>roller share</source>
+        <translation>доля ролика</translation>
+    </message>
+    <message>
+        <source>screw displacement, µm</source>
+        <translation>перемещение винта, мкм</translation>
+    </message>
+    <message>
+        <source>screw position root (rigid bodies)</source>
+        <translation>корень по положению винта (жёсткие тела)</translation>
+    </message>
+    <message>
+        <source>screw–roller</source>
+        <translation>винт — ролик</translation>
+    </message>
+    <message>
+        <source>stiffness, N/mm</source>
+        <translation>жёсткость, Н/мм</translation>
+    </message>
+    <message>
+        <source>stiffness, N/µm</source>
+        <translation>жёсткость, Н/мкм</translation>
+    </message>
+    <message>
+        <source>tangent dF/dX</source>
+        <translation>касательная dF/dX</translation>
+    </message>
+    <message>
+        <source>thread turn from the loaded end</source>
+        <translation>виток от нагруженного торца</translation>
+    </message>
+    <message>
+        <source>unloading from +x</source>
+        <translation>разгрузка из +x</translation>
+    </message>
+    <message>
+        <source>unloading from −x</source>
+        <translation>разгрузка из −x</translation>
+    </message>
+    <message>
+        <source>z (off the axes plane), mm</source>
+        <translation>z (от плоскости осей), мм</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1258,6 +1698,33 @@
     <message>
         <source>Export bars as CSV</source>
         <translation>Экспорт полос в CSV</translation>
+    </message>
+</context>
+<context>
+    <name>verstak::HeatMapView</name>
+    <message>
+        <source>%1 %2, %3 %4: %5 %6</source>
+        <translation>%1 %2, %3 %4: %5 %6</translation>
+    </message>
+    <message>
+        <source>no value</source>
+        <translation>нет значения</translation>
+    </message>
+    <message>
+        <source>Export image…</source>
+        <translation type="unfinished">Экспорт изображения…</translation>
+    </message>
+    <message>
+        <source>Export values as CSV…</source>
+        <translation>Экспорт значений в CSV…</translation>
+    </message>
+    <message>
+        <source>Cannot render a %1×%2 image</source>
+        <translation type="unfinished">Не удалось отрисовать изображение %1×%2</translation>
+    </message>
+    <message>
+        <source>Export values as CSV</source>
+        <translation>Экспорт значений в CSV</translation>
     </message>
 </context>
 <context>
