@@ -15,7 +15,7 @@ struct SceneOptions
 {
     int turnsShown = 0;            ///< engaged turns drawn (0 = all)
     double ellipseScale = 5.0;     ///< contact ellipses drawn this many times their size
-    double clearanceCap = 0.05;    ///< mm: flank points farther from their mate are not coloured
+    double clearanceCap = 0.1;     ///< mm: flank points farther from their mate are not coloured
     bool cutNut = true;            ///< cut the nut open towards the default camera
 };
 

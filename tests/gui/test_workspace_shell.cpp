@@ -48,7 +48,7 @@ private slots:
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         // The tabs built on Workspace::setupLayout() and createStudyBox(parent).
-        for (const char* domain : {"sdre", "lamps", "dock", "cluster"})
+        for (const char* domain : {"sdre", "lamps", "dock", "cluster", "prs"})
         {
             const QByteArray tab(domain);
             Workspace* workspace = window.showDomain(QLatin1String(domain));
