@@ -203,6 +203,7 @@ void PrsWorkspace::showStudy()
 {
     showStudyHeader();
     editor_->showStudy(study());
+    updateValidation();
     markValidation();
 }
 
