@@ -11,7 +11,9 @@ namespace {
 
 const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
-std::vector<double> numbers(const Json& array, double factor = 1.0)
+} // namespace
+
+std::vector<double> numbers(const Json& array, double factor)
 {
     std::vector<double> v;
     v.reserve(array.size());
@@ -24,8 +26,6 @@ std::string colour(std::size_t i)
 {
     return kPalette[i % (sizeof kPalette / sizeof kPalette[0])];
 }
-
-} // namespace
 
 DisplayUnit displayUnit(const std::string& id)
 {
@@ -51,6 +51,8 @@ std::string stateTitle(const std::string& id)
 
 RunOutput makeRunOutput(const Study& study, const Json& result)
 {
+    if (study.log)
+        return makeLogRunOutput(study, result);
     RunOutput out;
     out.title = study.name.empty() ? "INS study" : study.name;
     out.result = result;

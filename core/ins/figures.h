@@ -16,4 +16,12 @@ struct DisplayUnit
 DisplayUnit displayUnit(const std::string& stateId);
 std::string stateTitle(const std::string& stateId);
 
+/// A JSON array of numbers, each times `factor`.
+std::vector<double> numbers(const Json& array, double factor = 1.0);
+/// The i-th colour of the INS figures' palette.
+std::string colour(std::size_t i);
+
+/// The figures and tables of a study on recorded logs (logfigures.cpp).
+RunOutput makeLogRunOutput(const Study& study, const Json& result);
+
 } // namespace verstak::ins

@@ -3,6 +3,7 @@
 #include "common/error.h"
 #include "common/output.h"
 #include "ins/earth.h"
+#include "ins/fields.h"
 
 #include <cmath>
 #include <set>
@@ -15,29 +16,6 @@ constexpr double kMilliG = 1e-3 * kStandardGravity;
 constexpr double kDegPerHour = kDegree / 3600.0;
 constexpr double kArcMinute = kDegree / 60.0;
 constexpr double kMaxWork = 2e8; // filter steps; about a minute of work on one core
-
-/// A number in [lo, hi]; the error names the field and the range.
-double numberIn(const JsonField& f, double lo, double hi)
-{
-    const double v = f.number();
-    if (v < lo || v > hi)
-        f.fail("expected " + formatNumber(lo, 6) + "…" + formatNumber(hi, 6) + ", found " + formatNumber(v, 6));
-    return v;
-}
-
-double optionalIn(const JsonField& parent, const std::string& key, double fallback, double lo, double hi)
-{
-    auto f = parent.optional(key);
-    return f ? numberIn(*f, lo, hi) : fallback;
-}
-
-int integerIn(const JsonField& f, int lo, int hi)
-{
-    const int v = f.integer();
-    if (v < lo || v > hi)
-        f.fail("expected " + std::to_string(lo) + "…" + std::to_string(hi) + ", found " + std::to_string(v));
-    return v;
-}
 
 SensorGrade parseSensors(const JsonField& f)
 {
@@ -124,6 +102,14 @@ Study parseStudy(const Json& json, const std::string& source)
 {
     const JsonField root = JsonField::root(json, source);
     checkStudyHeader(json, source, "ins");
+    if (root.has("log"))
+    {
+        Study s;
+        s.name = root.stringOr("name", "");
+        s.description = root.stringOr("description", "");
+        s.log = parseLogStudy(root, source);
+        return s;
+    }
     rejectUnknownFields(root, {"verstak", "domain", "name", "description", "model", "duration_s", "step_s", "seed",
                                "monte_carlo_runs", "output_rate_hz", "truth", "initial_errors", "trajectory", "gnss",
                                "filter", "estimators", "adaptive", "indicator", "gmdh"});

@@ -4,9 +4,11 @@
 #pragma once
 
 #include "ins/estimators.h"
+#include "ins/logstudy.h"
 #include "ins/simulator.h"
 #include "io/json.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,8 @@ struct Study
     std::vector<EstimatorSpec> estimators;
     int monteCarloRuns = 1;
     double outputRate = 10.0;           ///< Hz of the stored time series
+    /// A study on recorded logs instead of a simulation (the root has "log").
+    std::optional<LogStudy> log;
 };
 
 Study parseStudy(const Json& json, const std::string& source);

@@ -19,8 +19,9 @@ foreach(case run short bad)
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-plasma_${case})
   set_tests_properties(cli.plasma_${case} PROPERTIES LABELS cli TIMEOUT 900)
 endforeach()
-# INS: the article's set-up, bad input, the Monte Carlo split under mpirun (77 = no mpirun).
-foreach(case ins_article ins_bad_input ins_mpi)
+# INS: the article's set-up, bad input, the Monte Carlo split under mpirun (77 = no mpirun),
+# the real walking log and its cases split under mpirun.
+foreach(case ins_article ins_bad_input ins_mpi ins_walk ins_walk_mpi)
   add_test(NAME cli.${case}
            COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_ins.py ${case} $<TARGET_FILE:verstak-cli>
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-${case})

@@ -128,7 +128,78 @@ def case_mpi(cli, src, work):
         sys.exit("FAIL: 4 runs expected")
 
 
-CASES = {"ins_article": case_article, "ins_bad_input": case_bad, "ins_mpi": case_mpi}
+def case_walk(cli, src, work):
+    """The real walking log: every estimator aided and through 10, 30 and 60 s outages,
+    the figures, tables and the report; bad log files name the file and the line."""
+    out = os.path.join(work, "walk")
+    shutil.rmtree(out, ignore_errors=True)
+    study = os.path.join(src, "resources/studies/ins/walk.json")
+    r = json.loads(run(cli, "ins", "run", study, "--out", out, "--json", "--quiet").stdout)
+    all_finite(r)
+    if r["kind"] != "log" or r["imu"]["samples"] != 20455 or r["gnss"]["fixes"] != 536:
+        sys.exit(f"FAIL: log summary {r['imu']} {r['gnss']}")
+    if [e["id"] for e in r["estimators"]] != ["kf", "akf", "nkf", "nakf"]:
+        sys.exit("FAIL: estimators")
+    for e in r["estimators"]:
+        if [o["end_s"] - o["start_s"] for o in e["outages"]] != [10, 30, 60]:
+            sys.exit(f"FAIL: {e['id']} outages")
+        if not e["aided"]["max_distance_m"] < 0.5:
+            sys.exit(f"FAIL: {e['id']} aided {e['aided']['max_distance_m']} m from the GNSS track")
+        if not e["cost"]["mechanisation_ns"] > 0 or not e["cost"]["update_ns"] > 0:
+            sys.exit(f"FAIL: {e['id']} cost {e['cost']}")
+    for stem in ("log_track", "log_outage_60s", "log_innovations_nkf", "log_nis", "log_sigma", "log_heading"):
+        check_file(os.path.join(out, stem + ".png"), PNG, 2000)
+    check_file(os.path.join(out, "report.pdf"), PDF, 20000)
+    with open(os.path.join(out, "log_outages.csv")) as f:
+        if len(f.read().strip().splitlines()) != 13:
+            sys.exit("FAIL: log_outages.csv rows")
+
+    # A log with a line cut short in the middle, and an outage past the end of the log.
+    bad = os.path.join(work, "bad")
+    os.makedirs(bad, exist_ok=True)
+    with open(os.path.join(src, "resources/recordings/ins/walk-0827/gnss_1730_sf.pos")) as f:
+        lines = f.read().splitlines()
+    lines[100] = " ".join(lines[100].split()[:20])
+    with open(os.path.join(bad, "cut.pos"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    proc = run(cli, "ins", "run", study, "--set", "log.gnss_file=" + os.path.join(bad, "cut.pos"), "--quiet",
+               "--out", os.path.join(bad, "out"), expect=65)
+    if "cut.pos: line 101: expected 24 columns, found 20" not in proc.stderr:
+        sys.exit(f"FAIL: cut .pos line: {proc.stderr!r}")
+    proc = run(cli, "ins", "run", study, "--set", "outages.lengths_s=[10,300]", "--quiet",
+               "--out", os.path.join(bad, "out2"), expect=65)
+    if "gnss_1730_sf.pos: the outage 40…340 s ends after the last GNSS fix (132.54 s)" not in proc.stderr:
+        sys.exit(f"FAIL: outage past the end: {proc.stderr!r}")
+    proc = run(cli, "ins", "run", study, "--set", 'estimators=["gmdh_nkf"]', "--quiet", expect=65)
+    if "estimators[0]: \"gmdh_nkf\": on recorded logs" not in proc.stderr:
+        sys.exit(f"FAIL: gmdh on logs: {proc.stderr!r}")
+
+
+def case_walk_mpi(cli, src, work):
+    """The log study's cases split over 3 MPI processes equal one process (timings aside)."""
+    mpirun = shutil.which("mpirun")
+    if not mpirun:
+        print("SKIP: mpirun not found")
+        sys.exit(77)
+    study = os.path.join(src, "resources/studies/ins/walk.json")
+    args = ["ins", "run", study, "--set", 'estimators=["kf","nkf"]', "--no-figures", "--json"]
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    single = json.loads(run(cli, *args, "--out", os.path.join(work, "one"), "--quiet").stdout)
+    proc = subprocess.run([mpirun, "-n", "3", cli, *args, "--out", os.path.join(work, "three")], capture_output=True,
+                          text=True, timeout=600, env=env)
+    if proc.returncode != 0:
+        sys.exit(f"FAIL: mpirun -n 3 exited {proc.returncode}: {proc.stderr[-2000:]}")
+    split = json.loads(proc.stdout)
+    for r in (single, split):
+        for e in r["estimators"]:
+            e.pop("cost")
+    if single != split:
+        sys.exit("FAIL: the log study under mpirun -n 3 differs from one process")
+
+
+CASES = {"ins_article": case_article, "ins_bad_input": case_bad, "ins_mpi": case_mpi, "ins_walk": case_walk,
+         "ins_walk_mpi": case_walk_mpi}
 
 if __name__ == "__main__":
     case, cli, src, work = sys.argv[1:5]

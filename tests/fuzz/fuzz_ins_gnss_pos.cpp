@@ -1,0 +1,7 @@
+// Fuzz target: an RTKLIB .pos solution, as the INS log studies read it.
+#include "fuzz_ins_logs.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    return fuzz::refusingBadInput([&] { fuzz::checkGnss(verstak::ins::parsePos(fuzz::text(data, size), "fuzz.log")); });
+}
