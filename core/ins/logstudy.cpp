@@ -263,11 +263,11 @@ Json runLogCases(const LogStudy& study, int first, int count, Progress& progress
             }
             j["gnss_track"] = {{"time_s", t}, {"north_m", north}, {"east_m", east}};
             const double duration = imu.samples.back().t - imu.samples.front().t;
-            j["imu"] = {{"file", study.imuFile},
+            j["imu"] = {{"file", toValidUtf8(study.imuFile)},
                         {"samples", imu.samples.size()},
                         {"duration_s", duration},
                         {"rate_hz", static_cast<double>(imu.samples.size() - 1) / duration}};
-            j["gnss"] = {{"file", study.gnssFile}, {"fixes", gnss.fixes.size()}, {"fixed", fixed}, {"float", floating}};
+            j["gnss"] = {{"file", toValidUtf8(study.gnssFile)}, {"fixes", gnss.fixes.size()}, {"fixed", fixed}, {"float", floating}};
             j["initial_heading_deg"] = run.initialHeading / kDegree;
         }
         cases.push_back(std::move(j));

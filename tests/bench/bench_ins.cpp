@@ -6,9 +6,12 @@
 //   bench_ins [--python-peer tests/bench/ins_numpy.py] [--python EXE] [--repeat N]
 //
 // A step is one prediction plus, at GPS epochs, one update. Both sides print the final
-// δV_E estimate of the KF, so agreement is visible next to speed.
+// δV_E estimate of the KF, so agreement is visible next to speed. Then the strapdown
+// mechanisation alone and the loosely coupled 15-state filter (mechanisation, covariance
+// propagation at the IMU rate, GNSS updates at 4 Hz) on the real walking log.
 #include "ins/earth.h"
 #include "ins/estimators.h"
+#include "ins/loose.h"
 #include "ins/simulator.h"
 #include "ins/study.h"
 #include "io/json.h"
@@ -196,8 +199,38 @@ int main(int argc, char** argv)
         const Prepared<ChannelModel> channel = prepare<ChannelModel>(channelStudy);
         EstimatorSpec kf;
         const auto [channelSeconds, channelLast] = timeFilter(channel, channelStudy, kf, repeat);
-        std::cout << "| KF | channel, 4 states | " << fixed(steps / channelSeconds, 0) << " | | |\n\n";
+        std::cout << "| KF | channel, 4 states | " << fixed(steps / channelSeconds, 0) << " | | |\n";
         (void)channelLast;
+        // ---- mechanisation and the loosely coupled filter on the walking log ----
+        const std::string walk = std::string(VERSTAK_SOURCE_DIR) + "/resources/recordings/ins/walk-0827/";
+        const ImuLog imu = readImuLog(walk + "imu_1730.csv", ImuFormat::RawWithTag);
+        const GnssLog gnss = readGnssLog(walk + "gnss_1730_sf.pos", GnssFormat::Pos);
+        std::vector<ImuIncrement> increments;
+        for (std::size_t k = 1; k < imu.samples.size(); ++k)
+            increments.push_back(incrementBetween(imu.samples[k - 1], imu.samples[k]));
+        NavState initial;
+        initial.lat = gnss.fixes.front().lat;
+        initial.lon = gnss.fixes.front().lon;
+        initial.h = gnss.fixes.front().h;
+        double bestMechanisation = 1e300, bestLoose = 1e300;
+        long looseSteps = 0;
+        for (int r = 0; r < repeat; ++r)
+        {
+            Strapdown ins(initial);
+            const auto start = std::chrono::steady_clock::now();
+            for (const ImuIncrement& inc : increments)
+                ins.step(inc);
+            bestMechanisation = std::min(
+                bestMechanisation, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+            const auto looseStart = std::chrono::steady_clock::now();
+            const LooseRun run = runLoose(imu, gnss, AlignmentSpec{}, LooseFilterSpec{}, {}, 1.0);
+            bestLoose = std::min(bestLoose, std::chrono::duration<double>(std::chrono::steady_clock::now() - looseStart).count());
+            looseSteps = run.cost.steps;
+        }
+        std::cout << "| strapdown mechanisation | walk-0827, " << increments.size() << " raw IMU steps | "
+                  << fixed(static_cast<double>(increments.size()) / bestMechanisation, 0) << " | | |\n";
+        std::cout << "| loosely coupled NKF | 15 states, GNSS at 4 Hz | " << fixed(static_cast<double>(looseSteps) / bestLoose, 0)
+                  << " | | |\n\n";
         std::cout << "final δV_E of the KF: C++ " << fixed(kfFinal, 9) << " m/s";
         if (havePeer)
             std::cout << ", NumPy " << fixed(peerResult["final_dVE"].get<double>(), 9) << " m/s";
