@@ -15,9 +15,11 @@ target_link_libraries(verstak_app_lib PUBLIC verstak_widgets Qt6::Multimedia PRI
 # work from any directory.
 file(GLOB_RECURSE VERSTAK_STUDY_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/resources
      ${CMAKE_SOURCE_DIR}/resources/studies/*.json)
-# Short recordings the example studies replay (Plasma), extracted next to a copy of the study.
+# Short recordings the example studies replay (Plasma) or read (the INS walking log: the raw
+# IMU CSV, its time tags and the .pos; not the _sf.csv), extracted next to a copy of the study.
 file(GLOB_RECURSE VERSTAK_RECORDING_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/resources
-     ${CMAKE_SOURCE_DIR}/resources/recordings/*.h5)
+     ${CMAKE_SOURCE_DIR}/resources/recordings/*.h5 ${CMAKE_SOURCE_DIR}/resources/recordings/ins/*.pos
+     ${CMAKE_SOURCE_DIR}/resources/recordings/ins/*.csv.tag ${CMAKE_SOURCE_DIR}/resources/recordings/ins/*/imu_1730.csv)
 set(VERSTAK_RESOURCE_FILES ${VERSTAK_STUDY_FILES} ${VERSTAK_RECORDING_FILES})
 foreach(f ${VERSTAK_RESOURCE_FILES})
   set_source_files_properties(${CMAKE_SOURCE_DIR}/resources/${f} PROPERTIES QT_RESOURCE_ALIAS ${f})

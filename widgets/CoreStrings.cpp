@@ -100,6 +100,72 @@ namespace {
     QT_TRANSLATE_NOOP("core", "worst z, mm"), // core/dock/run.cpp
     QT_TRANSLATE_NOOP("core", "σ x/y/z lin, mm"), // core/dock/run.cpp
     QT_TRANSLATE_NOOP("core", "√tr C (first order)"), // core/dock/run.cpp
+    QT_TRANSLATE_NOOP("core", "GMDH models built (every renewal)"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GMDH-NKF model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GMDH-corrected"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS outage"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS outages"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "INS study"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Model switches of the GMDH-NKF"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo runs"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS velocity error, m/s"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Time series"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Trajectory (GNSS outages in red)"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "accelerometer bias B"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "component"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "criterion"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "divergence events"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "driftE"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "driftH"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "driftN"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "duration, step"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "east, km"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "error model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "estimator / model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "filter's gyro model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "gyro drift ε"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "model rebuilds"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "north, km"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / model rebuild"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / prediction"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / update"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "platform tilt Φ"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "reason"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "runs"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "terms"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "tiltE"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "tiltN"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true accelerometer bias"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true error"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true gyro drift"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true − estimate"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "velocity error δV"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", ", adaptive"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Aided solutions"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Aided throughout: distance from the GNSS fix before each update, and the cost"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS cut out (longest outage)"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS fixes"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS solution"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Heading (aided, unwrapped)"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "IMU log"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "INS on a recorded log"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "KF/AKF open loop, NKF/NAKF closed loop (errors fed back)"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Position and velocity error against GNSS during the outages"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS distance, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS position, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS velocity, m/s"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "east, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "error, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "heading, °"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "innovation, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "max distance, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "max position, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "max velocity, m/s"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "north, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / mechanisation step"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "outage, s"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "position at the end, m"), // core/ins/log/figures.cpp
     QT_TRANSLATE_NOOP("core", "Rhs,hj (rad)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' / C'ref (normalised)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' ref"), // core/lamps/figures.cpp
@@ -152,6 +218,37 @@ namespace {
     QT_TRANSLATE_NOOP("core", "flux, lm"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "life, h"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "note"), // core/lamps/run.cpp
+    QT_TRANSLATE_NOOP("core", "Amplitude spectrum of each state (its last record)"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Analysis time and latency per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Band powers per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Features per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Plasma — monitoring channel of low-temperature plasma hardening"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Process state per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "RMS in band, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Run summary"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Scripted state changes and their detection"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Spectral features per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "State changes (alarms)"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "alarm"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "amplitude, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "analysis per record, mean / max"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "centroid, kHz"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "delay, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "detected at, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "distance"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "dropped samples"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "frequency, Hz"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "from"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "latency per record, mean / max"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "mean current, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "missed"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "nearest"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "power, mA²"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "sample rate"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "scripted at, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "state"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "state index"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "yes"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "Accumulated cost J(t) = ½∫(xᵀQx + uᵀRu)dt"), // core/sdre/run.cpp
     QT_TRANSLATE_NOOP("core", "Closed-loop spectral abscissa max Re λ(A(x) − B(x)K(x))"), // core/sdre/run.cpp
     QT_TRANSLATE_NOOP("core", "Control u(t)"), // core/sdre/run.cpp

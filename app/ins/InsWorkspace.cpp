@@ -1,15 +1,21 @@
 #include "ins/InsWorkspace.h"
 
 #include "ResultsView.h"
+#include "ins/InsLogEditor.h"
+#include "shell/StudyFile.h"
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QPushButton>
+#include <QStackedWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -60,22 +66,14 @@ void setRows(QTableWidget* table, const std::vector<std::vector<QString>>& rows)
 InsWorkspace::InsWorkspace(QWidget* parent) : Workspace("ins", parent), results_(new ResultsView(this))
 {
     setObjectName(QStringLiteral("InsWorkspace"));
-    setupLayout(buildEditor(), 420, results_, {450, 950});
+    setupLayout(buildEditor(), 500, results_, {540, 1060});
 }
 
-QDoubleSpinBox* InsWorkspace::addNumber(QFormLayout* form, const QString& label, const QString& pointer, double lo,
-                                        double hi, int decimals, double fallback, const QString& suffix)
+void InsWorkspace::addNumber(QFormLayout* form, const QString& label, const QString& pointer, double lo, double hi,
+                             int decimals, double fallback, const QString& suffix)
 {
-    auto* box = new QDoubleSpinBox(form->parentWidget());
-    box->setRange(lo, hi);
-    box->setDecimals(decimals);
-    box->setSuffix(suffix);
-    box->setKeyboardTracking(false);
-    box->setObjectName(pointer);
-    form->addRow(label, box);
-    numbers_.push_back({pointer, box, fallback});
-    connect(box, &QDoubleSpinBox::valueChanged, this, [this, label] { editorsChanged(tr("Change %1").arg(label)); });
-    return box;
+    numbers_.add(form, label, pointer, lo, hi, decimals, fallback, suffix,
+                 [this](const QString& what) { editorsChanged(tr("Change %1").arg(what)); });
 }
 
 QTableWidget* InsWorkspace::addTable(QWidget* parent, const QStringList& headers, const QString& addText)
@@ -124,7 +122,55 @@ QWidget* InsWorkspace::buildEditor()
     auto* panel = new QWidget;
     auto* column = new QVBoxLayout(panel);
     column->addWidget(createExamplesBox(panel));
+    kind_ = new QComboBox(panel);
+    kind_->setObjectName(QStringLiteral("studyKind"));
+    kind_->addItem(tr("Simulated INS errors and GNSS aiding"));
+    kind_->addItem(tr("Recorded IMU and GNSS logs"));
+    column->addWidget(kind_);
     column->addWidget(createStudyBox(panel));
+    editors_ = new QStackedWidget(panel);
+    editors_->addWidget(buildSimulationEditor(editors_));
+    logEditor_ = new InsLogEditor(editors_);
+    editors_->addWidget(logEditor_);
+    column->addWidget(editors_);
+    column->addStretch(1);
+    // The stack is as tall as the page shown, not as the tallest page.
+    connect(editors_, &QStackedWidget::currentChanged, this, [this](int current) {
+        for (int i = 0; i < editors_->count(); ++i)
+            editors_->widget(i)->setSizePolicy(QSizePolicy::Preferred, i == current ? QSizePolicy::Preferred : QSizePolicy::Ignored);
+        editors_->adjustSize();
+    });
+    connect(logEditor_, &InsLogEditor::edited, this,
+            [this](const verstak::Json& edited, const QString& description) { commitIfValid(edited, description); });
+    // Long choices must not widen the editor past its column.
+    for (QComboBox* combo : panel->findChildren<QComboBox*>())
+    {
+        combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        combo->setMinimumContentsLength(18);
+    }
+    // Another kind of study starts from its template: a new simulation or the walking-log example.
+    connect(kind_, &QComboBox::activated, this, [this](int index) {
+        if (index == editors_->currentIndex())
+            return;
+        try
+        {
+            const QString example = QStringLiteral(":/studies/ins/walk.json");
+            index == 0 ? loadStudy(newStudy(), QString()) : loadStudy(studyfile::read(example), example);
+        }
+        catch (const std::exception& e)
+        {
+            kind_->setCurrentIndex(editors_->currentIndex());
+            emit statusMessage(QString::fromStdString(e.what()));
+        }
+    });
+    return panel;
+}
+
+QWidget* InsWorkspace::buildSimulationEditor(QWidget* parent)
+{
+    auto* panel = new QWidget(parent);
+    auto* column = new QVBoxLayout(panel);
+    column->setContentsMargins(0, 0, 0, 0);
 
     auto* scenario = new QGroupBox(tr("Scenario"), panel);
     auto* form = new QFormLayout(scenario);
@@ -229,7 +275,6 @@ QWidget* InsWorkspace::buildEditor()
     addNumber(estForm, tr("GMDH renewal"), QStringLiteral("/gmdh/renewal_s"), 0.01, 3600, 2, 3, tr(" s"));
     addNumber(estForm, tr("GMDH horizon"), QStringLiteral("/gmdh/horizon_s"), 0, 3600, 1, 30, tr(" s"));
     column->addWidget(est);
-    column->addStretch(1);
 
     for (QComboBox* combo : {model_, truthModel_, discretisation_, adapt_})
         connect(combo, &QComboBox::currentIndexChanged, this, [this] { editorsChanged(tr("Change a choice")); });
@@ -254,21 +299,58 @@ verstak::PlotView* InsWorkspace::currentPlot() const
     return results_->currentPlot();
 }
 
+bool InsWorkspace::mirrorResourceExample()
+{
+    const verstak::Json& s = study();
+    if (!source().startsWith(QLatin1Char(':')) || !s.contains("log"))
+        return false;
+    const QDir mirror(QDir::temp().filePath(QStringLiteral("verstak-examples")));
+    const QString studyCopy = mirror.filePath(source().mid(2));
+    QStringList files;
+    for (const char* key : {"imu_file", "gnss_file"})
+        files << QString::fromStdString(s["log"].value(key, std::string()));
+    if (s["log"].value("imu_format", std::string("rtklib_raw")) == "rtklib_raw")
+        files << files.front() + QStringLiteral(".tag");
+    for (const QString& relative : files)
+    {
+        const QString resource = QDir::cleanPath(QFileInfo(source()).dir().filePath(relative));
+        const QString copy = QDir::cleanPath(QFileInfo(studyCopy).dir().filePath(relative));
+        QDir().mkpath(QFileInfo(copy).path());
+        if (!QFile::exists(resource) || (!QFile::exists(copy) && !QFile::copy(resource, copy)))
+            return false;
+        QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
+    }
+    QDir().mkpath(QFileInfo(studyCopy).path());
+    QFile::remove(studyCopy);
+    QFile::copy(source(), studyCopy);
+    const verstak::Json copy = s;
+    QMetaObject::invokeMethod(this, [this, copy, studyCopy] { loadStudy(copy, studyCopy); }, Qt::QueuedConnection);
+    return true;
+}
+
 void InsWorkspace::showStudy()
 {
     const verstak::Json& s = study();
     showStudyHeader();
-    updating_ = true;
-    for (const NumberField& f : numbers_)
+    const bool log = s.contains("log");
+    kind_->setCurrentIndex(log ? 1 : 0);
+    editors_->setCurrentIndex(log ? 1 : 0);
+    if (log)
     {
-        double fallback = f.fallback;
-        // The filter's grade defaults to the truth's, its GNSS σ to the simulated one.
-        if (f.pointer.startsWith(QLatin1String("/filter/sensors/")))
-            fallback = numberAt(s, QStringLiteral("/truth/sensors/") + f.pointer.section(QLatin1Char('/'), -1), fallback);
-        if (f.pointer == QLatin1String("/filter/gnss_velocity_sigma_mps"))
-            fallback = numberAt(s, QStringLiteral("/gnss/velocity_sigma_mps"), fallback);
-        f.box->setValue(numberAt(s, f.pointer, fallback));
+        if (!mirrorResourceExample())
+            logEditor_->show(s, source());
+        updateValidation();
+        return;
     }
+    updating_ = true;
+    // The filter's grade defaults to the truth's, its GNSS σ to the simulated one.
+    numbers_.show(s, [&s](const QString& pointer, double fallback) {
+        if (pointer.startsWith(QLatin1String("/filter/sensors/")))
+            return numberAt(s, QStringLiteral("/truth/sensors/") + pointer.section(QLatin1Char('/'), -1), fallback);
+        if (pointer == QLatin1String("/filter/gnss_velocity_sigma_mps"))
+            return numberAt(s, QStringLiteral("/gnss/velocity_sigma_mps"), fallback);
+        return fallback;
+    });
     model_->setCurrentIndex(s.value("model", std::string("platform")) == "channel" ? 0 : 1);
     truthModel_->setCurrentIndex(s.value("truth", verstak::Json::object()).value("model", std::string()) == "linear");
     discretisation_->setCurrentIndex(s.value("filter", verstak::Json::object()).value("discretisation", std::string()) ==
@@ -295,12 +377,7 @@ void InsWorkspace::showStudy()
 verstak::Json InsWorkspace::studyFromEditors() const
 {
     verstak::Json s = study(); // keep what this editor does not show
-    for (const NumberField& f : numbers_)
-    {
-        const double v = f.box->value();
-        const bool integer = f.box->decimals() == 0;
-        s[pointerOf(f.pointer)] = integer ? verstak::Json(static_cast<long long>(std::llround(v))) : verstak::Json(v);
-    }
+    numbers_.write(s);
     s["model"] = model_->currentData().toString().toStdString();
     s["truth"]["model"] = truthModel_->currentData().toString().toStdString();
     s["filter"]["discretisation"] = discretisation_->currentData().toString().toStdString();

@@ -6,6 +6,7 @@
 // the outages) and tables (the article's comparison regenerated, switches, GMDH models).
 #pragma once
 
+#include "ins/NumberFields.h"
 #include "shell/Workspace.h"
 
 #include <QList>
@@ -16,7 +17,9 @@ class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
 class QSpinBox;
+class QStackedWidget;
 class QTableWidget;
+class InsLogEditor;
 class ResultsView;
 
 class InsWorkspace : public Workspace
@@ -29,6 +32,7 @@ public:
     verstak::Json newStudy() const override;
     verstak::PlotView* currentPlot() const override;
     ResultsView* results() const { return results_; }
+    InsLogEditor* logEditor() const { return logEditor_; }
 
 protected:
     void showStudy() override;
@@ -36,21 +40,21 @@ protected:
     void commitEdit(const verstak::Json& edited, const QString& description) override;
 
 private:
-    /// A number of the study at a JSON pointer, edited in a spin box.
-    struct NumberField
-    {
-        QString pointer;
-        QDoubleSpinBox* box;
-        double fallback;
-    };
     QWidget* buildEditor();
-    QDoubleSpinBox* addNumber(QFormLayout* form, const QString& label, const QString& pointer, double lo, double hi,
-                              int decimals, double fallback, const QString& suffix = {});
+    QWidget* buildSimulationEditor(QWidget* parent);
+    void addNumber(QFormLayout* form, const QString& label, const QString& pointer, double lo, double hi, int decimals,
+                   double fallback, const QString& suffix = {});
+    /// A log example from the resources: copy it with its log files to the temporary
+    /// folder (the core reads real files) and load the copy. False if nothing to do.
+    bool mirrorResourceExample();
     QTableWidget* addTable(QWidget* parent, const QStringList& headers, const QString& addText);
     void editorsChanged(const QString& description);
     verstak::Json studyFromEditors() const;
 
-    QList<NumberField> numbers_;
+    NumberFields numbers_;
+    QComboBox* kind_;
+    QStackedWidget* editors_;
+    InsLogEditor* logEditor_;
     QComboBox* model_;
     QComboBox* truthModel_;
     QComboBox* discretisation_;

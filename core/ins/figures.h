@@ -21,7 +21,7 @@ std::vector<double> numbers(const Json& array, double factor = 1.0);
 /// The i-th colour of the INS figures' palette.
 std::string colour(std::size_t i);
 
-/// The figures and tables of a study on recorded logs (logfigures.cpp).
+/// The figures and tables of a study on recorded logs (log/figures.cpp).
 RunOutput makeLogRunOutput(const Study& study, const Json& result);
 
 } // namespace verstak::ins

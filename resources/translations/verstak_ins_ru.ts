@@ -2,6 +2,233 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ru" sourcelanguage="en">
 <context>
+    <name>InsLogEditor</name>
+    <message>
+        <source>Recorded logs</source>
+        <translation>Записанные журналы</translation>
+    </message>
+    <message>
+        <source>Import…</source>
+        <translation>Импорт…</translation>
+    </message>
+    <message>
+        <source>IMU format</source>
+        <translation>Формат ИИБ</translation>
+    </message>
+    <message>
+        <source>GNSS format</source>
+        <translation>Формат ГНСС</translation>
+    </message>
+    <message>
+        <source>IMU log</source>
+        <translation>журнал ИИБ</translation>
+    </message>
+    <message>
+        <source>IMU logs (*.csv);;All files (*)</source>
+        <translation>Журналы ИИБ (*.csv);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>RTKLIB raw CSV + .tag (g, °/s, ms counter)</source>
+        <translation>RTKLIB: сырой CSV + .tag (g, °/с, счётчик мс)</translation>
+    </message>
+    <message>
+        <source>RTKLIB _sf.csv (GPST, g, rad/s)</source>
+        <translation>RTKLIB _sf.csv (GPST, g, рад/с)</translation>
+    </message>
+    <message>
+        <source>Plain CSV (t_s, gyro rad/s, accel m/s²)</source>
+        <translation>Простой CSV (t_s, гироскопы рад/с, акселерометры м/с²)</translation>
+    </message>
+    <message>
+        <source>GNSS solution</source>
+        <translation>решение ГНСС</translation>
+    </message>
+    <message>
+        <source>GNSS solutions (*.pos *.csv);;All files (*)</source>
+        <translation>Решения ГНСС (*.pos *.csv);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>RTKLIB .pos</source>
+        <translation>RTKLIB .pos</translation>
+    </message>
+    <message>
+        <source>Plain CSV (t_s, lat, lon, h, v NED)</source>
+        <translation>Простой CSV (t_s, широта, долгота, h, скорость NED)</translation>
+    </message>
+    <message>
+        <source>Alignment</source>
+        <translation>Начальная выставка</translation>
+    </message>
+    <message>
+        <source>At rest for</source>
+        <translation>Неподвижно в течение</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> с</translation>
+    </message>
+    <message>
+        <source>From the GNSS velocity once moving</source>
+        <translation>По скорости ГНСС в начале движения</translation>
+    </message>
+    <message>
+        <source>Given</source>
+        <translation>Задан</translation>
+    </message>
+    <message>
+        <source>Gyrocompassing (navigation-grade gyros)</source>
+        <translation>Гирокомпасирование (навигационные гироскопы)</translation>
+    </message>
+    <message>
+        <source>Heading</source>
+        <translation>Курс</translation>
+    </message>
+    <message>
+        <source>Given heading</source>
+        <translation>Заданный курс</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>Heading fit over</source>
+        <translation>Курс подбирается за</translation>
+    </message>
+    <message>
+        <source>Loosely coupled filter (INS − GNSS position and velocity)</source>
+        <translation>Слабосвязанный фильтр (ИНС − ГНСС по положению и скорости)</translation>
+    </message>
+    <message>
+        <source>Accel. VRW</source>
+        <translation>Случайное блуждание скорости</translation>
+    </message>
+    <message>
+        <source> m/s/√h</source>
+        <translation> м/с/√ч</translation>
+    </message>
+    <message>
+        <source>Gyro ARW</source>
+        <translation>Случайное блуждание угла</translation>
+    </message>
+    <message>
+        <source> °/√h</source>
+        <translation> °/√ч</translation>
+    </message>
+    <message>
+        <source>Accel. bias 1σ</source>
+        <translation>Смещение акселерометров 1σ</translation>
+    </message>
+    <message>
+        <source> mg</source>
+        <translation> мg</translation>
+    </message>
+    <message>
+        <source>Gyro bias 1σ</source>
+        <translation>Смещение гироскопов 1σ</translation>
+    </message>
+    <message>
+        <source> °/s</source>
+        <translation> °/с</translation>
+    </message>
+    <message>
+        <source>Initial heading 1σ</source>
+        <translation>Начальный курс 1σ</translation>
+    </message>
+    <message>
+        <source>GNSS position σ at least</source>
+        <translation>σ положения ГНСС не менее</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> м</translation>
+    </message>
+    <message>
+        <source>GNSS velocity σ at least</source>
+        <translation>σ скорости ГНСС не менее</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> м/с</translation>
+    </message>
+    <message>
+        <source>Estimators</source>
+        <translation>Фильтры</translation>
+    </message>
+    <message>
+        <source>KF — open loop, the INS runs free</source>
+        <translation>ФК — разомкнутая схема, ИНС работает автономно</translation>
+    </message>
+    <message>
+        <source>AKF — open loop, adaptive</source>
+        <translation>АФК — разомкнутая схема, адаптивный</translation>
+    </message>
+    <message>
+        <source>NKF — closed loop, the errors fed back</source>
+        <translation>НФК — замкнутая схема, ошибки возвращаются в решение</translation>
+    </message>
+    <message>
+        <source>NAKF — closed loop, adaptive</source>
+        <translation>НАФК — замкнутая схема, адаптивный</translation>
+    </message>
+    <message>
+        <source>Choose estimators</source>
+        <translation>Выбор фильтров</translation>
+    </message>
+    <message>
+        <source>Innovation window</source>
+        <translation>Окно невязок</translation>
+    </message>
+    <message>
+        <source> updates</source>
+        <translation> коррекций</translation>
+    </message>
+    <message>
+        <source>GNSS outages cut out of the log</source>
+        <translation>Перерывы ГНСС, вырезаемые из журнала</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Начало</translation>
+    </message>
+    <message>
+        <source>Lengths in seconds, separated by commas; each is a separate run</source>
+        <translation>Длительности в секундах через запятую; каждая — отдельный прогон</translation>
+    </message>
+    <message>
+        <source>Lengths, s</source>
+        <translation>Длительности, с</translation>
+    </message>
+    <message>
+        <source>Change the outages</source>
+        <translation>Изменить перерывы</translation>
+    </message>
+    <message>
+        <source>Change a choice</source>
+        <translation>Изменить выбор</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>Изменить: %1</translation>
+    </message>
+    <message>
+        <source>IMU: %1 samples, %2 Hz, %3 s</source>
+        <translation>ИИБ: %1 отсчётов, %2 Гц, %3 с</translation>
+    </message>
+    <message>
+        <source>Import the IMU log</source>
+        <translation>Импорт журнала ИИБ</translation>
+    </message>
+    <message>
+        <source>GNSS: %1 fixes over %2 s</source>
+        <translation>ГНСС: %1 отметок за %2 с</translation>
+    </message>
+    <message>
+        <source>Import the GNSS solution</source>
+        <translation>Импорт решения ГНСС</translation>
+    </message>
+</context>
+<context>
     <name>InsWorkspace</name>
     <message>
         <source>Change %1</source>
@@ -322,6 +549,14 @@
     <message>
         <source>INS</source>
         <translation>ИНС</translation>
+    </message>
+    <message>
+        <source>Simulated INS errors and GNSS aiding</source>
+        <translation>Моделирование ошибок ИНС и коррекции от ГНСС</translation>
+    </message>
+    <message>
+        <source>Recorded IMU and GNSS logs</source>
+        <translation>Записанные журналы ИИБ и ГНСС</translation>
     </message>
 </context>
 </TS>

@@ -1099,6 +1099,394 @@
         <source>warning</source>
         <translation>предупреждение</translation>
     </message>
+    <message>
+        <source>GMDH models built (every renewal)</source>
+        <translation>Модели МГУА (при каждом обновлении)</translation>
+    </message>
+    <message>
+        <source>GMDH-NKF model</source>
+        <translation>модель МГУА-НФК</translation>
+    </message>
+    <message>
+        <source>GMDH-corrected</source>
+        <translation>с поправкой МГУА</translation>
+    </message>
+    <message>
+        <source>GNSS outage</source>
+        <translation>перерыв ГНСС</translation>
+    </message>
+    <message>
+        <source>GNSS outages</source>
+        <translation>перерывы ГНСС</translation>
+    </message>
+    <message>
+        <source>INS study</source>
+        <translation>Исследование ИНС</translation>
+    </message>
+    <message>
+        <source>Model switches of the GMDH-NKF</source>
+        <translation>Переключения моделей МГУА-НФК</translation>
+    </message>
+    <message>
+        <source>Monte Carlo runs</source>
+        <translation>прогоны Монте-Карло</translation>
+    </message>
+    <message>
+        <source>RMS velocity error, m/s</source>
+        <translation>СКО ошибки скорости, м/с</translation>
+    </message>
+    <message>
+        <source>Time series</source>
+        <translation>Временные ряды</translation>
+    </message>
+    <message>
+        <source>Trajectory (GNSS outages in red)</source>
+        <translation>Траектория (перерывы ГНСС — красным)</translation>
+    </message>
+    <message>
+        <source>accelerometer bias B</source>
+        <translation>смещение акселерометра B</translation>
+    </message>
+    <message>
+        <source>component</source>
+        <translation>компонента</translation>
+    </message>
+    <message>
+        <source>criterion</source>
+        <translation>критерий</translation>
+    </message>
+    <message>
+        <source>divergence events</source>
+        <translation>события расходимости</translation>
+    </message>
+    <message>
+        <source>driftE</source>
+        <translation>driftE</translation>
+    </message>
+    <message>
+        <source>driftH</source>
+        <translation>driftH</translation>
+    </message>
+    <message>
+        <source>driftN</source>
+        <translation>driftN</translation>
+    </message>
+    <message>
+        <source>duration, step</source>
+        <translation>длительность, шаг</translation>
+    </message>
+    <message>
+        <source>east, km</source>
+        <translation>восток, км</translation>
+    </message>
+    <message>
+        <source>error model</source>
+        <translation>модель ошибок</translation>
+    </message>
+    <message>
+        <source>estimator / model</source>
+        <translation>фильтр / модель</translation>
+    </message>
+    <message>
+        <source>filter&apos;s gyro model</source>
+        <translation>модель гироскопа в фильтре</translation>
+    </message>
+    <message>
+        <source>gyro drift ε</source>
+        <translation>дрейф гироскопа ε</translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation>модель</translation>
+    </message>
+    <message>
+        <source>model rebuilds</source>
+        <translation>перестроения модели</translation>
+    </message>
+    <message>
+        <source>north, km</source>
+        <translation>север, км</translation>
+    </message>
+    <message>
+        <source>ns / model rebuild</source>
+        <translation>нс / перестроение модели</translation>
+    </message>
+    <message>
+        <source>ns / prediction</source>
+        <translation>нс / прогноз</translation>
+    </message>
+    <message>
+        <source>ns / update</source>
+        <translation>нс / коррекция</translation>
+    </message>
+    <message>
+        <source>platform tilt Φ</source>
+        <translation>наклон платформы Φ</translation>
+    </message>
+    <message>
+        <source>reason</source>
+        <translation>причина</translation>
+    </message>
+    <message>
+        <source>runs</source>
+        <translation>прогоны</translation>
+    </message>
+    <message>
+        <source>terms</source>
+        <translation>члены</translation>
+    </message>
+    <message>
+        <source>tiltE</source>
+        <translation>tiltE</translation>
+    </message>
+    <message>
+        <source>tiltN</source>
+        <translation>tiltN</translation>
+    </message>
+    <message>
+        <source>true accelerometer bias</source>
+        <translation>истинное смещение акселерометра</translation>
+    </message>
+    <message>
+        <source>true error</source>
+        <translation>истинная ошибка</translation>
+    </message>
+    <message>
+        <source>true gyro drift</source>
+        <translation>истинный дрейф гироскопа</translation>
+    </message>
+    <message>
+        <source>true − estimate</source>
+        <translation>истина − оценка</translation>
+    </message>
+    <message>
+        <source>velocity error δV</source>
+        <translation>ошибка скорости δV</translation>
+    </message>
+    <message>
+        <source>, adaptive</source>
+        <translation>, адаптивный</translation>
+    </message>
+    <message>
+        <source>Aided solutions</source>
+        <translation>Решения с коррекцией</translation>
+    </message>
+    <message>
+        <source>Aided throughout: distance from the GNSS fix before each update, and the cost</source>
+        <translation>С коррекцией на всём участке: расстояние до отметки ГНСС перед каждой коррекцией и затраты</translation>
+    </message>
+    <message>
+        <source>GNSS cut out (longest outage)</source>
+        <translation>ГНСС вырезана (самый длинный перерыв)</translation>
+    </message>
+    <message>
+        <source>GNSS fixes</source>
+        <translation>отметки ГНСС</translation>
+    </message>
+    <message>
+        <source>GNSS solution</source>
+        <translation>решение ГНСС</translation>
+    </message>
+    <message>
+        <source>IMU log</source>
+        <translation>журнал ИИБ</translation>
+    </message>
+    <message>
+        <source>INS on a recorded log</source>
+        <translation>ИНС по записанному журналу</translation>
+    </message>
+    <message>
+        <source>KF/AKF open loop, NKF/NAKF closed loop (errors fed back)</source>
+        <translation>ФК/АФК — разомкнутая схема, НФК/НАФК — замкнутая (ошибки возвращаются в решение)</translation>
+    </message>
+    <message>
+        <source>Position and velocity error against GNSS during the outages</source>
+        <translation>Ошибки положения и скорости относительно ГНСС во время перерывов</translation>
+    </message>
+    <message>
+        <source>RMS distance, m</source>
+        <translation>СКО расстояния, м</translation>
+    </message>
+    <message>
+        <source>RMS position, m</source>
+        <translation>СКО положения, м</translation>
+    </message>
+    <message>
+        <source>RMS velocity, m/s</source>
+        <translation>СКО скорости, м/с</translation>
+    </message>
+    <message>
+        <source>east, m</source>
+        <translation>восток, м</translation>
+    </message>
+    <message>
+        <source>error, m</source>
+        <translation>ошибка, м</translation>
+    </message>
+    <message>
+        <source>heading, °</source>
+        <translation>курс, °</translation>
+    </message>
+    <message>
+        <source>innovation, m</source>
+        <translation>невязка, м</translation>
+    </message>
+    <message>
+        <source>max distance, m</source>
+        <translation>макс. расстояние, м</translation>
+    </message>
+    <message>
+        <source>max position, m</source>
+        <translation>макс. ошибка положения, м</translation>
+    </message>
+    <message>
+        <source>max velocity, m/s</source>
+        <translation>макс. ошибка скорости, м/с</translation>
+    </message>
+    <message>
+        <source>north, m</source>
+        <translation>север, м</translation>
+    </message>
+    <message>
+        <source>ns / mechanisation step</source>
+        <translation>нс / шаг алгоритма БИНС</translation>
+    </message>
+    <message>
+        <source>outage, s</source>
+        <translation>перерыв, с</translation>
+    </message>
+    <message>
+        <source>position at the end, m</source>
+        <translation>ошибка положения в конце, м</translation>
+    </message>
+    <message>
+        <source>Amplitude spectrum of each state (its last record)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analysis time and latency per record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Band powers per record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Features per record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plasma — monitoring channel of low-temperature plasma hardening</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Process state per record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS in band, mA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scripted state changes and their detection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spectral features per record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>State changes (alarms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alarm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>amplitude, mA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>analysis per record, mean / max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>centroid, kHz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>delay, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>detected at, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dropped samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frequency, Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>latency per record, mean / max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean current, mA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nearest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>power, mA²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sample rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>scripted at, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>state index</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Heading (aided, unwrapped)</source>
+        <translation>Курс (с коррекцией, без скачков через ±180°)</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

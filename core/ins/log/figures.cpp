@@ -50,25 +50,22 @@ RunOutput makeLogRunOutput(const Study& study, const Json& result)
     const Json& track = result.at("gnss_track");
     const std::vector<double> gnssEast = numbers(track.at("east_m")), gnssNorth = numbers(track.at("north_m")),
                               gnssTime = numbers(track.at("time_s"));
-    // The track: GNSS, the first estimator aided, and its free-inertial solution in each outage.
+    // The track: GNSS, the first closed-loop estimator (else the first) aided, and its
+    // free-inertial solution in each outage.
     {
-        const Json& est = estimators.front();
+        std::size_t shown = 0;
+        for (std::size_t e = estimators.size(); e-- > 0;)
+            if (estimators[e].at("loop") == "closed")
+                shown = e;
+        const Json& est = estimators[shown];
         const std::string label = est.at("label");
         Figure f{"log_track", "Track: GNSS, " + label + " aided, and " + label + " through each outage (dashed)",
                  "east, m", "north, m", {}, true, false};
         f.series.push_back({"GNSS", gnssEast, gnssNorth, "#888888", false, true});
-        f.series.push_back({label + " aided", numbers(est.at("aided").at("east_m")),
-                            numbers(est.at("aided").at("north_m")), "#1f77b4", false, false});
-        for (std::size_t o = 0; o < outages.size(); ++o)
-        {
-            const Json& run = est.at("outages")[o];
-            f.series.push_back({label + ", outage " + lengthLabel(outages[o].at("length_s").get<double>()),
-                                numbers(run.at("east_m")), numbers(run.at("north_m")), colour(o + 1), true, false});
-        }
-        // The GNSS fixes cut out by the longest outage.
+        // The GNSS fixes cut out by the longest outage, under the solutions.
         const double start = outages.empty() ? 0.0 : outages.back().at("start_s").get<double>();
         const double end = outages.empty() ? 0.0 : outages.back().at("end_s").get<double>();
-        Series cut{"GNSS cut out (longest outage)", {}, {}, "#d62728", false, true};
+        Series cut{"GNSS cut out (longest outage)", {}, {}, "#d62728", false, false};
         for (std::size_t i = 0; i < gnssTime.size(); ++i)
             if (gnssTime[i] >= start && gnssTime[i] < end)
             {
@@ -77,6 +74,14 @@ RunOutput makeLogRunOutput(const Study& study, const Json& result)
             }
         if (!cut.x.empty())
             f.series.push_back(std::move(cut));
+        f.series.push_back({label + " aided", numbers(est.at("aided").at("east_m")),
+                            numbers(est.at("aided").at("north_m")), "#1f77b4", false, false});
+        for (std::size_t o = 0; o < outages.size(); ++o)
+        {
+            const Json& run = est.at("outages")[o];
+            f.series.push_back({label + ", outage " + lengthLabel(outages[o].at("length_s").get<double>()),
+                                numbers(run.at("east_m")), numbers(run.at("north_m")), colour(o + 2), true, false});
+        }
         out.figures.push_back(std::move(f));
     }
     // Error growth in each outage.
@@ -123,10 +128,16 @@ RunOutput makeLogRunOutput(const Study& study, const Json& result)
     out.figures.push_back(std::move(nis));
     // Heading of every estimator.
     {
-        Figure f{"log_heading", "Heading (aided)", "t, s", "heading, °", {}, false, false};
+        Figure f{"log_heading", "Heading (aided, unwrapped)", "t, s", "heading, °", {}, false, false};
         for (std::size_t e = 0; e < estimators.size(); ++e)
+        {
+            // Unwrapped, so that a turn through ±180° is not drawn as a jump.
+            std::vector<double> heading = numbers(estimators[e].at("aided").at("heading_deg"));
+            for (std::size_t i = 1; i < heading.size(); ++i)
+                heading[i] -= 360.0 * std::round((heading[i] - heading[i - 1]) / 360.0);
             f.series.push_back({estimators[e].at("label").get<std::string>(), numbers(estimators[e].at("aided").at("time_s")),
-                                numbers(estimators[e].at("aided").at("heading_deg")), colour(e), false, false});
+                                heading, colour(e), false, false});
+        }
         out.figures.push_back(std::move(f));
     }
 
