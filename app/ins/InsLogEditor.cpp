@@ -204,21 +204,17 @@ void InsLogEditor::changed(const QString& description)
         emit edited(fromEditors(), description);
 }
 
-bool InsLogEditor::importImu(const QString& path)
+bool InsLogEditor::importFile(const QString& path, const char* key, const QString& description,
+                              const std::function<QString()>& read)
 {
     try
     {
-        const auto log = verstak::ins::readImuLog(path.toStdString(), imuFormat(imuFormat_->currentData().toString()));
-        const auto& s = log.samples;
-        const double duration = s.back().t - s.front().t;
+        const QString summary = read();
         status_->setStyleSheet(QString());
-        status_->setText(tr("IMU: %1 samples, %2 Hz, %3 s")
-                             .arg(s.size())
-                             .arg(duration > 0 ? static_cast<double>(s.size() - 1) / duration : 0.0, 0, 'f', 1)
-                             .arg(duration, 0, 'f', 1));
+        status_->setText(summary);
         verstak::Json study = fromEditors();
-        study["log"]["imu_file"] = path.toStdString();
-        emit edited(study, tr("Import the IMU log"));
+        study["log"][key] = path.toStdString();
+        emit edited(study, description);
         return true;
     }
     catch (const verstak::InputError& e)
@@ -229,26 +225,25 @@ bool InsLogEditor::importImu(const QString& path)
     }
 }
 
+bool InsLogEditor::importImu(const QString& path)
+{
+    return importFile(path, "imu_file", tr("Import the IMU log"), [&] {
+        const auto log = verstak::ins::readImuLog(path.toStdString(), imuFormat(imuFormat_->currentData().toString()));
+        const auto& s = log.samples;
+        const double duration = s.back().t - s.front().t;
+        return tr("IMU: %1 samples, %2 Hz, %3 s")
+            .arg(s.size())
+            .arg(duration > 0 ? static_cast<double>(s.size() - 1) / duration : 0.0, 0, 'f', 1)
+            .arg(duration, 0, 'f', 1);
+    });
+}
+
 bool InsLogEditor::importGnss(const QString& path)
 {
-    try
-    {
+    return importFile(path, "gnss_file", tr("Import the GNSS solution"), [&] {
         const bool plain = gnssFormat_->currentData() == QLatin1String("plain_csv");
         const auto log = verstak::ins::readGnssLog(path.toStdString(),
                                                    plain ? verstak::ins::GnssFormat::Plain : verstak::ins::GnssFormat::Pos);
-        status_->setStyleSheet(QString());
-        status_->setText(tr("GNSS: %1 fixes over %2 s")
-                             .arg(log.fixes.size())
-                             .arg(log.fixes.back().t - log.fixes.front().t, 0, 'f', 1));
-        verstak::Json study = fromEditors();
-        study["log"]["gnss_file"] = path.toStdString();
-        emit edited(study, tr("Import the GNSS solution"));
-        return true;
-    }
-    catch (const verstak::InputError& e)
-    {
-        status_->setStyleSheet(QStringLiteral("color: #b00020;"));
-        status_->setText(QString::fromStdString(e.what()));
-        return false;
-    }
+        return tr("GNSS: %1 fixes over %2 s").arg(log.fixes.size()).arg(log.fixes.back().t - log.fixes.front().t, 0, 'f', 1);
+    });
 }

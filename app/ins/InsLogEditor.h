@@ -9,6 +9,8 @@
 #include <QList>
 #include <QWidget>
 
+#include <functional>
+
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
@@ -39,6 +41,9 @@ private:
     verstak::Json fromEditors() const;
     void changed(const QString& description);
     QString absolute(const QString& file) const;
+    /// Run `read` (which parses the file and says what it holds); on success record the
+    /// file under log.<key>, else show the parser's error.
+    bool importFile(const QString& path, const char* key, const QString& description, const std::function<QString()>& read);
 
     verstak::Json study_;
     QString studyPath_;
