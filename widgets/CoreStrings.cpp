@@ -24,6 +24,7 @@ namespace {
     QT_TRANSLATE_NOOP("core", "best lot time, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "best order"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "bottleneck of the bound"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "bytes of memory"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "field"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "index"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "its lower bound, s"), // core/cluster/run.cpp
@@ -69,37 +70,67 @@ namespace {
     QT_TRANSLATE_NOOP("core", "start, h"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "tag"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "time, h"), // core/column/run.cpp
-    QT_TRANSLATE_NOOP("core", "Dock — ship structure measurement with theodolites"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Dock, blocks, stations and lines of sight"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Horizontal intersection error vs intersection angle γ"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Intersection, deviation from the drawing (ship frame) and errors (dock frame)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Monte Carlo seed"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Placement heat map"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Setting-out angles"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "best position"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "cannot sight the point"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "common points"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "dock floor"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "dock walls"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "error, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "geodetic network"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "isolated bases (Helmert tie)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "lines of sight"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "miss, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "placement heat map"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "point"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "point error √tr C, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "pose a, b, c (m)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "pose ψ, ϑ, γ (°)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "pre-dock area"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "station"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "station error limits (mm)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst case max |Δ|"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst x, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst y, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst z, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "σ x/y/z lin, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "√tr C (first order)"), // core/dock/run.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo seed"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "common points"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "curvature and refraction"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "geodetic network"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "isolated bases (Helmert tie)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "measured angles"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "no redundancy"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "pose a, b, c (m)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "pose ψ, ϑ, γ (°)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station error limits (mm)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station x"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station y"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station z"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "suspect observation (w-test)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "not measured"), // core/dock/output_parts.h
+    QT_TRANSLATE_NOOP("core", "Deviations from the drawing (ship frame): entered pose and fitted pose"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Hz to set, °"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Implausible measurements"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Measured points (dock frame) and their intersection geometry"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Placement heat map"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Setting-out angles (each station in its own frame)"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Three answers on the same data: adjustment, minimum distance, plane intersection + trigonometric heights"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "adjusted x, m"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "adjusted y, m"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "adjusted z, m"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "angle"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "azimuth α (from north)"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "error, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "fitted |d|, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "fitted − entered"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "height spread, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "lateral, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "likely cause"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "line"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "min. distance − adj. x/y/z, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "miss, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "none of the usual mistakes explains it"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "not used (station subset)"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "plane + trig. − adj. x/y/z, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "point"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "problem"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "station"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "test"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "worst x, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "worst y, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "worst z, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "zenith z"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "γ plan, °"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "σ x/y/z lin, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Data snooping: |w| of every observation (Baarda)"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "Dock, blocks, stations and lines of sight"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "Horizontal intersection error vs intersection angle γ in plan"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "a posteriori (adjustment)"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "best position"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "dock floor"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "dock walls"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "lines of sight"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "point error √tr C, mm"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "pre-dock area"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "worst case max |Δ|"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "√tr C (first order)"), // core/dock/output_views.cpp
     QT_TRANSLATE_NOOP("core", "GMDH models built (every renewal)"), // core/ins/figures.cpp
     QT_TRANSLATE_NOOP("core", "GMDH-NKF model"), // core/ins/figures.cpp
     QT_TRANSLATE_NOOP("core", "GMDH-corrected"), // core/ins/figures.cpp
