@@ -3,7 +3,6 @@
 #include "common/error.h"
 #include "common/output.h"
 #include "common/text.h"
-#include "ins/fields.h"
 #include "ins/earth.h"
 
 #include <cmath>
@@ -135,7 +134,7 @@ LogStudy parseLogStudy(const JsonField& root, const std::string& source)
     {
         rejectUnknownFields(*a, {"static_s", "heading", "heading_deg", "fit_s", "motion_speed_mps"});
         AlignmentSpec& al = s.alignment;
-        al.staticSeconds = optionalIn(*a, "static_s", al.staticSeconds, 0.5, 3600.0);
+        al.staticSeconds = a->numberInOr("static_s", 0.5, 3600.0, al.staticSeconds);
         const std::string heading = a->stringOr("heading", "gnss_velocity");
         if (heading == "gyrocompass")
             al.heading = HeadingAlignment::Gyrocompass;
@@ -145,30 +144,30 @@ LogStudy parseLogStudy(const JsonField& root, const std::string& source)
             (*a)["heading"].fail("expected \"gnss_velocity\", \"given\" or \"gyrocompass\", found \"" +
                                  clipForMessage(heading) + "\"");
         if (al.heading == HeadingAlignment::Given)
-            al.givenHeading = numberIn((*a)["heading_deg"], -360.0, 360.0) * kDegree;
-        al.fitSeconds = optionalIn(*a, "fit_s", al.fitSeconds, 1.0, 600.0);
-        al.motionSpeed = optionalIn(*a, "motion_speed_mps", al.motionSpeed, 0.01, 100.0);
+            al.givenHeading = (*a)["heading_deg"].numberIn(-360.0, 360.0) * kDegree;
+        al.fitSeconds = a->numberInOr("fit_s", 1.0, 600.0, al.fitSeconds);
+        al.motionSpeed = a->numberInOr("motion_speed_mps", 0.01, 100.0, al.motionSpeed);
     }
     LooseFilterSpec filter;
     if (auto f = root.optional("filter"))
     {
         rejectUnknownFields(*f, {"accel_vrw_mps_rthr", "gyro_arw_dprh", "accel_bias_sigma_mg", "gyro_bias_sigma_dps",
                                  "heading_sigma_deg", "position_floor_m", "velocity_floor_mps"});
-        filter.accelNoise = optionalIn(*f, "accel_vrw_mps_rthr", filter.accelNoise * 60.0, 1e-4, 100.0) / 60.0;
-        filter.gyroNoise = optionalIn(*f, "gyro_arw_dprh", filter.gyroNoise * 60.0 / kDegree, 1e-4, 1000.0) * kDegree / 60.0;
+        filter.accelNoise = f->numberInOr("accel_vrw_mps_rthr", 1e-4, 100.0, filter.accelNoise * 60.0) / 60.0;
+        filter.gyroNoise = f->numberInOr("gyro_arw_dprh", 1e-4, 1000.0, filter.gyroNoise * 60.0 / kDegree) * kDegree / 60.0;
         filter.accelBiasSigma =
-            optionalIn(*f, "accel_bias_sigma_mg", filter.accelBiasSigma / (1e-3 * kStandardGravity), 1e-3, 1000.0) *
+            f->numberInOr("accel_bias_sigma_mg", 1e-3, 1000.0, filter.accelBiasSigma / (1e-3 * kStandardGravity)) *
             1e-3 * kStandardGravity;
         filter.gyroBiasSigma =
-            optionalIn(*f, "gyro_bias_sigma_dps", filter.gyroBiasSigma / kDegree, 1e-6, 100.0) * kDegree;
-        filter.headingSigma = optionalIn(*f, "heading_sigma_deg", filter.headingSigma / kDegree, 0.01, 90.0) * kDegree;
-        filter.positionFloor = optionalIn(*f, "position_floor_m", filter.positionFloor, 1e-3, 1000.0);
-        filter.velocityFloor = optionalIn(*f, "velocity_floor_mps", filter.velocityFloor, 1e-4, 100.0);
+            f->numberInOr("gyro_bias_sigma_dps", 1e-6, 100.0, filter.gyroBiasSigma / kDegree) * kDegree;
+        filter.headingSigma = f->numberInOr("heading_sigma_deg", 0.01, 90.0, filter.headingSigma / kDegree) * kDegree;
+        filter.positionFloor = f->numberInOr("position_floor_m", 1e-3, 1000.0, filter.positionFloor);
+        filter.velocityFloor = f->numberInOr("velocity_floor_mps", 1e-4, 100.0, filter.velocityFloor);
     }
     if (auto a = root.optional("adaptive"))
     {
         rejectUnknownFields(*a, {"window", "adapt"});
-        filter.adaptiveSpec.window = a->has("window") ? integerIn((*a)["window"], 0, 100000) : 20;
+        filter.adaptiveSpec.window = a->has("window") ? static_cast<int>((*a)["window"].integerIn(0, 100000)) : 20;
         const std::string what = a->stringOr("adapt", "R");
         if (what == "Q")
             filter.adaptiveSpec.adaptR = false;
@@ -200,16 +199,16 @@ LogStudy parseLogStudy(const JsonField& root, const std::string& source)
     if (auto o = root.optional("outages"))
     {
         rejectUnknownFields(*o, {"start_s", "lengths_s"});
-        s.outageStart = optionalIn(*o, "start_s", s.outageStart, 0.0, 1e6);
+        s.outageStart = o->numberInOr("start_s", 0.0, 1e6, s.outageStart);
         const JsonField lengths = (*o)["lengths_s"];
         if (lengths.size() > 20)
             lengths.fail("at most 20 outage lengths, found " + std::to_string(lengths.size()));
         for (std::size_t i = 0; i < lengths.size(); ++i)
-            s.outageLengths.push_back(numberIn(lengths[i], 0.1, 1e6));
+            s.outageLengths.push_back(lengths[i].numberIn(0.1, 1e6));
     }
     else
         s.outageLengths = {10.0, 30.0, 60.0};
-    s.outputRate = optionalIn(root, "output_rate_hz", s.outputRate, 0.1, 1000.0);
+    s.outputRate = root.numberInOr("output_rate_hz", 0.1, 1000.0, s.outputRate);
     return s;
 }
 

@@ -3,7 +3,6 @@
 #include "common/error.h"
 #include "common/output.h"
 #include "ins/earth.h"
-#include "ins/fields.h"
 
 #include <cmath>
 #include <set>
@@ -22,12 +21,12 @@ SensorGrade parseSensors(const JsonField& f)
     rejectUnknownFields(f, {"accel_bias_mg", "accel_vrw_mps_rthr", "gyro_bias_dph", "gyro_arw_dprh",
                             "gyro_markov_sigma_dph", "gyro_markov_tau_s"});
     SensorGrade g;
-    g.accelBias = optionalIn(f, "accel_bias_mg", 0.0, -100.0, 100.0) * kMilliG;
-    g.accelNoise = optionalIn(f, "accel_vrw_mps_rthr", 0.0, 0.0, 100.0) / 60.0;
-    g.gyroBias = optionalIn(f, "gyro_bias_dph", 0.0, -36000.0, 36000.0) * kDegPerHour;
-    g.gyroNoise = optionalIn(f, "gyro_arw_dprh", 0.0, 0.0, 100.0) * kDegree / 60.0;
-    g.markovSigma = optionalIn(f, "gyro_markov_sigma_dph", 0.0, 0.0, 36000.0) * kDegPerHour;
-    g.markovTau = optionalIn(f, "gyro_markov_tau_s", 3600.0, 1.0, 1e7);
+    g.accelBias = f.numberInOr("accel_bias_mg", -100.0, 100.0, 0.0) * kMilliG;
+    g.accelNoise = f.numberInOr("accel_vrw_mps_rthr", 0.0, 100.0, 0.0) / 60.0;
+    g.gyroBias = f.numberInOr("gyro_bias_dph", -36000.0, 36000.0, 0.0) * kDegPerHour;
+    g.gyroNoise = f.numberInOr("gyro_arw_dprh", 0.0, 100.0, 0.0) * kDegree / 60.0;
+    g.markovSigma = f.numberInOr("gyro_markov_sigma_dph", 0.0, 36000.0, 0.0) * kDegPerHour;
+    g.markovTau = f.numberInOr("gyro_markov_tau_s", 1.0, 1e7, 3600.0);
     return g;
 }
 
@@ -35,9 +34,9 @@ InitialErrors parseInitial(const JsonField& f)
 {
     rejectUnknownFields(f, {"velocity_mps", "tilt_arcmin", "azimuth_arcmin"});
     InitialErrors e;
-    e.velocity = optionalIn(f, "velocity_mps", 0.0, -1000.0, 1000.0);
-    e.tilt = optionalIn(f, "tilt_arcmin", 0.0, -600.0, 600.0) * kArcMinute;
-    e.azimuth = optionalIn(f, "azimuth_arcmin", 0.0, -3600.0, 3600.0) * kArcMinute;
+    e.velocity = f.numberInOr("velocity_mps", -1000.0, 1000.0, 0.0);
+    e.tilt = f.numberInOr("tilt_arcmin", -600.0, 600.0, 0.0) * kArcMinute;
+    e.azimuth = f.numberInOr("azimuth_arcmin", -3600.0, 3600.0, 0.0) * kArcMinute;
     return e;
 }
 
@@ -45,9 +44,9 @@ TrajectorySpec parseTrajectory(const JsonField& f)
 {
     rejectUnknownFields(f, {"latitude_deg", "speed_mps", "heading_deg", "segments"});
     TrajectorySpec t;
-    t.latitude = optionalIn(f, "latitude_deg", 55.75, -85.0, 85.0) * kDegree;
-    t.speed = optionalIn(f, "speed_mps", 0.0, 0.0, 3000.0);
-    t.heading = optionalIn(f, "heading_deg", 0.0, -360.0, 360.0) * kDegree;
+    t.latitude = f.numberInOr("latitude_deg", -85.0, 85.0, 55.75) * kDegree;
+    t.speed = f.numberInOr("speed_mps", 0.0, 3000.0, 0.0);
+    t.heading = f.numberInOr("heading_deg", -360.0, 360.0, 0.0) * kDegree;
     if (auto segments = f.optional("segments"))
     {
         if (segments->size() > 1000)
@@ -57,9 +56,9 @@ TrajectorySpec parseTrajectory(const JsonField& f)
             const JsonField s = (*segments)[i];
             rejectUnknownFields(s, {"duration_s", "accel_mps2", "turn_rate_dps"});
             MotionSegment m;
-            m.duration = numberIn(s["duration_s"], 0.0, 1e6);
-            m.accel = optionalIn(s, "accel_mps2", 0.0, -100.0, 100.0);
-            m.turnRate = optionalIn(s, "turn_rate_dps", 0.0, -90.0, 90.0) * kDegree;
+            m.duration = s["duration_s"].numberIn(0.0, 1e6);
+            m.accel = s.numberInOr("accel_mps2", -100.0, 100.0, 0.0);
+            m.turnRate = s.numberInOr("turn_rate_dps", -90.0, 90.0, 0.0) * kDegree;
             t.segments.push_back(m);
         }
     }
@@ -70,8 +69,8 @@ GnssSpec parseGnss(const JsonField& f)
 {
     rejectUnknownFields(f, {"period_s", "velocity_sigma_mps", "outages"});
     GnssSpec g;
-    g.period = optionalIn(f, "period_s", 1.0, 0.0, 3600.0);
-    g.velocityNoise = optionalIn(f, "velocity_sigma_mps", 0.1, 1e-4, 100.0);
+    g.period = f.numberInOr("period_s", 0.0, 3600.0, 1.0);
+    g.velocityNoise = f.numberInOr("velocity_sigma_mps", 1e-4, 100.0, 0.1);
     if (auto outages = f.optional("outages"))
     {
         if (outages->size() > 1000)
@@ -81,7 +80,7 @@ GnssSpec parseGnss(const JsonField& f)
             const JsonField o = (*outages)[i];
             if (o.size() != 2)
                 o.fail("expected [start_s, end_s]");
-            const double start = numberIn(o[0], 0.0, 1e7), end = numberIn(o[1], 0.0, 1e7);
+            const double start = o[0].numberIn(0.0, 1e7), end = o[1].numberIn(0.0, 1e7);
             if (end <= start)
                 o.fail("the outage ends (" + formatNumber(end) + " s) before it starts (" + formatNumber(start) + " s)");
             g.outages.emplace_back(start, end);
@@ -125,14 +124,14 @@ Study parseStudy(const Json& json, const std::string& source)
         root["model"].fail("expected \"channel\" or \"platform\", found \"" + model + "\"");
 
     SimulationSpec& sim = s.simulation;
-    sim.duration = numberIn(root["duration_s"], 1.0, 1e6);
-    sim.step = optionalIn(root, "step_s", 0.01, 1e-4, 10.0);
+    sim.duration = root["duration_s"].numberIn(1.0, 1e6);
+    sim.step = root.numberInOr("step_s", 1e-4, 10.0, 0.01);
     if (sim.step > sim.duration)
         root["step_s"].fail("the step is longer than the run (" + formatNumber(sim.duration) + " s)");
     if (auto seed = root.optional("seed"))
-        sim.seed = static_cast<std::uint64_t>(integerIn(*seed, 0, 2000000000));
-    s.monteCarloRuns = root.has("monte_carlo_runs") ? integerIn(root["monte_carlo_runs"], 1, 10000) : 1;
-    s.outputRate = optionalIn(root, "output_rate_hz", 10.0, 0.001, 1000.0);
+        sim.seed = static_cast<std::uint64_t>(seed->integerIn(0, 2000000000));
+    s.monteCarloRuns = root.has("monte_carlo_runs") ? static_cast<int>(root["monte_carlo_runs"].integerIn(1, 10000)) : 1;
+    s.outputRate = root.numberInOr("output_rate_hz", 0.001, 1000.0, 10.0);
 
     if (auto truth = root.optional("truth"))
     {
@@ -181,7 +180,7 @@ Study parseStudy(const Json& json, const std::string& source)
                 (s.model == ModelKind::Platform && s.filterSigma.azimuth <= 0.0))
                 sigma->fail("the initial 1σ must be positive");
         }
-        s.filterVelocityNoise = optionalIn(*filter, "gnss_velocity_sigma_mps", s.filterVelocityNoise, 1e-4, 100.0);
+        s.filterVelocityNoise = filter->numberInOr("gnss_velocity_sigma_mps", 1e-4, 100.0, s.filterVelocityNoise);
     }
     // Filter sensor biases are 1σ values.
     s.filterGrade.accelBias = std::abs(s.filterGrade.accelBias);
@@ -191,7 +190,7 @@ Study parseStudy(const Json& json, const std::string& source)
     if (auto a = root.optional("adaptive"))
     {
         rejectUnknownFields(*a, {"window", "adapt"});
-        adaptive.window = a->has("window") ? integerIn((*a)["window"], 0, 100000) : 0;
+        adaptive.window = a->has("window") ? static_cast<int>((*a)["window"].integerIn(0, 100000)) : 0;
         const std::string what = a->stringOr("adapt", "Q");
         if (what == "R")
             adaptive.adaptR = true;
@@ -202,19 +201,19 @@ Study parseStudy(const Json& json, const std::string& source)
     if (auto d = root.optional("indicator"))
     {
         rejectUnknownFields(*d, {"window", "false_alarm"});
-        indicator.window = d->has("window") ? integerIn((*d)["window"], 1, 10000) : indicator.window;
-        indicator.falseAlarm = optionalIn(*d, "false_alarm", indicator.falseAlarm, 1e-12, 0.5);
+        indicator.window = d->has("window") ? static_cast<int>((*d)["window"].integerIn(1, 10000)) : indicator.window;
+        indicator.falseAlarm = d->numberInOr("false_alarm", 1e-12, 0.5, indicator.falseAlarm);
     }
     GmdhSpec gmdh;
     if (auto g = root.optional("gmdh"))
     {
         rejectUnknownFields(*g, {"sample_s", "renewal_s", "horizon_s", "layers", "keep", "min_gain"});
-        gmdh.sample = optionalIn(*g, "sample_s", gmdh.sample, 1.0, 3600.0);
-        gmdh.renewal = optionalIn(*g, "renewal_s", gmdh.renewal, 0.01, 3600.0);
-        gmdh.horizon = optionalIn(*g, "horizon_s", gmdh.horizon, 0.0, 3600.0);
-        gmdh.options.maxLayers = g->has("layers") ? integerIn((*g)["layers"], 1, 4) : gmdh.options.maxLayers;
-        gmdh.options.keep = g->has("keep") ? integerIn((*g)["keep"], 1, 12) : gmdh.options.keep;
-        gmdh.minGain = optionalIn(*g, "min_gain", gmdh.minGain, 0.0, 0.99);
+        gmdh.sample = g->numberInOr("sample_s", 1.0, 3600.0, gmdh.sample);
+        gmdh.renewal = g->numberInOr("renewal_s", 0.01, 3600.0, gmdh.renewal);
+        gmdh.horizon = g->numberInOr("horizon_s", 0.0, 3600.0, gmdh.horizon);
+        gmdh.options.maxLayers = g->has("layers") ? static_cast<int>((*g)["layers"].integerIn(1, 4)) : gmdh.options.maxLayers;
+        gmdh.options.keep = g->has("keep") ? static_cast<int>((*g)["keep"].integerIn(1, 12)) : gmdh.options.keep;
+        gmdh.minGain = g->numberInOr("min_gain", 0.0, 0.99, gmdh.minGain);
     }
     std::vector<std::string> ids = {"kf", "akf", "nkf", "nakf", "gmdh_nkf"};
     if (auto list = root.optional("estimators"))
