@@ -335,7 +335,7 @@ void forEachPlainRow(std::string_view text, const std::string& source, const std
         if (!haveHeader)
         {
             if (trimmed(s).substr(0, header.size()) != header)
-                throw InputError(lineWhere(source, line), "expected the header \"" + header + "\", found \"" +
+                throw InputError(lineWhere(source, line), "expected the header line (" + header + "), found \"" +
                                                               clipForMessage(s) + "\"");
             haveHeader = true;
             return;
@@ -343,7 +343,7 @@ void forEachPlainRow(std::string_view text, const std::string& source, const std
         f(line, splitComma(s));
     });
     if (!haveHeader)
-        throw InputError(source, "the file is empty (not even the header \"" + header + "\")");
+        throw InputError(source, "the file is empty (not even the header line: " + header + ")");
 }
 
 } // namespace

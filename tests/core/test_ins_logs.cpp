@@ -145,10 +145,10 @@ TEST(InsLogs, BadLogsNameTheFileAndTheLine)
     // Wrong column count.
     EXPECT_EQ(imu(h + "0.00" + row + "0.01,0,0,0,0,0\n"), "walk.csv: line 3: expected 7 columns, found 6");
     // Empty file, header only, wrong header.
-    EXPECT_EQ(imu(""), "walk.csv: the file is empty (not even the header \"" + std::string(kPlainImuHeader) + "\")");
+    EXPECT_EQ(imu(""), "walk.csv: the file is empty (not even the header line: " + std::string(kPlainImuHeader) + ")");
     EXPECT_EQ(imu(h), "walk.csv: the log has no samples");
-    EXPECT_EQ(imu("t,gx\n"), "walk.csv: line 1: expected the header \"" + std::string(kPlainImuHeader) +
-                                 "\", found \"t,gx\"");
+    EXPECT_EQ(imu("t,gx\n"), "walk.csv: line 1: expected the header line (" + std::string(kPlainImuHeader) +
+                                 "), found \"t,gx\"");
 
     // The _sf.csv and .pos formats.
     EXPECT_EQ(errorOf([] { parseSfCsv("1,0,0,1,0,0,0,0,0,0,0\n2,0,0,1,0,0,0,0,0,0\n", "x_sf.csv"); }),
