@@ -208,6 +208,31 @@ namespace {
     QT_TRANSLATE_NOOP("core", "true gyro drift"), // core/ins/figures.cpp
     QT_TRANSLATE_NOOP("core", "true − estimate"), // core/ins/figures.cpp
     QT_TRANSLATE_NOOP("core", "velocity error δV"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", ", adaptive"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Aided solutions"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Aided throughout: distance from the GNSS fix before each update, and the cost"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS cut out (longest outage)"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS fixes"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS solution"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Heading (aided, unwrapped)"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "IMU log"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "INS on a recorded log"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "KF/AKF open loop, NKF/NAKF closed loop (errors fed back)"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Position and velocity error against GNSS during the outages"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS distance, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS position, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS velocity, m/s"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "east, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "error, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "heading, °"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "innovation, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "max distance, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "max position, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "max velocity, m/s"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "north, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / mechanisation step"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "outage, s"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "position at the end, m"), // core/ins/log/figures.cpp
     QT_TRANSLATE_NOOP("core", "PPF / measured P"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "PPF efficacy"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "PPF efficacy, µmol/J"), // core/lamps/figures.cpp

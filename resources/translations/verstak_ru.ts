@@ -2019,6 +2019,106 @@
         <source>Spectral photon flux of the lamps with an absolute spectrum</source>
         <translation>Спектральный поток фотонов ламп с абсолютным спектром</translation>
     </message>
+    <message>
+        <source>, adaptive</source>
+        <translation>, адаптивный</translation>
+    </message>
+    <message>
+        <source>Aided solutions</source>
+        <translation>Решения с коррекцией</translation>
+    </message>
+    <message>
+        <source>Aided throughout: distance from the GNSS fix before each update, and the cost</source>
+        <translation>С коррекцией на всём участке: расстояние до отметки ГНСС перед каждой коррекцией и затраты</translation>
+    </message>
+    <message>
+        <source>GNSS cut out (longest outage)</source>
+        <translation>ГНСС вырезана (самый длинный перерыв)</translation>
+    </message>
+    <message>
+        <source>GNSS fixes</source>
+        <translation>отметки ГНСС</translation>
+    </message>
+    <message>
+        <source>GNSS solution</source>
+        <translation>решение ГНСС</translation>
+    </message>
+    <message>
+        <source>Heading (aided, unwrapped)</source>
+        <translation>Курс (с коррекцией, без скачков через ±180°)</translation>
+    </message>
+    <message>
+        <source>IMU log</source>
+        <translation>журнал ИИБ</translation>
+    </message>
+    <message>
+        <source>INS on a recorded log</source>
+        <translation>ИНС по записанному журналу</translation>
+    </message>
+    <message>
+        <source>KF/AKF open loop, NKF/NAKF closed loop (errors fed back)</source>
+        <translation>ФК/АФК — разомкнутая схема, НФК/НАФК — замкнутая (ошибки возвращаются в решение)</translation>
+    </message>
+    <message>
+        <source>Position and velocity error against GNSS during the outages</source>
+        <translation>Ошибки положения и скорости относительно ГНСС во время перерывов</translation>
+    </message>
+    <message>
+        <source>RMS distance, m</source>
+        <translation>СКО расстояния, м</translation>
+    </message>
+    <message>
+        <source>RMS position, m</source>
+        <translation>СКО положения, м</translation>
+    </message>
+    <message>
+        <source>RMS velocity, m/s</source>
+        <translation>СКО скорости, м/с</translation>
+    </message>
+    <message>
+        <source>east, m</source>
+        <translation>восток, м</translation>
+    </message>
+    <message>
+        <source>error, m</source>
+        <translation>ошибка, м</translation>
+    </message>
+    <message>
+        <source>heading, °</source>
+        <translation>курс, °</translation>
+    </message>
+    <message>
+        <source>innovation, m</source>
+        <translation>невязка, м</translation>
+    </message>
+    <message>
+        <source>max distance, m</source>
+        <translation>макс. расстояние, м</translation>
+    </message>
+    <message>
+        <source>max position, m</source>
+        <translation>макс. ошибка положения, м</translation>
+    </message>
+    <message>
+        <source>max velocity, m/s</source>
+        <translation>макс. ошибка скорости, м/с</translation>
+    </message>
+    <message>
+        <source>north, m</source>
+        <translation>север, м</translation>
+    </message>
+    <message>
+        <source>ns / mechanisation step</source>
+        <translation>нс / шаг алгоритма БИНС</translation>
+    </message>
+    <message>
+        <source>outage, s</source>
+        <translation>перерыв, с</translation>
+    </message>
+    <message>
+        <source>position at the end, m</source>
+        <translation>ошибка положения в конце, м</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
