@@ -13,6 +13,7 @@
 #include "TrendView.h"
 #include "column/ColumnPid.h"
 #include "column/Faceplate.h"
+#include "column/FuzzyTermsEditor.h"
 #include "column/SchemeComparison.h"
 #include "column/tags.h"
 #include "shell/StudyFile.h"
@@ -281,6 +282,7 @@ QWidget* ColumnWorkspace::buildEditor()
     column->addWidget(createExamplesBox(panel));
     column->addWidget(createStudyBox(panel));
     validation_ = new QLabel(this);
+    validation_->setObjectName(QStringLiteral("validation"));
     validation_->setWordWrap(true);
     validation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
@@ -375,10 +377,8 @@ QWidget* ColumnWorkspace::buildEditor()
             const double period = cellNumber(disturbances_, row, 5);
             if (std::isfinite(period))
                 d.period_s = period;
-            if (!std::isfinite(d.start_s))
-                d.start_s = 0;
-            if (!std::isfinite(d.amplitude))
-                d.amplitude = 0;
+            // An empty or unreadable start or amplitude stays NaN: the validator refuses it
+            // naming the row, rather than a silent 0.
             list.push_back(d);
         }
         edited.scenario.disturbances = list;
@@ -488,6 +488,16 @@ QWidget* ColumnWorkspace::buildEditor()
     numberField(fuzzyForm, tr("ΔD bound"), 3, 0, 1000, [](Study& s) -> double& { return s.fuzzy.deltaMax_kmol_h; }, tr("kmol/h"));
     fuzzyLayout->addWidget(fuzzyFormHost);
     tabs->addTab(fuzzyPage, tr("Fuzzy P4"));
+    fuzzyTerms_ = new FuzzyTermsEditor(tabs);
+    connect(fuzzyTerms_, &FuzzyTermsEditor::edited, this,
+            [this](const std::vector<FuzzyVariable>& variables, const QString& description) {
+                Study edited;
+                if (updating_ || !currentStudy(edited, nullptr))
+                    return;
+                edited.fuzzy.variables = variables;
+                commitEdited(edited, description);
+            });
+    tabs->addTab(fuzzyTerms_, tr("P4 terms"));
 
     // Loop tuning (study defaults; live changes go through the faceplate).
     auto* tuningPage = new QWidget(tabs);
@@ -562,6 +572,7 @@ void ColumnWorkspace::showStudy()
     for (const std::string& rule : study.fuzzy.rules)
         rules << QString::fromStdString(rule);
     rules_->setPlainText(rules.join(QLatin1Char('\n')));
+    fuzzyTerms_->setVariables(study.fuzzy.variables);
     updating_ = false;
     validation_->setStyleSheet(QString());
     validation_->setText(tr("Study valid."));

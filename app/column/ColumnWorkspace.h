@@ -1,8 +1,8 @@
 // The Column tab: the two-stage ethanolamine rectification plant as a live workspace.
 //
 // Left: the study editor (scenario and disturbances, quality targets, regulation limits,
-// the fuzzy rule base, loop tuning), each edit an undoable commitStudy(); the live-run
-// controls (scheme, speed ×1…×10000, pause, single step, archive); "Compare schemes".
+// the fuzzy rule base and membership functions, loop tuning), each edit an undoable
+// commitStudy(); the live-run controls (scheme, speed ×1…×10000, pause, single step, archive); "Compare schemes".
 // Centre: the live P&ID above; trends of both stages, the alarm list, the violation and
 // decision journals (from the Historian), production accounting and the comparison
 // results below. Right: the faceplate of the clicked instrument with its trend.
@@ -25,6 +25,7 @@ class PidScene;
 class TrendView;
 } // namespace verstak
 class Faceplate;
+class FuzzyTermsEditor;
 class SchemeComparison;
 class QComboBox;
 class QDoubleSpinBox;
@@ -120,6 +121,7 @@ private:
     QTableWidget* limits_ = nullptr;
     QTableWidget* tuning_ = nullptr;
     QPlainTextEdit* rules_ = nullptr;
+    FuzzyTermsEditor* fuzzyTerms_ = nullptr;
     QLabel* validation_ = nullptr;
     bool updating_ = false;
 

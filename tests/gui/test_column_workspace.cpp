@@ -13,6 +13,7 @@
 #include "TrendView.h"
 #include "column/ColumnWorkspace.h"
 #include "column/Faceplate.h"
+#include "column/FuzzyTermsEditor.h"
 #include "column/SchemeComparison.h"
 #include "shell/MainWindow.h"
 
@@ -352,6 +353,88 @@ private slots:
         QVERIFY(isPdf(dir.filePath("report.pdf")));
         if (qEnvironmentVariableIsSet("VERSTAK_COLUMN_REPORT"))
             QFile::copy(dir.filePath("report.pdf"), qEnvironmentVariable("VERSTAK_COLUMN_REPORT"));
+    }
+
+    // The P4's membership functions and the disturbance list are edited in the tab: a bad
+    // term is refused naming it (the study unchanged), a good edit lands in the study and
+    // undoes; disturbance rows are added, edited and removed, each one undo step.
+    void fuzzyTermsAndDisturbancesAreEditable()
+    {
+        MainWindow window;
+        window.show();
+        QVERIFY(window.openStudy(examplePath(), false));
+        auto* column = qobject_cast<ColumnWorkspace*>(window.currentWorkspace());
+        QVERIFY(column);
+        auto* editor = column->findChild<FuzzyTermsEditor*>();
+        QVERIFY(editor);
+        auto* validation = column->findChild<QLabel*>(QStringLiteral("validation"));
+        QVERIFY(validation);
+        const verstak::Json original = column->study();
+        QTableWidget* terms = editor->terms();
+        // The Xd "ok" triangle (row 1 of the default terms).
+        int okRow = -1;
+        for (int row = 0; row < terms->rowCount() && okRow < 0; ++row)
+            if (terms->item(row, 0)->text() == QLatin1String("Xd") && terms->item(row, 1)->text() == QLatin1String("ok"))
+                okRow = row;
+        QVERIFY(okRow >= 0);
+        const int undoDepth = column->undoStack()->count();
+
+        terms->item(okRow, 3)->setText(QStringLiteral("0.2 0 0.5")); // points decrease
+        QTRY_VERIFY(validation->text().contains(QLatin1String("'ok'")));
+        QVERIFY2(validation->text().contains(QLatin1String("variables.Xd.terms[1] 'ok'")) &&
+                     validation->text().contains(QLatin1String("must not decrease")),
+                 qPrintable(validation->text()));
+        QCOMPARE(column->study(), original);
+        QCOMPARE(column->undoStack()->count(), undoDepth);
+        QCOMPARE(terms->item(okRow, 3)->text(), QStringLiteral("-0.5 0 0.5")); // the editor shows the valid study again
+
+        terms->item(okRow, 3)->setText(QStringLiteral("-0.4 0 0.4"));
+        QTRY_COMPARE(column->undoStack()->count(), undoDepth + 1);
+        const verstak::Json points = column->study()["fuzzy"]["variables"]["Xd"]["terms"][1]["points"];
+        QCOMPARE(points, verstak::Json::array({-0.4, 0.0, 0.4}));
+        column->undoStack()->undo();
+        QCOMPARE(column->study(), original);
+        QCOMPARE(terms->item(okRow, 3)->text(), QStringLiteral("-0.5 0 0.5"));
+
+        // A term outside its variable's range is refused naming it.
+        editor->ranges()->item(0, 2)->setText(QStringLiteral("0.4")); // Xd's high below the "high" ramp's end
+        QTRY_VERIFY(validation->text().contains(QLatin1String("outside the range")));
+        QVERIFY2(validation->text().contains(QLatin1String("terms[1] 'ok'")), qPrintable(validation->text()));
+        QCOMPARE(column->study(), original);
+
+        // Disturbances: add a row, edit its amplitude, remove it; each an undo step.
+        auto* table = column->findChildren<QTableWidget*>();
+        QTableWidget* disturbances = nullptr;
+        for (QTableWidget* t : table)
+            if (t->columnCount() == 6 && t->horizontalHeaderItem(5)->text().startsWith(QLatin1String("Period")))
+                disturbances = t;
+        QVERIFY(disturbances);
+        const int rows = disturbances->rowCount();
+        QPushButton* add = nullptr;
+        QPushButton* remove = nullptr;
+        for (QPushButton* b : disturbances->parentWidget()->findChildren<QPushButton*>()) {
+            if (b->text() == QLatin1String("Add"))
+                add = b;
+            if (b->text() == QLatin1String("Remove"))
+                remove = b;
+        }
+        QVERIFY(add && remove);
+        add->click();
+        QCOMPARE(disturbances->rowCount(), rows + 1);
+        QCOMPARE(column->study()["scenario"]["disturbances"].size(), std::size_t(rows + 1));
+        disturbances->item(rows, 4)->setText(QStringLiteral("7.5"));
+        QTRY_COMPARE(column->study()["scenario"]["disturbances"][std::size_t(rows)]["amplitude"].get<double>(), 7.5);
+        disturbances->item(rows, 4)->setText(QString()); // empty amplitude: refused, not a silent 0
+        QTRY_VERIFY(validation->text().contains(QLatin1String("amplitude")));
+        QCOMPARE(column->study()["scenario"]["disturbances"][std::size_t(rows)]["amplitude"].get<double>(), 7.5);
+        disturbances->setCurrentCell(rows, 0);
+        remove->click();
+        QCOMPARE(disturbances->rowCount(), rows);
+        column->undoStack()->undo(); // the removal
+        QCOMPARE(disturbances->rowCount(), rows + 1);
+        column->undoStack()->undo(); // the amplitude
+        column->undoStack()->undo(); // the addition
+        QCOMPARE(column->study(), original);
     }
 
     void studyEditsAreUndoable()
