@@ -48,13 +48,21 @@ double interpolate(const QCPGraphDataContainer& data, double t)
     return span > 0 ? before->value + (after->value - before->value) * (t - before->key) / span : after->value;
 }
 
-// Hours and minutes of simulated time; few ticks, so narrow charts stay readable.
+// Hours and minutes of the time axis, with seconds while the view spans under ten minutes
+// (a one-minute plasma run would show no tick otherwise); few ticks, so narrow charts stay
+// readable.
+void setTimeFormat(QCPAxis* axis)
+{
+    if (auto ticker = qSharedPointerDynamicCast<QCPAxisTickerTime>(axis->ticker()))
+        ticker->setTimeFormat(axis->range().size() < 600 ? QStringLiteral("%h:%m:%s") : QStringLiteral("%h:%m"));
+}
+
 void useTimeTicker(QCPAxis* axis)
 {
     auto ticker = QSharedPointer<QCPAxisTickerTime>::create();
-    ticker->setTimeFormat(QStringLiteral("%h:%m"));
     ticker->setTickCount(3);
     axis->setTicker(ticker);
+    setTimeFormat(axis);
 }
 
 } // namespace
@@ -63,6 +71,8 @@ TrendView::TrendView(QWidget* parent) : PlotView(parent)
 {
     QCustomPlot* plot = customPlot();
     useTimeTicker(plot->xAxis);
+    connect(plot->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+            [axis = plot->xAxis] { setTimeFormat(axis); });
     plot->xAxis->setLabel(tr("simulated time"));
     // Streaming redraws the data often; cached tick labels and no antialiasing while the
     // user drags keep a frame cheap.
@@ -115,7 +125,7 @@ TrendView::TrendView(QWidget* parent) : PlotView(parent)
 
 TrendView::~TrendView() = default;
 
-void TrendView::setLabels(const QString& id, const QString& title, const QString& valueLabel)
+void TrendView::setLabels(const QString& id, const QString& title, const QString& valueLabel, const QString& timeLabel)
 {
     // PlotView builds the title and axes from a Figure; it drops the plottables, so the
     // pens' graphs are made again around their (shared) data.
@@ -125,7 +135,7 @@ void TrendView::setLabels(const QString& id, const QString& title, const QString
     Figure labels;
     labels.id = id.toStdString();
     labels.title = title.toStdString();
-    labels.xLabel = tr("simulated time").toStdString();
+    labels.xLabel = (timeLabel.isEmpty() ? tr("simulated time") : timeLabel).toStdString();
     labels.yLabel = valueLabel.toStdString();
     setFigure(labels);
     useTimeTicker(customPlot()->xAxis);

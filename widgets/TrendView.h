@@ -68,8 +68,9 @@ public:
     explicit TrendView(QWidget* parent = nullptr);
     ~TrendView() override;
 
-    /// Title, file stem for exports and value-axis label (the time axis shows h:mm:ss).
-    void setLabels(const QString& id, const QString& title, const QString& valueLabel);
+    /// Title, file stem for exports, value-axis label and time-axis label ("simulated time"
+    /// if empty). The time axis shows h:mm, with seconds while the view spans under 10 min.
+    void setLabels(const QString& id, const QString& title, const QString& valueLabel, const QString& timeLabel = {});
     /// Returns the pen index. Pens are added before data streams in.
     int addPen(const TrendPen& pen);
     void clearPens();

@@ -403,9 +403,9 @@ private slots:
         QCOMPARE(column->study(), original);
 
         // Disturbances: add a row, edit its amplitude, remove it; each an undo step.
-        auto* table = column->findChildren<QTableWidget*>();
+        const QList<QTableWidget*> tables = column->findChildren<QTableWidget*>();
         QTableWidget* disturbances = nullptr;
-        for (QTableWidget* t : table)
+        for (QTableWidget* t : tables)
             if (t->columnCount() == 6 && t->horizontalHeaderItem(5)->text().startsWith(QLatin1String("Period")))
                 disturbances = t;
         QVERIFY(disturbances);
