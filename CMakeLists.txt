@@ -79,6 +79,9 @@ target_link_libraries(verstak_fftw INTERFACE ${FFTW3_LIBRARY})
 target_include_directories(verstak_fftw SYSTEM INTERFACE ${FFTW3_INCLUDE_DIR})
 set(HDF5_PREFER_PARALLEL FALSE)
 find_package(HDF5 1.10 REQUIRED COMPONENTS C)
+# Plasma: frames of the plasma cloud (libpng, libjpeg-turbo), decoded in the Qt-free core.
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport Concurrent Svg
              Sql Multimedia LinguistTools Test)

@@ -6,7 +6,7 @@ set_target_properties(verstak_core PROPERTIES AUTOMOC OFF) # Qt-free: nothing fo
 target_compile_definitions(verstak_core PUBLIC VERSTAK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(verstak_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json HDF5::HDF5 verstak_fftw
-  PRIVATE verstak_warnings muparser::muparser verstak_sundials LAPACK::LAPACK verstak_fuzzylite)
+  PRIVATE verstak_warnings muparser::muparser verstak_sundials LAPACK::LAPACK verstak_fuzzylite PNG::PNG JPEG::JPEG)
 
 # ---- Lamps: CIE tables compiled into the core ----------------------------------
 # Each resources/colorimetry/*.csv becomes a generated .cpp in the build tree with a

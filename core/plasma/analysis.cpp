@@ -116,10 +116,16 @@ RecordFeatures RecordAnalyzer::analyse(const double* x, std::size_t n, double st
 
 std::vector<double> detectionFeatures(const RecordFeatures& f)
 {
+    // Shape apart from level: the discharge's spectrum keeps its shape in a state while its
+    // level follows the power supply, so the band powers enter relative to the total.
     std::vector<double> v;
+    double total = 0;
     for (double p : f.bandPower_ma2)
-        v.push_back(std::log10(p + 1e-12));
-    v.push_back(f.mean_ma);
+        total += p;
+    for (double p : f.bandPower_ma2)
+        v.push_back(std::log10(p / (total + 1e-30) + 1e-9));
+    v.push_back(std::log10(total + 1e-12));
+    v.push_back(std::log10(std::abs(f.mean_ma) + 1e-6));
     v.push_back(f.centroid_hz / 1000.0);
     v.push_back(f.flatness);
     v.push_back(f.mainsFraction);
@@ -174,17 +180,24 @@ StateDetector::Decision StateDetector::classify(const RecordFeatures& f)
     return d;
 }
 
-std::vector<StateReference> learnReferences(const Study& study)
+std::vector<StateReference> learnReferences(const Study& study, const std::vector<std::pair<double, double>>& powerRanges)
 {
     std::vector<StateReference> refs;
+    const double nominal = study.hasProcess ? study.process.power_scale : 1.0;
     for (std::size_t s = 0; s < study.states.size(); ++s) {
         Study one = study;
+        one.hasProcess = false; // the plant's channels play no part in the current's signature
         one.acquisition.duration_s = std::max(study.detection.reference_s, study.records.length_s * 3.0);
         one.records.period_s = one.records.length_s; // back-to-back reference records
         auto source = std::make_unique<SimulatorSource>(one, int(s), 1000u + unsigned(s));
         Pipeline pipeline(one, std::move(source), {});
-        while (!pipeline.finished())
-            pipeline.step(1 << 16);
+        // At the run's power, or swept over the range the state is met at in a closed loop.
+        const auto [lo, hi] = s < powerRanges.size() ? powerRanges[s] : std::make_pair(nominal, nominal);
+        const double duration = one.acquisition.duration_s;
+        while (!pipeline.finished()) {
+            pipeline.setPower(lo + (hi - lo) * std::min(1.0, pipeline.time() / duration));
+            pipeline.step(std::size_t(std::max(256.0, one.acquisition.sample_rate_hz * 0.05)));
+        }
         std::vector<std::vector<double>> rows;
         for (const RecordOutcome& o : pipeline.outcomes())
             rows.push_back(detectionFeatures(o.features));

@@ -59,8 +59,9 @@ struct StateReference
     std::vector<double> spread;
 };
 
-/// The features the detector compares (log band powers, centroid, flatness, mains share,
-/// kurtosis, DC): scale-free where the raw feature spans decades.
+/// The features the detector compares: the shape of the spectrum (log of each band's share
+/// of the power, centroid, flatness, mains share, kurtosis) and its level (log of the total
+/// band power and of the DC current), scale-free where the raw feature spans decades.
 std::vector<double> detectionFeatures(const RecordFeatures& f);
 
 class StateDetector
@@ -88,7 +89,8 @@ private:
 };
 
 /// Learn each state's reference from simulated records of that state alone (another seed
-/// than the run's, so the run is not classified against its own samples).
-std::vector<StateReference> learnReferences(const Study& study);
+/// than the run's, so the run is not classified against its own samples), at the study's
+/// power scale, or swept over powerRanges[state] = {lowest, highest} (the closed loop).
+std::vector<StateReference> learnReferences(const Study& study, const std::vector<std::pair<double, double>>& powerRanges = {});
 
 } // namespace verstak::plasma

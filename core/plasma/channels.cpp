@@ -132,6 +132,13 @@ double DistributionFit::cdf(double x) const
     return 1.0 - std::exp(-std::pow(x / b, a));
 }
 
+double DistributionFit::pdf(double x) const
+{
+    if (law != "normal" && x <= 0)
+        return 0.0;
+    return std::exp(logPdf(*this, x));
+}
+
 double ksStatistic(std::vector<double> v, const DistributionFit& fit)
 {
     std::sort(v.begin(), v.end());

@@ -36,6 +36,7 @@ struct DistributionFit
     double pValue = 0;     ///< asymptotic (parameters estimated: indicative)
     double mode = 0;       ///< the fitted law's most probable value
     double cdf(double x) const;
+    double pdf(double x) const;
 };
 /// Maximum-likelihood fits of the four laws (positive laws only for positive data),
 /// best AIC first.

@@ -26,6 +26,13 @@ Pipeline::Pipeline(const Study& study, std::unique_ptr<AcquisitionSource> source
         stateNames_.push_back(r.name);
     if (!references.empty())
         detector_ = std::make_unique<StateDetector>(std::move(references), study.detection);
+    simulator_ = dynamic_cast<SimulatorSource*>(source_.get());
+    if (simulator_ && study.hasProcess) {
+        process_ = std::make_unique<ProcessModel>(study, study.acquisition.seed);
+        weights_.assign(study.states.size(), 0.0);
+    }
+    if (simulator_)
+        setPower(study.hasProcess ? study.process.power_scale : simulator_->powerScale());
     if (!recordingPath.empty()) {
         RecordingHeader header;
         header.signal = info_;
@@ -42,6 +49,13 @@ void Pipeline::finish()
 {
     if (writer_)
         writer_->close();
+}
+
+void Pipeline::setPower(double scale)
+{
+    power_ = scale;
+    if (simulator_)
+        simulator_->setPowerScale(scale);
 }
 
 std::uint64_t Pipeline::droppedSamples() const { return writer_ ? writer_->samplesDropped() : 0; }
@@ -64,6 +78,10 @@ std::size_t Pipeline::step(std::size_t maxSamples)
         recentRaw_.erase(recentRaw_.begin(), recentRaw_.begin() + std::ptrdiff_t(recentRaw_.size() + keep - rawKeep_));
     for (std::size_t i = n - keep; i < n; ++i)
         recentRaw_.push_back(double(block_[i]) * scale);
+    if (process_) {
+        simulator_->stateWeights(time() - 0.5 * double(n) / info_.sample_rate_hz, weights_);
+        process_->advanceTo(time(), weights_, power_);
+    }
     decimator_.process(block_.data(), n, scale, decimated_);
     analyseReadyRecords(delivered, time());
     return n;

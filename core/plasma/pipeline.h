@@ -10,6 +10,7 @@
 #pragma once
 
 #include "plasma/analysis.h"
+#include "plasma/process.h"
 #include "plasma/recording.h"
 #include "plasma/source.h"
 
@@ -72,6 +73,14 @@ public:
     std::uint64_t droppedSamples() const;
     RecordingWriter* writer() const { return writer_.get(); }
 
+    /// The simulated plant (temperature, cloud) when the source is the simulator and the
+    /// study has a process section; nullptr otherwise.
+    ProcessModel* process() const { return process_.get(); }
+    SimulatorSource* simulator() const { return simulator_; }
+    /// The power supply's scale (the simulator's discharge and the plant's heating).
+    void setPower(double scale);
+    double power() const { return power_; }
+
 private:
     void analyseReadyRecords(std::chrono::steady_clock::time_point delivered, double blockEnd_s);
 
@@ -82,6 +91,10 @@ private:
     std::unique_ptr<RecordAnalyzer> analyzer_;
     std::unique_ptr<StateDetector> detector_;
     std::unique_ptr<RecordingWriter> writer_;
+    SimulatorSource* simulator_ = nullptr;
+    std::unique_ptr<ProcessModel> process_;
+    std::vector<double> weights_;
+    double power_ = 1.0;
     std::vector<std::string> stateNames_;
     std::vector<std::int32_t> block_;
     std::vector<double> decimated_;   ///< from absolute decimated index decimatedBase_

@@ -1,6 +1,8 @@
 #include "plasma/run.h"
 
 #include "common/error.h"
+#include "common/limits.h"
+#include "plasma/frames.h"
 
 #include <algorithm>
 #include <chrono>
@@ -32,7 +34,7 @@ std::string stateName(const std::vector<std::string>& names, int index)
 }
 
 RunResult drive(const Study& study, std::unique_ptr<AcquisitionSource> source, std::vector<StateReference> refs,
-                const std::string& recordingPath, Progress& progress)
+                const std::string& recordingPath, Progress& progress, std::unique_ptr<ProcessModel>* process)
 {
     RunResult r;
     r.study = study;
@@ -65,6 +67,8 @@ RunResult drive(const Study& study, std::unique_ptr<AcquisitionSource> source, s
     }
     pipeline.finish();
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (pipeline.process())
+        *process = std::make_unique<ProcessModel>(*pipeline.process());
     r.signal = pipeline.info();
     r.analysisRate = pipeline.analysisRate();
     r.decimation = pipeline.decimator().decimation();
@@ -92,28 +96,56 @@ RunResult drive(const Study& study, std::unique_ptr<AcquisitionSource> source, s
 
 } // namespace
 
-RunResult runStudy(const Study& given, const std::string& studyPath, const std::string& recordingPath, Progress& progress)
+RunResult runStudy(const Study& given, const std::string& studyPath, const RunOptions& options, Progress& progress)
 {
     Study study = given;
-    std::unique_ptr<AcquisitionSource> source;
-    if (study.acquisition.source == "replay") {
-        std::filesystem::path file(study.acquisition.replay_file);
-        if (file.is_relative() && !studyPath.empty())
-            file = std::filesystem::path(studyPath).parent_path() / file;
-        source = std::make_unique<ReplaySource>(file.string());
-        // The states are learnt at the rate (and ADC) of what is replayed.
-        const SignalInfo& info = source->info();
-        study.acquisition.sample_rate_hz = info.sample_rate_hz;
-        study.acquisition.adc_bits = std::clamp(info.adc_bits, 8, 24);
-        study.acquisition.full_scale_v = info.volts_per_count * std::ldexp(1.0, study.acquisition.adc_bits - 1);
-        study.acquisition.shunt_ohm = info.shunt_ohm;
-    } else
-        source = std::make_unique<SimulatorSource>(study);
-    progress.report(0.0, "learning the states' signatures");
-    std::vector<StateReference> refs;
-    if (!study.states.empty())
-        refs = learnReferences(study);
-    return drive(study, std::move(source), std::move(refs), recordingPath, progress);
+    RunResult r;
+    if (options.acquisition && study.acquisition.source != "none") {
+        std::unique_ptr<AcquisitionSource> source;
+        if (study.acquisition.source == "replay") {
+            source = std::make_unique<ReplaySource>(resolveStudyPath(study.acquisition.replay_file, studyPath));
+            // The states are learnt at the rate (and ADC) of what is replayed.
+            const SignalInfo& info = source->info();
+            study.acquisition.sample_rate_hz = info.sample_rate_hz;
+            study.acquisition.adc_bits = std::clamp(info.adc_bits, 8, 24);
+            study.acquisition.full_scale_v = info.volts_per_count * std::ldexp(1.0, study.acquisition.adc_bits - 1);
+            study.acquisition.shunt_ohm = info.shunt_ohm;
+        } else
+            source = std::make_unique<SimulatorSource>(study);
+        checkWork(study.acquisition.duration_s * study.acquisition.sample_rate_hz, kStepLimit, "acquisition.duration_s",
+                  "samples to simulate and analyse", options.allowLarge);
+        progress.report(0.0, "learning the states' signatures");
+        std::vector<StateReference> refs;
+        if (!study.states.empty())
+            refs = learnReferences(study);
+        std::unique_ptr<ProcessModel> process;
+        r = drive(study, std::move(source), std::move(refs), options.recordingPath, progress, &process);
+        r.acquired = true;
+        if (process) {
+            r.runChannels = analyseSimulated("this run (simulated)", "simulated run", *process, study.process.hardness);
+            if (!options.framesFolder.empty()) {
+                progress.report(1.0, "writing the cloud's frames");
+                r.framesFolder = options.framesFolder;
+                r.framesWritten = writeCloudFrames(process->diameters(), options.framesFolder, kSyntheticCameraMmPerPx, 160, 120,
+                                                   study.acquisition.seed, kSyntheticCameraJpegQuality);
+            }
+        }
+    }
+    r.study = study;
+    if (options.trials && !study.trials.empty()) {
+        for (std::size_t i = 0; i < study.trials.size(); ++i) {
+            progress.report(double(i) / double(study.trials.size()), "analysing trial " + study.trials[i].name);
+            r.trials.push_back(analyseTrial(study.trials[i], i, study, studyPath, progress));
+        }
+        r.comparison = compareTrials(r.trials);
+    }
+    if (options.supervisor && study.hasSupervisor) {
+        const Supervisor& s = study.supervisor;
+        checkWork(double(s.target_rates_c_s.size()) * s.duration_s * s.sample_rate_hz, kStepLimit, "supervisor.duration_s",
+                  "samples to simulate in the closed loops", options.allowLarge);
+        r.supervisor = runSupervisor(study, progress);
+    }
+    return r;
 }
 
 RunResult analyzeRecording(const std::string& path, Progress& progress)
@@ -130,13 +162,16 @@ RunResult analyzeRecording(const std::string& path, Progress& progress)
     }
     study.acquisition.source = "replay";
     study.acquisition.replay_file = path;
-    return runStudy(study, "", "", progress);
+    RunOptions options;
+    options.trials = options.supervisor = false;
+    return runStudy(study, "", options, progress);
 }
 
-RunOutput makeRunOutput(const RunResult& r, const std::string& title)
+namespace {
+
+/// Records, features, states and their detection, timing: what the acquisition gave.
+void addAcquisitionOutput(RunOutput& out, const RunResult& r)
 {
-    RunOutput out;
-    out.title = title;
     const Study& s = r.study;
     out.parameters = {{"source", r.signal.source},
                       {"sample rate", fmt(r.signal.sample_rate_hz, 6) + " S/s"},
@@ -309,23 +344,45 @@ RunOutput makeRunOutput(const RunResult& r, const std::string& title)
         perRecord.rows.push_back(row);
     }
     out.tables.push_back(perRecord);
+}
+
+} // namespace
+
+RunOutput makeRunOutput(const RunResult& r, const std::string& title)
+{
+    RunOutput out;
+    out.title = title;
+    out.result = Json::object();
+    if (r.acquired)
+        addAcquisitionOutput(out, r);
+    addChannelOutput(out, r);
+    if (r.supervisor)
+        addSupervisorOutput(out, *r.supervisor, r.study);
     return out;
 }
 
 Domain domain()
 {
+    auto optionOf = [](const CommandInput& in, const char* name) {
+        const auto it = in.options.find(name);
+        return it == in.options.end() ? std::string() : it->second;
+    };
+    auto titleOf = [](const Study& study) { return "Plasma: " + (study.name.empty() ? std::string("run") : study.name); };
     Command run;
     run.name = "run";
-    run.usage = "STUDY.json [--record FILE.h5]";
+    run.usage = "STUDY.json [--record FILE.h5] [--frames DIR]";
     run.summary = "simulate (or replay) the discharge current and analyse it record by record: Welch spectra, band powers in "
-                  "1–10 000 Hz, spectral features, process states and their changes; --record writes the lossless HDF5 "
-                  "recording";
-    run.options = {"record"};
-    run.run = [](const CommandInput& in, Progress& progress) {
+                  "1–10 000 Hz, spectral features, process states and their changes; the simulated temperature and plasma-cloud "
+                  "channels, the study's trials compared (Δρ_Σ, M_d, R_pl against V_heat and T_max) and the supervisory loop; "
+                  "--record writes the lossless HDF5 recording, --frames the simulated cloud's video frames (PNG)";
+    run.options = {"record", "frames"};
+    run.run = [optionOf, titleOf](const CommandInput& in, Progress& progress) {
         const Study study = parseStudy(in.study, in.path);
-        const auto it = in.options.find("record");
-        const RunResult r = runStudy(study, in.path, it == in.options.end() ? std::string() : it->second, progress);
-        return makeRunOutput(r, "Plasma: " + (study.name.empty() ? std::string("run") : study.name));
+        RunOptions options;
+        options.recordingPath = optionOf(in, "record");
+        options.framesFolder = optionOf(in, "frames");
+        options.allowLarge = in.allowLarge;
+        return makeRunOutput(runStudy(study, in.path, options, progress), titleOf(study));
     };
     Command analyze;
     analyze.name = "analyze";
@@ -341,10 +398,37 @@ Domain domain()
         out.result["duration_s"] = file.duration_s();
         return out;
     };
+    Command channels;
+    channels.name = "channels";
+    channels.usage = "STUDY.json";
+    channels.summary = "the temperature and optical channels of the study's trials (CSV series or PNG/JPEG frames of the cloud): "
+                       "V_heat, T_max, pulsations, R_pl, M_d, distribution laws with goodness of fit, and their comparison";
+    channels.run = [titleOf](const CommandInput& in, Progress& progress) {
+        const Study study = parseStudy(in.study, in.path);
+        if (study.trials.empty())
+            throw InputError(in.path, "trials: the study has no trials to analyse");
+        RunOptions options;
+        options.acquisition = options.supervisor = false;
+        return makeRunOutput(runStudy(study, in.path, options, progress), titleOf(study) + " — trials");
+    };
+    Command supervise;
+    supervise.name = "supervise";
+    supervise.usage = "STUDY.json";
+    supervise.summary = "the supervisory loop in simulation: hold each target heating rate by the power supply while the state "
+                        "detector watches; the trade-off of heating rate against hardness gained and time in unwanted states";
+    supervise.run = [titleOf](const CommandInput& in, Progress& progress) {
+        const Study study = parseStudy(in.study, in.path);
+        if (!study.hasSupervisor)
+            throw InputError(in.path, "supervisor: the study has no supervisory loop");
+        RunOptions options;
+        options.acquisition = options.trials = false;
+        options.allowLarge = in.allowLarge;
+        return makeRunOutput(runStudy(study, in.path, options, progress), titleOf(study) + " — supervisory loop");
+    };
     Domain plasma;
     plasma.id = "plasma";
     plasma.title = "Plasma — monitoring channel of low-temperature plasma hardening";
-    plasma.commands = {run, analyze};
+    plasma.commands = {run, analyze, channels, supervise};
     plasma.validate = [](const Json& study, const std::string& source) { parseStudy(study, source); };
     return plasma;
 }

@@ -115,13 +115,32 @@ void SimulatorSource::stateWeights(double t, std::vector<double>& w) const
     w[std::size_t(stepState_[step - 1])] += 1.0 - f;
 }
 
-std::string SimulatorSource::scriptedState(std::uint64_t index) const
+int SimulatorSource::stateAt(double t) const
 {
     if (onlyState_ >= 0)
-        return study_.states[std::size_t(onlyState_)].name;
-    const double t = double(index) / info_.sample_rate_hz;
+        return onlyState_;
     const std::size_t step = std::size_t(std::upper_bound(stepStart_.begin(), stepStart_.end(), t) - stepStart_.begin()) - 1;
-    return study_.states[std::size_t(stepState_[step])].name;
+    return stepState_[step];
+}
+
+std::string SimulatorSource::scriptedState(std::uint64_t index) const
+{
+    return study_.states[std::size_t(stateAt(double(index) / info_.sample_rate_hz))].name;
+}
+
+void SimulatorSource::enterState(int state)
+{
+    if (onlyState_ >= 0 || state < 0 || std::size_t(state) >= study_.states.size())
+        return;
+    const double t = double(blockIndex_ * kBlock) / info_.sample_rate_hz;
+    if (stepState_.back() == state)
+        return;
+    if (t <= stepStart_.back())
+        stepState_.back() = state;
+    else {
+        stepStart_.push_back(t);
+        stepState_.push_back(state);
+    }
 }
 
 std::vector<std::pair<double, std::string>> SimulatorSource::scriptedChanges() const

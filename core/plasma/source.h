@@ -68,13 +68,19 @@ public:
     /// Power scale of the discharge (the supervisory loop's actuator): multiplies the
     /// states' DC, harmonic and noise amplitudes from the next block on.
     void setPowerScale(double scale) { powerScale_ = scale; }
+    double powerScale() const { return powerScale_; }
+    /// Blend weights of the states at time t (one per state of the study).
+    void stateWeights(double t, std::vector<double>& weights) const;
+    /// The closed loop decides the state: enter `state` (an index of the study's states)
+    /// from the next generated block on, blended over the transition time.
+    void enterState(int state);
+    /// The state the schedule (or enterState) has at time t.
+    int stateAt(double t) const;
 
 private:
     struct Component;
     struct Burst;
     void generateBlock();
-    /// Blend weights of the states at time t.
-    void stateWeights(double t, std::vector<double>& weights) const;
 
     Study study_;
     SignalInfo info_;

@@ -20,7 +20,7 @@ foreach(case utf8 numbers files messages help limits threads signals warnings)
   set_tests_properties(cli.hardening_${case} PROPERTIES LABELS "cli;hardening" TIMEOUT 600)
 endforeach()
 # Plasma: the simulated run with its recording, the offline analysis, bad recordings.
-foreach(case run short bad)
+foreach(case run short bad channels supervise)
   add_test(NAME cli.plasma_${case}
            COMMAND ${VERSTAK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_plasma.py ${case} $<TARGET_FILE:verstak-cli>
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-plasma_${case})

@@ -86,11 +86,65 @@ def case_bad(cli, src, work):
         sys.exit(f"FAIL: message does not name the file and field: {proc.stderr}")
 
 
+def case_channels(cli, src, work):
+    study = os.path.join(src, "resources/studies/plasma/hardening_trials.json")
+    out = os.path.join(work, "trials")
+    proc = run(cli, "plasma", "channels", study, "--json", "--out", out)
+    result = json.loads(proc.stdout)
+    trials = result["channels"]["trials"]
+    if len(trials) != 5 or trials[2]["origin"] != "frames" or trials[2]["frames"] != 200:
+        sys.exit(f"FAIL: trials {[(t['name'], t['origin'], t.get('frames')) for t in trials]}")
+    # The article's finding the trials were made to show: Δρ_Σ falls with the heating rate.
+    fit = result["channels"]["comparison"]["density_on_rate"]
+    if not (fit["slope"] < 0 and fit["r2"] > 0.8):
+        sys.exit(f"FAIL: Δρ_Σ on V_heat {fit}")
+    for name in ("report.pdf", "density_vs_heating_rate.png", "cloud_vs_max_temperature.png", "trials.csv", "distribution_fits.csv"):
+        if not os.path.isfile(os.path.join(out, name)):
+            sys.exit(f"FAIL: {name} was not written")
+    # A bad row in a trial's series: the file, the line and the column.
+    bad_dir = os.path.join(work, "bad")
+    shutil.copytree(os.path.join(src, "resources/studies/plasma/trials"), os.path.join(bad_dir, "trials"))
+    with open(os.path.join(bad_dir, "trials/run_b_temperature.csv"), "a") as f:
+        f.write("91,21.5x\n")
+    shutil.copy(study, bad_dir)
+    proc = run(cli, "plasma", "channels", os.path.join(bad_dir, "hardening_trials.json"), expect=65)
+    if "run_b_temperature.csv:93: temperature_c: expected a number, found '21.5x'" not in proc.stderr:
+        sys.exit(f"FAIL: message does not name the file, line and column: {proc.stderr}")
+    # A damaged frame: its file.
+    shutil.copy(os.path.join(src, "resources/studies/plasma/trials/run_b_temperature.csv"), os.path.join(bad_dir, "trials"))
+    with open(os.path.join(bad_dir, "trials/run_c_frames/frame_000400.jpg"), "r+b") as f:
+        f.truncate(100)
+    proc = run(cli, "plasma", "channels", os.path.join(bad_dir, "hardening_trials.json"), expect=65)
+    if "frame_000400.jpg" not in proc.stderr:
+        sys.exit(f"FAIL: message does not name the damaged frame: {proc.stderr}")
+
+
+def case_supervise(cli, src, work):
+    study = os.path.join(src, "resources/studies/plasma/hardening_run.json")
+    proc = run(cli, "plasma", "supervise", study, "--json", "--out", os.path.join(work, "loop"))
+    runs = json.loads(proc.stdout)["supervisor"]["runs"]
+    if len(runs) != 6:
+        sys.exit(f"FAIL: {len(runs)} closed loops")
+    # The trade-off: the slowest heating the loop can hold gains the most hardness, the
+    # fastest targets drive the discharge into micro-arcing, which the detector catches.
+    density = [r["density_increment"] for r in runs]
+    if density[-1] != min(density) or max(density[:3]) - density[-1] < 0.02:
+        sys.exit(f"FAIL: Δρ_Σ over the targets {density}")
+    if runs[-1]["high_state_s"] <= 0 or runs[-1]["alarms"] < 1 or runs[3]["alarms"] != 0 or runs[3]["high_state_s"] != 0:
+        sys.exit(f"FAIL: arcing at the highest target only: {[(r['target_c_s'], r['high_state_s'], r['alarms']) for r in runs]}")
+    # The slowest target needs less power than the stable glow holds: the cloud pulsates,
+    # the detector sees it and the supervisor raises its floor.
+    if runs[0]["low_state_s"] <= 0 or runs[0]["final_floor"] <= 0.2:
+        sys.exit(f"FAIL: the lowest target {runs[0]}")
+    if not os.path.isfile(os.path.join(work, "loop", "tradeoff_hardness.png")):
+        sys.exit("FAIL: the trade-off figure was not written")
+
+
 def main():
     case, cli, src, work = sys.argv[1:5]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    {"run": case_run, "short": case_short, "bad": case_bad}[case](cli, src, work)
+    {"run": case_run, "short": case_short, "bad": case_bad, "channels": case_channels, "supervise": case_supervise}[case](cli, src, work)
     print(f"cli.plasma_{case}: ok")
 
 

@@ -200,7 +200,7 @@ TEST(PlasmaDetection, FindsEveryScriptedStateChangeWithinOneRecord)
 {
     const Study study = parseStudy(exampleJson(), "hardening_run.json");
     Progress progress;
-    const RunResult r = runStudy(study, "", "", progress);
+    const RunResult r = runStudy(study, "", RunOptions{}, progress);
     ASSERT_GE(r.scriptedChanges.size(), 4u);
     for (const auto& [time, state] : r.scriptedChanges) {
         // The first record that starts after the change (and its transition) must carry the
