@@ -16,6 +16,7 @@ namespace {
 
 constexpr const char* kFormat = "verstak-plasma-recording";
 constexpr int kVersion = 1;
+constexpr unsigned kMetadataReadAttempts = 8;
 
 /// The Debian HDF5 build is not thread-safe: every HDF5 call of the process goes through
 /// this lock (writer threads and readers alike).
@@ -426,7 +427,13 @@ Recording::Recording(const std::string& path) : path_(path)
     if (H5Fis_hdf5(path.c_str()) <= 0)
         throw InputError(path, "not an HDF5 file");
     // SWMR read: a file still being written, or left by a killed writer, opens as well.
-    file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+    // A SWMR reader retries metadata whose checksum fails (a torn read of a live file) with
+    // an exponential back-off up to an hour each: on a damaged file that is a hang. A few
+    // attempts cover a torn read; a bad checksum after them is damage.
+    const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_metadata_read_attempts(access, kMetadataReadAttempts);
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, access);
+    H5Pclose(access);
     if (file_ < 0)
         file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (file_ < 0)

@@ -75,6 +75,17 @@ def case_bad(cli, src, work):
     proc = run(cli, "plasma", "analyze", cut, expect=65)
     if "cut.h5" not in proc.stderr:
         sys.exit(f"FAIL: message does not name the file: {proc.stderr}")
+    # Wrong header and wrong dtype (the fuzz corpus's seeds): the file and the field.
+    corpus = os.path.join(src, "tests/fuzz/corpus/plasma_recording")
+    for name, field in (("float_wrong_format.h5", "format: expected \"verstak-plasma-recording\""),
+                        ("float_signal.h5", "/signal: expected int16 or int32 samples")):
+        proc = run(cli, "plasma", "analyze", os.path.join(corpus, name), expect=65)
+        if name not in proc.stderr or field not in proc.stderr:
+            sys.exit(f"FAIL: message does not name the file and the field ({field}): {proc.stderr}")
+    # Bytes changed under a checksum: refused at once (a SWMR reader's retries must not hang).
+    proc = run(cli, "plasma", "analyze", os.path.join(corpus, "wrong_format.h5"), expect=65)
+    if "wrong_format.h5" not in proc.stderr:
+        sys.exit(f"FAIL: message does not name the file: {proc.stderr}")
     bad = os.path.join(work, "bad.json")
     with open(os.path.join(src, "resources/studies/plasma/hardening_run.json")) as f:
         study = json.load(f)
