@@ -3,6 +3,7 @@
 #include "common/error.h"
 #include "common/limits.h"
 #include "plasma/frames.h"
+#include "plasma/prefetch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -112,6 +113,8 @@ RunResult runStudy(const Study& given, const std::string& studyPath, const RunOp
             study.acquisition.shunt_ohm = info.shunt_ohm;
         } else
             source = std::make_unique<SimulatorSource>(study);
+        if (study.acquisition.threads > 1)
+            source = std::make_unique<PrefetchSource>(std::move(source));
         checkWork(study.acquisition.duration_s * study.acquisition.sample_rate_hz, kStepLimit, "acquisition.duration_s",
                   "samples to simulate and analyse", options.allowLarge);
         progress.report(0.0, "learning the states' signatures");
@@ -398,33 +401,35 @@ Domain domain()
         out.result["duration_s"] = file.duration_s();
         return out;
     };
-    Command channels;
-    channels.name = "channels";
-    channels.usage = "STUDY.json";
-    channels.summary = "the temperature and optical channels of the study's trials (CSV series or PNG/JPEG frames of the cloud): "
-                       "V_heat, T_max, pulsations, R_pl, M_d, distribution laws with goodness of fit, and their comparison";
-    channels.run = [titleOf](const CommandInput& in, Progress& progress) {
-        const Study study = parseStudy(in.study, in.path);
-        if (study.trials.empty())
-            throw InputError(in.path, "trials: the study has no trials to analyse");
-        RunOptions options;
-        options.acquisition = options.supervisor = false;
-        return makeRunOutput(runStudy(study, in.path, options, progress), titleOf(study) + " — trials");
+    // The commands that run one part of a study: the trials, the supervisory loop.
+    auto partCommand = [titleOf](const char* name, std::string summary, bool RunOptions::*part, bool (*has)(const Study&),
+                                 const char* missing, const char* titleSuffix) {
+        Command c;
+        c.name = name;
+        c.usage = "STUDY.json";
+        c.summary = std::move(summary);
+        c.run = [=](const CommandInput& in, Progress& progress) {
+            const Study study = parseStudy(in.study, in.path);
+            if (!has(study))
+                throw InputError(in.path, missing);
+            RunOptions options;
+            options.acquisition = options.trials = options.supervisor = false;
+            options.*part = true;
+            options.allowLarge = in.allowLarge;
+            return makeRunOutput(runStudy(study, in.path, options, progress), titleOf(study) + titleSuffix);
+        };
+        return c;
     };
-    Command supervise;
-    supervise.name = "supervise";
-    supervise.usage = "STUDY.json";
-    supervise.summary = "the supervisory loop in simulation: hold each target heating rate by the power supply while the state "
-                        "detector watches; the trade-off of heating rate against hardness gained and time in unwanted states";
-    supervise.run = [titleOf](const CommandInput& in, Progress& progress) {
-        const Study study = parseStudy(in.study, in.path);
-        if (!study.hasSupervisor)
-            throw InputError(in.path, "supervisor: the study has no supervisory loop");
-        RunOptions options;
-        options.acquisition = options.trials = false;
-        options.allowLarge = in.allowLarge;
-        return makeRunOutput(runStudy(study, in.path, options, progress), titleOf(study) + " — supervisory loop");
-    };
+    const Command channels = partCommand(
+        "channels",
+        "the temperature and optical channels of the study's trials (CSV series or PNG/JPEG frames of the cloud): "
+        "V_heat, T_max, pulsations, R_pl, M_d, distribution laws with goodness of fit, and their comparison",
+        &RunOptions::trials, [](const Study& s) { return !s.trials.empty(); }, "trials: the study has no trials to analyse", " — trials");
+    const Command supervise = partCommand(
+        "supervise",
+        "the supervisory loop in simulation: hold each target heating rate by the power supply while the state "
+        "detector watches; the trade-off of heating rate against hardness gained and time in unwanted states",
+        &RunOptions::supervisor, [](const Study& s) { return s.hasSupervisor; }, "supervisor: the study has no supervisory loop", " — supervisory loop");
     Domain plasma;
     plasma.id = "plasma";
     plasma.title = "Plasma — monitoring channel of low-temperature plasma hardening";

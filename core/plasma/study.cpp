@@ -192,7 +192,7 @@ Study parseStudy(const Json& json, const std::string& source)
 
     if (auto a = root.optional("acquisition")) {
         rejectUnknownFields(*a, {"source", "sample_rate_hz", "adc_bits", "full_scale_v", "shunt_ohm", "duration_s", "replay_file",
-                                 "seed", "mains_hz", "mains_ma", "transition_s"});
+                                 "seed", "mains_hz", "mains_ma", "transition_s", "threads"});
         Acquisition& q = study.acquisition;
         q.source = a->stringOr("source", q.source);
         if (q.source != "simulator" && q.source != "replay" && q.source != "none")
@@ -213,6 +213,7 @@ Study parseStudy(const Json& json, const std::string& source)
                 (*m)[i].numberIn(0.0, 100.0);
         }
         q.transition_s = a->numberInOr("transition_s", 0.0, 60.0, q.transition_s);
+        q.threads = int(a->integerInOr("threads", 1, 2, q.threads));
         if (q.source == "replay" && q.replay_file.empty())
             (*a)["replay_file"].fail("a replay needs the recording's path");
         if (q.source == "simulator" && q.duration_s <= 0)
@@ -285,6 +286,9 @@ Study parseStudy(const Json& json, const std::string& source)
     if (auto p = root.optional("process")) {
         study.process = parseProcess(*p);
         study.hasProcess = true;
+        if (study.acquisition.threads > 1)
+            root["acquisition"]["threads"].fail("the simulated plant (\"process\") follows the simulator block by block: it runs on one "
+                                                "thread (drop \"process\" for two)");
     }
     if (auto t = root.optional("trials")) {
         if (t->size() > 200)
@@ -331,7 +335,8 @@ Json toJson(const Study& s)
     j["acquisition"] = {{"source", a.source},         {"sample_rate_hz", a.sample_rate_hz}, {"adc_bits", a.adc_bits},
                         {"full_scale_v", a.full_scale_v}, {"shunt_ohm", a.shunt_ohm},       {"duration_s", a.duration_s},
                         {"seed", a.seed},             {"mains_hz", a.mains_hz},             {"mains_ma", a.mains_ma},
-                        {"transition_s", a.transition_s}};
+                        {"transition_s", a.transition_s},
+                        {"threads", a.threads}};
     if (!a.replay_file.empty())
         j["acquisition"]["replay_file"] = a.replay_file;
     j["records"] = {{"length_s", s.records.length_s}, {"period_s", s.records.period_s}};

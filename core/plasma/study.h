@@ -65,6 +65,7 @@ struct Acquisition
     double mains_hz = 50.0;
     std::vector<double> mains_ma = {0.02, 0.006, 0.004}; ///< pickup at 50 Hz, 100 Hz, 150 Hz...
     double transition_s = 0.3;
+    int threads = 1;                   ///< 2: the source on a producer thread of its own (prefetch.h)
 };
 
 struct Records

@@ -3,15 +3,18 @@
 //   bench_plasma [--seconds S] [--record DIR]
 //
 // 1. Sustained rate: the simulated source at 1…20 MS/s driven as fast as possible through
-//    the whole chain (generation, decimation, records, Welch, features, state detection,
-//    with and without the HDF5 recording on its thread): samples per wall second. A rate
-//    is sustained when the chain runs at least that fast (real time would be slower).
+//    the whole chain (generation, decimation, records, Welch, features, state detection),
+//    on one thread, and on two (the simulator on a producer thread of its own through
+//    PrefetchSource), the latter also with the HDF5 recording on its writer thread: samples
+//    per wall second. A rate is sustained when the chain runs at least that fast (real time
+//    would be slower). The one-thread chain is the peer of the two-thread one.
 // 2. Latency per record at those rates (delivery of the record's last block → analysed).
 // 3. CPU share at 1 MS/s paced in real time (process CPU time / wall time), with recording.
 // 4. Analysis time per record against bare FFTW: the same number of r2c transforms of the
 //    same size on a reused plan, nothing else.
 #include "plasma/analysis.h"
 #include "plasma/pipeline.h"
+#include "plasma/prefetch.h"
 #include "plasma/source.h"
 #include "plasma/study.h"
 
@@ -46,11 +49,15 @@ struct Outcome
     std::uint64_t dropped = 0;
 };
 
-Outcome flatOut(Study study, double rate, double seconds, const std::string& recording, const std::vector<StateReference>& refs)
+Outcome flatOut(Study study, double rate, double seconds, bool twoThreads, const std::string& recording,
+                const std::vector<StateReference>& refs)
 {
     study.acquisition.sample_rate_hz = rate;
     study.acquisition.duration_s = seconds;
-    Pipeline p(study, std::make_unique<SimulatorSource>(study), refs, recording);
+    std::unique_ptr<AcquisitionSource> source = std::make_unique<SimulatorSource>(study);
+    if (twoThreads)
+        source = std::make_unique<PrefetchSource>(std::move(source));
+    Pipeline p(study, std::move(source), refs, recording);
     const std::size_t block = std::size_t(rate * 0.01);
     const auto t0 = Clock::now();
     while (!p.finished())
@@ -87,20 +94,24 @@ int main(int argc, char** argv)
     const std::string recording = (std::filesystem::path(dir) / "bench_plasma.h5").string();
     std::printf("hardware threads: %u; source: the hardening-run simulator, %g s of signal per rate\n",
                 std::thread::hardware_concurrency(), seconds);
-    std::printf("%-10s %16s %16s %14s %14s %12s\n", "rate MS/s", "chain MS/s", "+HDF5 MS/s", "latency mean", "latency max", "dropped");
-    double sustained = 0, sustainedRecorded = 0;
+    std::printf("%-10s %14s %14s %18s %14s %14s %10s\n", "rate MS/s", "1 thread MS/s", "2 threads MS/s", "2 threads+HDF5 MS/s",
+                "latency mean", "latency max", "dropped");
+    double sustained1 = 0, sustained2 = 0, sustainedRecorded = 0;
     for (double rate : {1e6, 2e6, 5e6, 10e6, 20e6}) {
-        const Outcome bare = flatOut(study, rate, seconds, {}, refs);
-        const Outcome rec = flatOut(study, rate, seconds, recording, refs);
-        std::printf("%-10.0f %16.2f %16.2f %11.2f ms %11.2f ms %12llu\n", rate / 1e6, bare.rate / 1e6, rec.rate / 1e6, rec.latencyMean,
-                    rec.latencyMax, static_cast<unsigned long long>(rec.dropped));
-        if (bare.rate >= rate)
-            sustained = rate;
+        const Outcome one = flatOut(study, rate, seconds, false, {}, refs);
+        const Outcome two = flatOut(study, rate, seconds, true, {}, refs);
+        const Outcome rec = flatOut(study, rate, seconds, true, recording, refs);
+        std::printf("%-10.0f %14.2f %14.2f %18.2f %11.2f ms %11.2f ms %10llu\n", rate / 1e6, one.rate / 1e6, two.rate / 1e6, rec.rate / 1e6,
+                    rec.latencyMean, rec.latencyMax, static_cast<unsigned long long>(rec.dropped));
+        if (one.rate >= rate)
+            sustained1 = rate;
+        if (two.rate >= rate)
+            sustained2 = rate;
         if (rec.rate >= rate && rec.dropped == 0)
             sustainedRecorded = rate;
     }
-    std::printf("highest sustained rate: %.0f MS/s (analysis only), %.0f MS/s (with the recording, 0 dropped)\n", sustained / 1e6,
-                sustainedRecorded / 1e6);
+    std::printf("highest sustained rate: %.0f MS/s on one thread, %.0f MS/s on two, %.0f MS/s on two with the recording (0 dropped)\n",
+                sustained1 / 1e6, sustained2 / 1e6, sustainedRecorded / 1e6);
 
     // CPU share at 1 MS/s in real time (10 ms blocks when due), recording on.
     {

@@ -1,10 +1,14 @@
 // Plasma streaming at 1 MS/s in real time for 60 s with the recording on: no sample
 // dropped, every record analysed within 1 s of its end (latency printed), the recording
-// equal to what was acquired; and a recording that survives SIGKILL of its writer.
+// equal to what was acquired; a recording that survives SIGKILL of its writer; and the
+// two-thread source (PrefetchSource) that hands over exactly what its producer made.
 #include "plasma/pipeline.h"
+#include "plasma/prefetch.h"
 #include "plasma/recording.h"
 #include "plasma/source.h"
 #include "plasma/study.h"
+
+#include "common/error.h"
 
 #include <gtest/gtest.h>
 
@@ -132,4 +136,66 @@ TEST(PlasmaStreaming, RecordingSurvivesSigkillOfTheWriter)
     std::printf("killed after %llu samples reported flushed; the file opens with %llu samples (chunk %zu), all equal to the source\n",
                 static_cast<unsigned long long>(flushed), static_cast<unsigned long long>(file.samples()), file.header().chunkSamples);
     std::filesystem::remove(path);
+}
+
+TEST(PlasmaStreaming, TwoThreadSourceDeliversTheSameSamplesAndStates)
+{
+    Study study = example();
+    study.acquisition.sample_rate_hz = 200000;
+    study.acquisition.duration_s = 12;
+    const std::vector<StateReference> refs = learnReferences(study);
+    auto runWith = [&](bool twoThreads) {
+        std::unique_ptr<AcquisitionSource> source = std::make_unique<SimulatorSource>(study);
+        if (twoThreads) // small blocks and queue: the hand-over happens thousands of times
+            source = std::make_unique<PrefetchSource>(std::move(source), 1500, 3);
+        Pipeline p(study, std::move(source), refs);
+        for (std::size_t k = 0; !p.finished(); ++k)
+            p.step(700 + 613 * (k % 7)); // odd read sizes across block boundaries
+        p.finish();
+        return std::make_tuple(p.samples(), p.checksum(), p.outcomes());
+    };
+    const auto [n1, sum1, records1] = runWith(false);
+    const auto [n2, sum2, records2] = runWith(true);
+    EXPECT_EQ(n1, std::uint64_t(12 * 200000));
+    EXPECT_EQ(n2, n1);
+    EXPECT_EQ(sum2, sum1);
+    ASSERT_EQ(records2.size(), records1.size());
+    for (std::size_t i = 0; i < records1.size(); ++i) {
+        EXPECT_EQ(records2[i].decision.state, records1[i].decision.state) << "record " << i;
+        EXPECT_EQ(records2[i].scripted, records1[i].scripted) << "record " << i;
+        EXPECT_DOUBLE_EQ(records2[i].features.rms_ma, records1[i].features.rms_ma) << "record " << i;
+    }
+}
+
+TEST(PlasmaStreaming, TwoThreadSourceRethrowsTheProducersError)
+{
+    // A replay whose file fails mid-way stands for any producer error: read() rethrows it.
+    struct Failing : AcquisitionSource
+    {
+        SignalInfo info_;
+        std::uint64_t at = 0;
+        const SignalInfo& info() const override { return info_; }
+        std::size_t read(std::int32_t* out, std::size_t max) override
+        {
+            if (at >= 5000)
+                throw InputError("broken.h5", "/signal: samples 5000… cannot be read");
+            const std::size_t n = std::min<std::size_t>(max, 1000);
+            std::fill(out, out + n, 7);
+            at += n;
+            return n;
+        }
+        bool finished() const override { return false; }
+        std::uint64_t position() const override { return at; }
+    };
+    PrefetchSource source(std::make_unique<Failing>(), 1024, 2);
+    std::vector<std::int32_t> buffer(4096);
+    std::uint64_t total = 0;
+    try {
+        for (int i = 0; i < 100; ++i)
+            total += source.read(buffer.data(), buffer.size());
+        ADD_FAILURE() << "the producer's error was not rethrown";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("broken.h5"), std::string::npos);
+    }
+    EXPECT_EQ(total, 5000u);
 }
