@@ -581,14 +581,13 @@ QWidget* ColumnWorkspace::buildLiveControls()
     scheme_->setObjectName(QStringLiteral("scheme"));
     scheme_->addItem(QString::fromStdString(schemeLabel(Scheme::Combined)), int(Scheme::Combined));
     scheme_->addItem(QString::fromStdString(schemeLabel(Scheme::Feedback)), int(Scheme::Feedback));
-    speed_ = new QComboBox(box);
+    QList<QPair<QString, double>> speeds;
     for (double factor : {1.0, 10.0, 100.0, 1000.0, 10000.0})
-        speed_->addItem(QStringLiteral("×%1").arg(factor), factor);
-    speed_->setCurrentIndex(2);
+        speeds.append({QStringLiteral("×%1").arg(factor), factor});
+    QComboBox* speed = createSpeedBox(box, speeds, 100.0);
     start_ = new QPushButton(tr("Start"), box);
     start_->setToolTip(tr("Start the live simulation of the study (again from its design state)"));
-    pause_ = new QPushButton(tr("Pause"), box);
-    pause_->setCheckable(true);
+    QPushButton* pause = createPauseButton(box);
     step_ = new QPushButton(tr("Step"), box);
     step_->setToolTip(tr("Advance one archive period while paused"));
     archivePeriod_ = new QDoubleSpinBox(box);
@@ -605,12 +604,12 @@ QWidget* ColumnWorkspace::buildLiveControls()
     grid->addWidget(new QLabel(tr("Scheme"), box), row, 0);
     grid->addWidget(scheme_, row++, 1, 1, 3);
     grid->addWidget(new QLabel(tr("Speed"), box), row, 0);
-    grid->addWidget(speed_, row, 1);
+    grid->addWidget(speed, row, 1);
     grid->addWidget(new QLabel(tr("Archive every"), box), row, 2);
     grid->addWidget(archivePeriod_, row++, 3);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(start_);
-    buttons->addWidget(pause_);
+    buttons->addWidget(pause);
     buttons->addWidget(step_);
     grid->addLayout(buttons, row++, 0, 1, 4);
     grid->addWidget(new QLabel(tr("Archive"), box), row, 0);
@@ -619,14 +618,12 @@ QWidget* ColumnWorkspace::buildLiveControls()
     grid->addWidget(compare_, row++, 0, 1, 4);
 
     connect(start_, &QPushButton::clicked, this, [this] { startLive(Scheme(scheme_->currentData().toInt())); });
-    connect(pause_, &QPushButton::toggled, this, &ColumnWorkspace::setPaused);
     // The schemes have different loops: show the chosen one's design point.
     connect(scheme_, &QComboBox::currentIndexChanged, this, [this] {
         if (!isLive())
             previewDelay_->start();
     });
     connect(step_, &QPushButton::clicked, this, &ColumnWorkspace::singleStep);
-    connect(speed_, &QComboBox::activated, this, [this] { setSpeed(speed_->currentData().toDouble()); });
     connect(compare_, &QPushButton::clicked, this, [this] {
         bottomTabs_->setCurrentWidget(comparison_);
         // The side-by-side panels need the height more than the P&ID does.
@@ -769,35 +766,14 @@ void ColumnWorkspace::onLiveReady()
     buildTrends();
     alarmList()->clear();
     session()->post<LiveRun>([ids](LiveRun& worker) { worker.setArchiveIds(ids); });
-    session()->setSpeed(speedFactor_);
-    session()->setPaused(paused_);
+    applyPacing();
     startFrames();
     emit liveStarted();
 }
 
-void ColumnWorkspace::setSpeed(double factor)
-{
-    speedFactor_ = factor;
-    const int index = speed_->findData(factor);
-    if (index >= 0)
-        speed_->setCurrentIndex(index);
-    session()->setSpeed(factor);
-}
-
-void ColumnWorkspace::setPaused(bool paused)
-{
-    paused_ = paused;
-    {
-        const QSignalBlocker block(pause_);
-        pause_->setChecked(paused);
-    }
-    pause_->setText(paused ? tr("Resume") : tr("Pause"));
-    session()->setPaused(paused);
-}
-
 void ColumnWorkspace::singleStep()
 {
-    if (!paused_)
+    if (!isPaused())
         setPaused(true);
     session()->step();
 }

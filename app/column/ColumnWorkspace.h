@@ -54,8 +54,6 @@ public:
     /// Start (or restart) the live simulation of the current study with `scheme`.
     void startLive(verstak::column::Scheme scheme);
     bool liveReady() const { return !tags_.empty(); }
-    void setSpeed(double factor);
-    void setPaused(bool paused);
     void singleStep();
     const LiveFrame& lastFrame() const { return frame_; }
     const std::vector<verstak::column::TagInfo>& liveTags() const { return tags_; }
@@ -125,9 +123,7 @@ private:
 
     // live controls
     QComboBox* scheme_ = nullptr;
-    QComboBox* speed_ = nullptr;
     QPushButton* start_ = nullptr;
-    QPushButton* pause_ = nullptr;
     QPushButton* step_ = nullptr;
     QDoubleSpinBox* archivePeriod_ = nullptr;
     QLabel* liveStatus_ = nullptr;
@@ -158,6 +154,4 @@ private:
     // live state
     std::vector<verstak::column::TagInfo> tags_;
     LiveFrame frame_;
-    bool paused_ = false;
-    double speedFactor_ = 100.0;
 };

@@ -283,13 +283,10 @@ QWidget* PlasmaWorkspace::buildLiveControls()
     replay_->setPlaceholderText(tr("recording (.h5) to replay"));
     auto* browse = new QPushButton(tr("…"), box);
     browse->setMaximumWidth(30);
-    speed_ = new QComboBox(box);
-    speed_->addItem(tr("real time"), 1.0);
-    speed_->addItem(QStringLiteral("×4"), 4.0);
-    speed_->addItem(tr("as fast as possible"), std::numeric_limits<double>::infinity());
+    QComboBox* speed = createSpeedBox(
+        box, {{tr("real time"), 1.0}, {QStringLiteral("×4"), 4.0}, {tr("as fast as possible"), std::numeric_limits<double>::infinity()}}, 1.0);
     start_ = new QPushButton(tr("Start"), box);
-    pause_ = new QPushButton(tr("Pause"), box);
-    pause_->setCheckable(true);
+    QPushButton* pause = createPauseButton(box);
     stop_ = new QPushButton(tr("Stop"), box);
     record_ = new QCheckBox(tr("Record to HDF5"), box);
     recordPath_ = new QLineEdit(box);
@@ -306,10 +303,10 @@ QWidget* PlasmaWorkspace::buildLiveControls()
     grid->addWidget(browse, row++, 2);
     grid->addWidget(sourceStatus_, row++, 0, 1, 3);
     grid->addWidget(new QLabel(tr("Speed"), box), row, 0);
-    grid->addWidget(speed_, row++, 1, 1, 2);
+    grid->addWidget(speed, row++, 1, 1, 2);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(start_);
-    buttons->addWidget(pause_);
+    buttons->addWidget(pause);
     buttons->addWidget(stop_);
     grid->addLayout(buttons, row++, 0, 1, 3);
     grid->addWidget(record_, row, 0);
@@ -324,8 +321,6 @@ QWidget* PlasmaWorkspace::buildLiveControls()
             capture_->stop();
         liveStatus_->setText(tr("Stopped after %1 s, %2 records.").arg(number(frame_.time_s)).arg(frame_.records));
     });
-    connect(pause_, &QPushButton::toggled, this, &PlasmaWorkspace::setPaused);
-    connect(speed_, &QComboBox::activated, this, [this] { setSpeed(speed_->currentData().toDouble()); });
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Recording"), replay_->text(), tr("HDF5 recordings (*.h5)"));
         if (!path.isEmpty()) {
@@ -342,26 +337,6 @@ void PlasmaWorkspace::setRecordingPath(const QString& path)
 {
     record_->setChecked(!path.isEmpty());
     recordPath_->setText(path);
-}
-
-void PlasmaWorkspace::setSpeed(double factor)
-{
-    speedFactor_ = factor;
-    const int index = speed_->findData(factor);
-    if (index >= 0)
-        speed_->setCurrentIndex(index);
-    session()->setSpeed(factor);
-}
-
-void PlasmaWorkspace::setPaused(bool paused)
-{
-    paused_ = paused;
-    {
-        const QSignalBlocker block(pause_);
-        pause_->setChecked(paused);
-    }
-    pause_->setText(paused ? tr("Resume") : tr("Pause"));
-    session()->setPaused(paused);
 }
 
 // ---- live views --------------------------------------------------------------------------
@@ -530,8 +505,7 @@ void PlasmaWorkspace::onLiveReady()
     colorMap_->data()->clear();
     alarmList()->clear();
     scrub_->setEnabled(false);
-    session()->setSpeed(speedFactor_);
-    session()->setPaused(paused_);
+    applyPacing();
     startFrames();
     liveStatus_->setText(tr("Acquiring."));
     emit liveStarted();

@@ -51,8 +51,6 @@ public:
     void setReplayFile(const QString& path);
     /// Record the live run into `path` (empty: no recording).
     void setRecordingPath(const QString& path);
-    void setSpeed(double factor);
-    void setPaused(bool paused);
     const PlasmaFrame& lastFrame() const { return frame_; }
     const std::vector<PlasmaRecordRow>& recordRows() const { return rows_; }
     const std::vector<std::string>& stateNames() const { return states_; }
@@ -97,9 +95,7 @@ private:
     // live controls
     QComboBox* source_ = nullptr;
     QLineEdit* replay_ = nullptr;
-    QComboBox* speed_ = nullptr;
     QPushButton* start_ = nullptr;
-    QPushButton* pause_ = nullptr;
     QPushButton* stop_ = nullptr;
     QCheckBox* record_ = nullptr;
     QLineEdit* recordPath_ = nullptr;
@@ -128,7 +124,5 @@ private:
     std::vector<bool> alarmStates_;
     std::vector<double> bins_;
     double timeOffset_ = 0.0;
-    double speedFactor_ = 1.0;
-    bool paused_ = false;
     bool following_ = true;
 };

@@ -5,6 +5,7 @@
 #include "HistorianJournals.h"
 #include "LiveSession.h"
 
+#include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -46,6 +47,54 @@ bool LiveWorkspace::isLive() const { return session_->isRunning(); }
 void LiveWorkspace::startWorker(verstak::LiveWorker* worker, const QString& threadName) { session_->start(worker, threadName); }
 
 void LiveWorkspace::startFrames() { session_->startFrames(); }
+
+QComboBox* LiveWorkspace::createSpeedBox(QWidget* parent, const QList<QPair<QString, double>>& choices, double initial)
+{
+    speed_ = new QComboBox(parent);
+    speed_->setObjectName(QStringLiteral("speed"));
+    for (const auto& [label, factor] : choices)
+        speed_->addItem(label, factor);
+    connect(speed_, &QComboBox::activated, this, [this] { setSpeed(speed_->currentData().toDouble()); });
+    setSpeed(initial);
+    return speed_;
+}
+
+QPushButton* LiveWorkspace::createPauseButton(QWidget* parent)
+{
+    pause_ = new QPushButton(tr("Pause"), parent);
+    pause_->setObjectName(QStringLiteral("pause"));
+    pause_->setCheckable(true);
+    connect(pause_, &QPushButton::toggled, this, &LiveWorkspace::setPaused);
+    return pause_;
+}
+
+void LiveWorkspace::setSpeed(double factor)
+{
+    speedFactor_ = factor;
+    if (speed_) {
+        const int index = speed_->findData(factor);
+        if (index >= 0)
+            speed_->setCurrentIndex(index);
+    }
+    session_->setSpeed(factor);
+}
+
+void LiveWorkspace::setPaused(bool paused)
+{
+    paused_ = paused;
+    if (pause_) {
+        const QSignalBlocker block(pause_);
+        pause_->setChecked(paused);
+        pause_->setText(paused ? tr("Resume") : tr("Pause"));
+    }
+    session_->setPaused(paused);
+}
+
+void LiveWorkspace::applyPacing()
+{
+    session_->setSpeed(speedFactor_);
+    session_->setPaused(paused_);
+}
 
 double LiveWorkspace::meanFrameMilliseconds() const { return session_->meanFrameMilliseconds(); }
 double LiveWorkspace::maxFrameMilliseconds() const { return session_->maxFrameMilliseconds(); }

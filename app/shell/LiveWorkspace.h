@@ -6,7 +6,8 @@
 //  * the archive: a Historian (SQLite file next to the study, in the application data
 //    folder, or the server the settings name), the archive-path row of the live controls,
 //    tag registration and the history provider the trends scroll back with;
-//  * the alarm list with acknowledge (logged in the decision journal) and the journals page.
+//  * the alarm list with acknowledge (logged in the decision journal) and the journals page;
+//  * the pacing controls: the speed box and the pause button, kept across runs.
 // The domain builds its views around these, starts its worker with startWorker(), and in
 // pullFrame() takes its worker's LiveBuffer frame and updates its views.
 #pragma once
@@ -23,7 +24,9 @@ class HistorianJournals;
 class LiveSession;
 class LiveWorker;
 } // namespace verstak
+class QComboBox;
 class QLineEdit;
+class QPushButton;
 class QTableWidget;
 
 class LiveWorkspace : public Workspace
@@ -44,6 +47,12 @@ public:
     void acknowledgeAlarms(int row = -1);
     /// Query the journals from the archive again.
     void refreshJournals();
+    /// Pace the live run at `factor` × real time (infinity: as fast as possible); kept for
+    /// the next run, shown in the speed box.
+    void setSpeed(double factor);
+    /// Pause or resume the live run; kept for the next run, shown on the pause button.
+    void setPaused(bool paused);
+    bool isPaused() const { return paused_; }
 
     verstak::AlarmList* alarmList() const { return alarms_; }
     QTableWidget* alarmTable() const;
@@ -70,6 +79,12 @@ protected:
     void startWorker(verstak::LiveWorker* worker, const QString& threadName);
     /// Pull frames from now on (after the worker is ready).
     void startFrames();
+    /// The live controls' speed box (label and factor per choice, `initial` selected) and
+    /// pause button, connected to setSpeed() and setPaused(); the tab lays them out.
+    QComboBox* createSpeedBox(QWidget* parent, const QList<QPair<QString, double>>& choices, double initial);
+    QPushButton* createPauseButton(QWidget* parent);
+    /// Hand the kept speed and pause to the worker just started.
+    void applyPacing();
     /// The archive-path editor with its browse button, for the tab's live controls.
     QWidget* createArchiveRow(QWidget* parent);
     /// Open the archive this tab names (or the configured server); false with the reason.
@@ -89,4 +104,8 @@ private:
     verstak::AlarmList* alarms_;
     verstak::HistorianJournals* journals_;
     QLineEdit* archive_ = nullptr;
+    QComboBox* speed_ = nullptr;
+    QPushButton* pause_ = nullptr;
+    double speedFactor_ = 1.0;
+    bool paused_ = false;
 };
