@@ -5,63 +5,100 @@
 namespace {
 [[maybe_unused]] const char* const kCoreStrings[] = {
     QT_TRANSLATE_NOOP("core", "Best layout found"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "Cluster — multicluster tool layout and launch schedule"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Description"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Dispatching rule"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Event time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Layout search"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "Layout search: lower bound and best lot time per layout index"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Layout search: lower bound per layout index, lot times that beat the incumbent"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Layouts of the search"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Load locks"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Lot time per layout (markers: min, max, lower bound)"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Lot times over launch orders (step outline of the histogram)"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Move model"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Rounded time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Schedule search"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Searched layout indices"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Simulation step bound"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "Study"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "a layout is pruned when its lower bound exceeds the base layout's best lot time"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "best lot time (evaluated layouts)"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "best lot time, s"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "Symmetries"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "best order"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "bottleneck of the bound"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "bound for every layout (no turns, no links), s"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "cluster: launch orders of every layout"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "equally near placements: the wafer launched first"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "field"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "incumbent of the local search, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "index"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "its lower bound, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "launch orders"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "layout"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "launch orders simulated / cut"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "layout index"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "layouts evaluated / pruned / deadlocked"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "layouts: symmetric / cut by bound / searched / improved / deadlocked"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "least bound over the searched layouts, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "lot time, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "lower bound"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "lower bound, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "max lot time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "max lot time, s"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "min bound over the range, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "min lot time"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "min lot time, s"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "min/max lot time, best and worst order, histogram, lower bound, Gantt events"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "no pruning (base deadlocks)"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "new incumbent (lot time)"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "none of the searched layouts can finish the lot"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "pruned above (base layout's lot time), s"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "random-restart local search"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "routes (module(ring))"), // core/cluster/run.cpp
+    QT_TRANSLATE_NOOP("core", "simulation events"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "status"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "time, s"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "value"), // core/cluster/run.cpp
     QT_TRANSLATE_NOOP("core", "worst order"), // core/cluster/run.cpp
-    QT_TRANSLATE_NOOP("core", "Column — ethanolamine rectification control"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "(mol/mol) per (kmol/h)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", ", kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", ", mol/mol"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "B, kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "D, kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Design steady state (open loop start)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "F, kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Identification at the design point"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "L, kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Steady-state gains, (mol/mol) per (kmol/min): ± steps | linearised (−C A⁻¹ B)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "V, kmol/h"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Xd (light key)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Xw (light key)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "column"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "columns"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "condition number (linearised)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "condition number (± steps)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "constant relative volatility"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "design"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "experiment duration"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "feed stage"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "input"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "label"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "mode (slowest first)"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "output"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "quantity"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "relative step size"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "stages"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "time constant of the L step's tail, min"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "time constant, min"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "time, min"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Δx, mol/mol"), // core/column/openloop_figures.cpp
+    QT_TRANSLATE_NOOP("core", "Boil-up"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "Column — rectification control (ethanolamines, benchmark column A)"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "Combined scheme against feedback alone"), // core/column/run.cpp
-    QT_TRANSLATE_NOOP("core", "Disturbance: feed MEA fraction Xf (analyser)"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "Distillate flow D"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "Disturbance: feed flow F (transmitted)"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "Heating steam"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "Regulation violations"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "boil-up"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "by ± steps and the linearised model's eigenvalues"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "bytes of memory"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "controller sample"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "duration, min"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "end, h"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "limit"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "material balance closure (relative)"), // core/column/run.cpp
+    QT_TRANSLATE_NOOP("core", "overflow to the slop tank, kmol"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "peak"), // core/column/run.cpp
-    QT_TRANSLATE_NOOP("core", "purities, steam per tonne, time out of spec, material balance closure"), // core/column/run.cpp
-    QT_TRANSLATE_NOOP("core", "quantity"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "regulation violations"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "scenario duration"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "scheme"), // core/column/run.cpp
@@ -69,37 +106,108 @@ namespace {
     QT_TRANSLATE_NOOP("core", "start, h"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "tag"), // core/column/run.cpp
     QT_TRANSLATE_NOOP("core", "time, h"), // core/column/run.cpp
-    QT_TRANSLATE_NOOP("core", "Dock — ship structure measurement with theodolites"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Dock, blocks, stations and lines of sight"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Horizontal intersection error vs intersection angle γ"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Intersection, deviation from the drawing (ship frame) and errors (dock frame)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Monte Carlo seed"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Placement heat map"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "Setting-out angles"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "best position"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "cannot sight the point"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "common points"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "dock floor"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "dock walls"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "error, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "geodetic network"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "isolated bases (Helmert tie)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "lines of sight"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "miss, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "placement heat map"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "point"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "point error √tr C, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "pose a, b, c (m)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "pose ψ, ϑ, γ (°)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "pre-dock area"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "station"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "station error limits (mm)"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst case max |Δ|"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst x, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst y, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "worst z, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "σ x/y/z lin, mm"), // core/dock/run.cpp
-    QT_TRANSLATE_NOOP("core", "√tr C (first order)"), // core/dock/run.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo seed"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "common points"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "curvature and refraction"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "geodetic network"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "isolated bases (Helmert tie)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "measured angles"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "no redundancy"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "pose a, b, c (m)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "pose ψ, ϑ, γ (°)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station error limits (mm)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station x"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station y"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "station z"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "suspect observation (w-test)"), // core/dock/output.cpp
+    QT_TRANSLATE_NOOP("core", "not measured"), // core/dock/output_parts.h
+    QT_TRANSLATE_NOOP("core", "Deviations from the drawing (ship frame): entered pose and fitted pose"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Hz to set, °"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Implausible measurements"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Measured points (dock frame) and their intersection geometry"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Placement heat map"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Setting-out angles (each station in its own frame)"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Three answers on the same data: adjustment, minimum distance, plane intersection + trigonometric heights"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "adjusted x, m"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "adjusted y, m"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "adjusted z, m"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "angle"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "azimuth α (from north)"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "error, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "fitted |d|, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "fitted − entered"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "height spread, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "lateral, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "likely cause"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "line"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "min. distance − adj. x/y/z, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "miss, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "none of the usual mistakes explains it"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "not used (station subset)"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "plane + trig. − adj. x/y/z, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "point"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "problem"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "station"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "test"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "worst x, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "worst y, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "worst z, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "zenith z"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "γ plan, °"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "σ x/y/z lin, mm"), // core/dock/output_tables.cpp
+    QT_TRANSLATE_NOOP("core", "Data snooping: |w| of every observation (Baarda)"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "Dock, blocks, stations and lines of sight"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "Horizontal intersection error vs intersection angle γ in plan"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "a posteriori (adjustment)"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "best position"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "dock floor"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "dock walls"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "lines of sight"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "point error √tr C, mm"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "pre-dock area"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "worst case max |Δ|"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "√tr C (first order)"), // core/dock/output_views.cpp
+    QT_TRANSLATE_NOOP("core", "GMDH models built (every renewal)"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GMDH-NKF model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GMDH-corrected"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS outage"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS outages"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "INS study"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Model switches of the GMDH-NKF"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Monte Carlo runs"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS velocity error, m/s"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Time series"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Trajectory (GNSS outages in red)"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "accelerometer bias B"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "component"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "criterion"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "divergence events"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "driftE"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "driftH"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "driftN"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "duration, step"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "east, km"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "error model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "estimator / model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "filter's gyro model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "gyro drift ε"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "model"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "model rebuilds"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "north, km"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / model rebuild"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / prediction"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / update"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "platform tilt Φ"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "reason"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "runs"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "terms"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "tiltE"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "tiltN"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true accelerometer bias"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true error"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true gyro drift"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "true − estimate"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", "velocity error δV"), // core/ins/figures.cpp
     QT_TRANSLATE_NOOP("core", "Rhs,hj (rad)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' / C'ref (normalised)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' ref"), // core/lamps/figures.cpp
@@ -152,6 +260,37 @@ namespace {
     QT_TRANSLATE_NOOP("core", "flux, lm"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "life, h"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "note"), // core/lamps/run.cpp
+    QT_TRANSLATE_NOOP("core", "Amplitude spectrum of each state (its last record)"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Analysis time and latency per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Band powers per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Features per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Plasma — monitoring channel of low-temperature plasma hardening"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Process state per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "RMS in band, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Run summary"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Scripted state changes and their detection"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "Spectral features per record"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "State changes (alarms)"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "alarm"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "amplitude, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "analysis per record, mean / max"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "centroid, kHz"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "delay, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "detected at, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "distance"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "dropped samples"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "frequency, Hz"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "from"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "latency per record, mean / max"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "mean current, mA"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "missed"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "nearest"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "power, mA²"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "sample rate"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "scripted at, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "state"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "state index"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "yes"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "Accumulated cost J(t) = ½∫(xᵀQx + uᵀRu)dt"), // core/sdre/run.cpp
     QT_TRANSLATE_NOOP("core", "Closed-loop spectral abscissa max Re λ(A(x) − B(x)K(x))"), // core/sdre/run.cpp
     QT_TRANSLATE_NOOP("core", "Control u(t)"), // core/sdre/run.cpp

@@ -440,10 +440,6 @@
         <translation>Лучшая найденная компоновка</translation>
     </message>
     <message>
-        <source>Cluster — multicluster tool layout and launch schedule</source>
-        <translation>Кластер — компоновка многокластерной установки и порядок запуска</translation>
-    </message>
-    <message>
         <source>Description</source>
         <translation>Описание</translation>
     </message>
@@ -454,10 +450,6 @@
     <message>
         <source>Layout search</source>
         <translation>Поиск компоновки</translation>
-    </message>
-    <message>
-        <source>Layout search: lower bound and best lot time per layout index</source>
-        <translation>Поиск компоновки: нижняя граница и лучшее время партии по номеру компоновки</translation>
     </message>
     <message>
         <source>Layouts of the search</source>
@@ -496,18 +488,6 @@
         <translation>Исследование</translation>
     </message>
     <message>
-        <source>a layout is pruned when its lower bound exceeds the base layout&apos;s best lot time</source>
-        <translation>компоновка отсекается, если её нижняя граница больше лучшего времени партии базовой компоновки</translation>
-    </message>
-    <message>
-        <source>best lot time (evaluated layouts)</source>
-        <translation>лучшее время партии (рассчитанные компоновки)</translation>
-    </message>
-    <message>
-        <source>best lot time, s</source>
-        <translation>лучшее время партии, с</translation>
-    </message>
-    <message>
         <source>best order</source>
         <translation>лучший порядок</translation>
     </message>
@@ -526,10 +506,6 @@
     <message>
         <source>layout index</source>
         <translation>номер компоновки</translation>
-    </message>
-    <message>
-        <source>layouts evaluated / pruned / deadlocked</source>
-        <translation>компоновок рассчитано / отсечено / с взаимоблокировкой</translation>
     </message>
     <message>
         <source>lot time, s</source>
@@ -552,10 +528,6 @@
         <translation>макс. время партии, с</translation>
     </message>
     <message>
-        <source>min bound over the range, s</source>
-        <translation>мин. граница по диапазону, с</translation>
-    </message>
-    <message>
         <source>min lot time</source>
         <translation>мин. время партии</translation>
     </message>
@@ -564,24 +536,8 @@
         <translation>мин. время партии, с</translation>
     </message>
     <message>
-        <source>min/max lot time, best and worst order, histogram, lower bound, Gantt events</source>
-        <translation>мин./макс. время партии, лучший и худший порядок, гистограмма, нижняя граница, события Ганта</translation>
-    </message>
-    <message>
-        <source>no pruning (base deadlocks)</source>
-        <translation>без отсечения (базовая компоновка блокируется)</translation>
-    </message>
-    <message>
         <source>none of the searched layouts can finish the lot</source>
         <translation>ни одна из просмотренных компоновок не может завершить партию</translation>
-    </message>
-    <message>
-        <source>pruned above (base layout&apos;s lot time), s</source>
-        <translation>порог отсечения (время партии базовой компоновки), с</translation>
-    </message>
-    <message>
-        <source>random-restart local search</source>
-        <translation>локальный поиск со случайными перезапусками</translation>
     </message>
     <message>
         <source>routes (module(ring))</source>
@@ -596,16 +552,8 @@
         <translation>худший порядок</translation>
     </message>
     <message>
-        <source>Column — ethanolamine rectification control</source>
-        <translation>Колонна — управление ректификацией этаноламинов</translation>
-    </message>
-    <message>
         <source>Combined scheme against feedback alone</source>
         <translation>Комбинированная схема в сравнении с одной обратной связью</translation>
-    </message>
-    <message>
-        <source>Disturbance: feed MEA fraction Xf (analyser)</source>
-        <translation>Возмущение: доля МЭА в питании Xf (анализатор)</translation>
     </message>
     <message>
         <source>Disturbance: feed flow F (transmitted)</source>
@@ -640,10 +588,6 @@
         <translation>пик</translation>
     </message>
     <message>
-        <source>purities, steam per tonne, time out of spec, material balance closure</source>
-        <translation>чистота продуктов, пар на тонну, время вне норм, невязка материального баланса</translation>
-    </message>
-    <message>
         <source>quantity</source>
         <translation>величина</translation>
     </message>
@@ -676,20 +620,8 @@
         <translation>время, ч</translation>
     </message>
     <message>
-        <source>Dock — ship structure measurement with theodolites</source>
-        <translation>Док — измерение корпусных конструкций теодолитами</translation>
-    </message>
-    <message>
         <source>Dock, blocks, stations and lines of sight</source>
         <translation>Док, секции, станции и визирные лучи</translation>
-    </message>
-    <message>
-        <source>Horizontal intersection error vs intersection angle γ</source>
-        <translation>Горизонтальная погрешность засечки в зависимости от угла засечки γ</translation>
-    </message>
-    <message>
-        <source>Intersection, deviation from the drawing (ship frame) and errors (dock frame)</source>
-        <translation>Засечка, отклонение от чертежа (судовая система) и погрешности (доковая система)</translation>
     </message>
     <message>
         <source>Monte Carlo seed</source>
@@ -700,16 +632,8 @@
         <translation>Тепловая карта расстановки</translation>
     </message>
     <message>
-        <source>Setting-out angles</source>
-        <translation>Разбивочные углы</translation>
-    </message>
-    <message>
         <source>best position</source>
         <translation>лучшее положение</translation>
-    </message>
-    <message>
-        <source>cannot sight the point</source>
-        <translation>точка не видна</translation>
     </message>
     <message>
         <source>common points</source>
@@ -742,10 +666,6 @@
     <message>
         <source>miss, mm</source>
         <translation>промах, мм</translation>
-    </message>
-    <message>
-        <source>placement heat map</source>
-        <translation>тепловая карта расстановки</translation>
     </message>
     <message>
         <source>point error √tr C, mm</source>
@@ -1076,10 +996,6 @@
         <translation>номер</translation>
     </message>
     <message>
-        <source>layout</source>
-        <translation>компоновка</translation>
-    </message>
-    <message>
         <source>status</source>
         <translation>состояние</translation>
     </message>
@@ -1106,6 +1022,646 @@
     <message>
         <source>warning</source>
         <translation>предупреждение</translation>
+    </message>
+    <message>
+        <source>curvature and refraction</source>
+        <translation>кривизна Земли и рефракция</translation>
+    </message>
+    <message>
+        <source>measured angles</source>
+        <translation>измеренные углы</translation>
+    </message>
+    <message>
+        <source>no redundancy</source>
+        <translation>нет избыточных измерений</translation>
+    </message>
+    <message>
+        <source>station x</source>
+        <translation>станция x</translation>
+    </message>
+    <message>
+        <source>station y</source>
+        <translation>станция y</translation>
+    </message>
+    <message>
+        <source>station z</source>
+        <translation>станция z</translation>
+    </message>
+    <message>
+        <source>suspect observation (w-test)</source>
+        <translation>подозрительное измерение (w-тест)</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>не измерена</translation>
+    </message>
+    <message>
+        <source>Deviations from the drawing (ship frame): entered pose and fitted pose</source>
+        <translation>Отклонения от чертежа (система судна): при заданном и при подобранном положении</translation>
+    </message>
+    <message>
+        <source>Hz to set, °</source>
+        <translation>Hz для установки, °</translation>
+    </message>
+    <message>
+        <source>Implausible measurements</source>
+        <translation>Неправдоподобные измерения</translation>
+    </message>
+    <message>
+        <source>Measured points (dock frame) and their intersection geometry</source>
+        <translation>Измеренные точки (система дока) и геометрия засечки</translation>
+    </message>
+    <message>
+        <source>Setting-out angles (each station in its own frame)</source>
+        <translation>Углы разбивки (каждая станция в своей системе)</translation>
+    </message>
+    <message>
+        <source>Three answers on the same data: adjustment, minimum distance, plane intersection + trigonometric heights</source>
+        <translation>Три решения по одним данным: уравнивание, минимум расстояний, плановая засечка + тригонометрические высоты</translation>
+    </message>
+    <message>
+        <source>adjusted x, m</source>
+        <translation>уравненная x, м</translation>
+    </message>
+    <message>
+        <source>adjusted y, m</source>
+        <translation>уравненная y, м</translation>
+    </message>
+    <message>
+        <source>adjusted z, m</source>
+        <translation>уравненная z, м</translation>
+    </message>
+    <message>
+        <source>angle</source>
+        <translation>угол</translation>
+    </message>
+    <message>
+        <source>azimuth α (from north)</source>
+        <translation>азимут α (от севера)</translation>
+    </message>
+    <message>
+        <source>fitted |d|, mm</source>
+        <translation>подобр. |d|, мм</translation>
+    </message>
+    <message>
+        <source>fitted − entered</source>
+        <translation>подобранное − заданное</translation>
+    </message>
+    <message>
+        <source>height spread, mm</source>
+        <translation>разброс высот, мм</translation>
+    </message>
+    <message>
+        <source>lateral, mm</source>
+        <translation>поперечное, мм</translation>
+    </message>
+    <message>
+        <source>likely cause</source>
+        <translation>вероятная причина</translation>
+    </message>
+    <message>
+        <source>line</source>
+        <translation>строка</translation>
+    </message>
+    <message>
+        <source>min. distance − adj. x/y/z, mm</source>
+        <translation>мин. расст. − уравн. x/y/z, мм</translation>
+    </message>
+    <message>
+        <source>none of the usual mistakes explains it</source>
+        <translation>ни одна из обычных ошибок этого не объясняет</translation>
+    </message>
+    <message>
+        <source>not used (station subset)</source>
+        <translation>не используется (набор станций точки)</translation>
+    </message>
+    <message>
+        <source>plane + trig. − adj. x/y/z, mm</source>
+        <translation>план + тригон. − уравн. x/y/z, мм</translation>
+    </message>
+    <message>
+        <source>problem</source>
+        <translation>проблема</translation>
+    </message>
+    <message>
+        <source>test</source>
+        <translation>тест</translation>
+    </message>
+    <message>
+        <source>zenith z</source>
+        <translation>зенитное z</translation>
+    </message>
+    <message>
+        <source>γ plan, °</source>
+        <translation>γ в плане, °</translation>
+    </message>
+    <message>
+        <source>Data snooping: |w| of every observation (Baarda)</source>
+        <translation>Поиск грубых ошибок: |w| каждого измерения (Баарда)</translation>
+    </message>
+    <message>
+        <source>Horizontal intersection error vs intersection angle γ in plan</source>
+        <translation>Горизонтальная погрешность засечки в зависимости от угла засечки γ в плане</translation>
+    </message>
+    <message>
+        <source>a posteriori (adjustment)</source>
+        <translation>апостериорные (уравнивание)</translation>
+    </message>
+    <message>
+        <source>Amplitude spectrum of each state (its last record)</source>
+        <translation>Амплитудный спектр каждого состояния (его последняя запись)</translation>
+    </message>
+    <message>
+        <source>Analysis time and latency per record</source>
+        <translation>Время анализа и задержка на запись</translation>
+    </message>
+    <message>
+        <source>Band powers per record</source>
+        <translation>Мощности в полосах по записям</translation>
+    </message>
+    <message>
+        <source>Features per record</source>
+        <translation>Признаки по записям</translation>
+    </message>
+    <message>
+        <source>Plasma — monitoring channel of low-temperature plasma hardening</source>
+        <translation>Плазма — канал контроля низкотемпературного плазменного упрочнения</translation>
+    </message>
+    <message>
+        <source>Process state per record</source>
+        <translation>Состояние процесса по записям</translation>
+    </message>
+    <message>
+        <source>RMS in band, mA</source>
+        <translation>СКЗ в полосе, мА</translation>
+    </message>
+    <message>
+        <source>Run summary</source>
+        <translation>Сводка прогона</translation>
+    </message>
+    <message>
+        <source>Scripted state changes and their detection</source>
+        <translation>Заданные смены состояния и их обнаружение</translation>
+    </message>
+    <message>
+        <source>Spectral features per record</source>
+        <translation>Спектральные признаки по записям</translation>
+    </message>
+    <message>
+        <source>State changes (alarms)</source>
+        <translation>Смены состояния (тревоги)</translation>
+    </message>
+    <message>
+        <source>alarm</source>
+        <translation>тревога</translation>
+    </message>
+    <message>
+        <source>amplitude, mA</source>
+        <translation>амплитуда, мА</translation>
+    </message>
+    <message>
+        <source>analysis per record, mean / max</source>
+        <translation>анализ записи, среднее / макс.</translation>
+    </message>
+    <message>
+        <source>centroid, kHz</source>
+        <translation>центроид, кГц</translation>
+    </message>
+    <message>
+        <source>delay, s</source>
+        <translation>задержка, с</translation>
+    </message>
+    <message>
+        <source>detected at, s</source>
+        <translation>обнаружено в, с</translation>
+    </message>
+    <message>
+        <source>distance</source>
+        <translation>расстояние</translation>
+    </message>
+    <message>
+        <source>dropped samples</source>
+        <translation>потерянные отсчёты</translation>
+    </message>
+    <message>
+        <source>frequency, Hz</source>
+        <translation>частота, Гц</translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation>из</translation>
+    </message>
+    <message>
+        <source>latency per record, mean / max</source>
+        <translation>задержка записи, среднее / макс.</translation>
+    </message>
+    <message>
+        <source>mean current, mA</source>
+        <translation>средний ток, мА</translation>
+    </message>
+    <message>
+        <source>missed</source>
+        <translation>пропущено</translation>
+    </message>
+    <message>
+        <source>nearest</source>
+        <translation>ближайшее</translation>
+    </message>
+    <message>
+        <source>power, mA²</source>
+        <translation>мощность, мА²</translation>
+    </message>
+    <message>
+        <source>sample rate</source>
+        <translation>частота дискретизации</translation>
+    </message>
+    <message>
+        <source>scripted at, s</source>
+        <translation>задано в, с</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>состояние</translation>
+    </message>
+    <message>
+        <source>state index</source>
+        <translation>номер состояния</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>да</translation>
+    </message>
+    <message>
+        <source>bytes of memory</source>
+        <translation>байт памяти</translation>
+    </message>
+    <message>
+        <source>GMDH models built (every renewal)</source>
+        <translation>Модели МГУА (при каждом обновлении)</translation>
+    </message>
+    <message>
+        <source>GMDH-NKF model</source>
+        <translation>модель МГУА-НФК</translation>
+    </message>
+    <message>
+        <source>GMDH-corrected</source>
+        <translation>с коррекцией МГУА</translation>
+    </message>
+    <message>
+        <source>GNSS outage</source>
+        <translation>пропуск ГНСС</translation>
+    </message>
+    <message>
+        <source>GNSS outages</source>
+        <translation>пропуски ГНСС</translation>
+    </message>
+    <message>
+        <source>INS study</source>
+        <translation>Исследование ИНС</translation>
+    </message>
+    <message>
+        <source>Model switches of the GMDH-NKF</source>
+        <translation>Переключения моделей МГУА-НФК</translation>
+    </message>
+    <message>
+        <source>Monte Carlo runs</source>
+        <translation>Прогоны Монте-Карло</translation>
+    </message>
+    <message>
+        <source>RMS velocity error, m/s</source>
+        <translation>СКО ошибки скорости, м/с</translation>
+    </message>
+    <message>
+        <source>Time series</source>
+        <translation>Временные ряды</translation>
+    </message>
+    <message>
+        <source>Trajectory (GNSS outages in red)</source>
+        <translation>Траектория (пропуски ГНСС красным)</translation>
+    </message>
+    <message>
+        <source>accelerometer bias B</source>
+        <translation>смещение акселерометра B</translation>
+    </message>
+    <message>
+        <source>component</source>
+        <translation>компонента</translation>
+    </message>
+    <message>
+        <source>criterion</source>
+        <translation>критерий</translation>
+    </message>
+    <message>
+        <source>divergence events</source>
+        <translation>случаи расходимости</translation>
+    </message>
+    <message>
+        <source>driftE</source>
+        <translation>дрейфE</translation>
+    </message>
+    <message>
+        <source>driftH</source>
+        <translation>дрейфH</translation>
+    </message>
+    <message>
+        <source>driftN</source>
+        <translation>дрейфN</translation>
+    </message>
+    <message>
+        <source>duration, step</source>
+        <translation>длительность, шаг</translation>
+    </message>
+    <message>
+        <source>east, km</source>
+        <translation>восток, км</translation>
+    </message>
+    <message>
+        <source>error model</source>
+        <translation>модель ошибок</translation>
+    </message>
+    <message>
+        <source>estimator / model</source>
+        <translation>оценщик / модель</translation>
+    </message>
+    <message>
+        <source>filter&apos;s gyro model</source>
+        <translation>модель гироскопа в фильтре</translation>
+    </message>
+    <message>
+        <source>gyro drift ε</source>
+        <translation>дрейф гироскопа ε</translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation>модель</translation>
+    </message>
+    <message>
+        <source>model rebuilds</source>
+        <translation>перестроения модели</translation>
+    </message>
+    <message>
+        <source>north, km</source>
+        <translation>север, км</translation>
+    </message>
+    <message>
+        <source>ns / model rebuild</source>
+        <translation>нс / перестроение модели</translation>
+    </message>
+    <message>
+        <source>ns / prediction</source>
+        <translation>нс / прогноз</translation>
+    </message>
+    <message>
+        <source>ns / update</source>
+        <translation>нс / коррекция</translation>
+    </message>
+    <message>
+        <source>platform tilt Φ</source>
+        <translation>наклон платформы Φ</translation>
+    </message>
+    <message>
+        <source>reason</source>
+        <translation>причина</translation>
+    </message>
+    <message>
+        <source>runs</source>
+        <translation>прогоны</translation>
+    </message>
+    <message>
+        <source>terms</source>
+        <translation>члены</translation>
+    </message>
+    <message>
+        <source>tiltE</source>
+        <translation>наклонE</translation>
+    </message>
+    <message>
+        <source>tiltN</source>
+        <translation>наклонN</translation>
+    </message>
+    <message>
+        <source>true accelerometer bias</source>
+        <translation>истинное смещение акселерометра</translation>
+    </message>
+    <message>
+        <source>true error</source>
+        <translation>истинная ошибка</translation>
+    </message>
+    <message>
+        <source>true gyro drift</source>
+        <translation>истинный дрейф гироскопа</translation>
+    </message>
+    <message>
+        <source>true − estimate</source>
+        <translation>истина − оценка</translation>
+    </message>
+    <message>
+        <source>velocity error δV</source>
+        <translation>ошибка скорости δV</translation>
+    </message>
+    <message>
+        <source>Event time</source>
+        <translation>Время событий</translation>
+    </message>
+    <message>
+        <source>Layout search: lower bound per layout index, lot times that beat the incumbent</source>
+        <translation>Поиск компоновки: нижняя граница по индексу компоновки, времена партии, улучшившие рекорд</translation>
+    </message>
+    <message>
+        <source>Rounded time</source>
+        <translation>Округлённое время</translation>
+    </message>
+    <message>
+        <source>Symmetries</source>
+        <translation>Симметрии</translation>
+    </message>
+    <message>
+        <source>bound for every layout (no turns, no links), s</source>
+        <translation>граница для любой компоновки (без поворотов и переходов), с</translation>
+    </message>
+    <message>
+        <source>cluster: launch orders of every layout</source>
+        <translation>кластер: порядки запуска всех компоновок</translation>
+    </message>
+    <message>
+        <source>equally near placements: the wafer launched first</source>
+        <translation>при равной удалённости укладок — пластина, запущенная раньше</translation>
+    </message>
+    <message>
+        <source>incumbent of the local search, s</source>
+        <translation>рекорд локального поиска, с</translation>
+    </message>
+    <message>
+        <source>launch orders simulated / cut</source>
+        <translation>порядков запуска смоделировано / отсечено</translation>
+    </message>
+    <message>
+        <source>layouts: symmetric / cut by bound / searched / improved / deadlocked</source>
+        <translation>компоновки: симметричные / отсечены границей / перебраны / улучшили / с блокировкой</translation>
+    </message>
+    <message>
+        <source>least bound over the searched layouts, s</source>
+        <translation>наименьшая граница по перебранным компоновкам, с</translation>
+    </message>
+    <message>
+        <source>new incumbent (lot time)</source>
+        <translation>новый рекорд (время партии)</translation>
+    </message>
+    <message>
+        <source>simulation events</source>
+        <translation>событий моделирования</translation>
+    </message>
+    <message>
+        <source>(mol/mol) per (kmol/h)</source>
+        <translation>(моль/моль) на (кмоль/ч)</translation>
+    </message>
+    <message>
+        <source>, kmol/h</source>
+        <translation>, кмоль/ч</translation>
+    </message>
+    <message>
+        <source>, mol/mol</source>
+        <translation>, моль/моль</translation>
+    </message>
+    <message>
+        <source>B, kmol/h</source>
+        <translation>B, кмоль/ч</translation>
+    </message>
+    <message>
+        <source>D, kmol/h</source>
+        <translation>D, кмоль/ч</translation>
+    </message>
+    <message>
+        <source>Design steady state (open loop start)</source>
+        <translation>Расчётный стационарный режим (начало разомкнутого опыта)</translation>
+    </message>
+    <message>
+        <source>F, kmol/h</source>
+        <translation>F, кмоль/ч</translation>
+    </message>
+    <message>
+        <source>Identification at the design point</source>
+        <translation>Идентификация в расчётной точке</translation>
+    </message>
+    <message>
+        <source>L, kmol/h</source>
+        <translation>L, кмоль/ч</translation>
+    </message>
+    <message>
+        <source>Steady-state gains, (mol/mol) per (kmol/min): ± steps | linearised (−C A⁻¹ B)</source>
+        <translation>Статические коэффициенты усиления, (моль/моль) на (кмоль/мин): ± ступеньки | линеаризация (−C A⁻¹ B)</translation>
+    </message>
+    <message>
+        <source>V, kmol/h</source>
+        <translation>V, кмоль/ч</translation>
+    </message>
+    <message>
+        <source>Xd (light key)</source>
+        <translation>Xd (лёгкий ключевой)</translation>
+    </message>
+    <message>
+        <source>Xw (light key)</source>
+        <translation>Xw (лёгкий ключевой)</translation>
+    </message>
+    <message>
+        <source>column</source>
+        <translation>колонна</translation>
+    </message>
+    <message>
+        <source>columns</source>
+        <translation>колонны</translation>
+    </message>
+    <message>
+        <source>condition number (linearised)</source>
+        <translation>число обусловленности (линеаризация)</translation>
+    </message>
+    <message>
+        <source>condition number (± steps)</source>
+        <translation>число обусловленности (± ступеньки)</translation>
+    </message>
+    <message>
+        <source>constant relative volatility</source>
+        <translation>постоянная относительная летучесть</translation>
+    </message>
+    <message>
+        <source>design</source>
+        <translation>расчёт</translation>
+    </message>
+    <message>
+        <source>experiment duration</source>
+        <translation>длительность опыта</translation>
+    </message>
+    <message>
+        <source>feed stage</source>
+        <translation>тарелка питания</translation>
+    </message>
+    <message>
+        <source>input</source>
+        <translation>вход</translation>
+    </message>
+    <message>
+        <source>label</source>
+        <translation>метка</translation>
+    </message>
+    <message>
+        <source>mode (slowest first)</source>
+        <translation>мода (медленные первыми)</translation>
+    </message>
+    <message>
+        <source>output</source>
+        <translation>выход</translation>
+    </message>
+    <message>
+        <source>relative step size</source>
+        <translation>относительный размер ступеньки</translation>
+    </message>
+    <message>
+        <source>stages</source>
+        <translation>ступени</translation>
+    </message>
+    <message>
+        <source>time constant of the L step&apos;s tail, min</source>
+        <translation>постоянная времени хвоста ступеньки L, мин</translation>
+    </message>
+    <message>
+        <source>time constant, min</source>
+        <translation>постоянная времени, мин</translation>
+    </message>
+    <message>
+        <source>time, min</source>
+        <translation>время, мин</translation>
+    </message>
+    <message>
+        <source>Δx, mol/mol</source>
+        <translation>Δx, моль/моль</translation>
+    </message>
+    <message>
+        <source>Boil-up</source>
+        <translation>Паровой поток</translation>
+    </message>
+    <message>
+        <source>Column — rectification control (ethanolamines, benchmark column A)</source>
+        <translation>Колонна — управление ректификацией (этаноламины, эталонная колонна A)</translation>
+    </message>
+    <message>
+        <source>Distillate flow D</source>
+        <translation>Поток дистиллята D</translation>
+    </message>
+    <message>
+        <source>Heating steam</source>
+        <translation>Греющий пар</translation>
+    </message>
+    <message>
+        <source>boil-up</source>
+        <translation>паровой поток</translation>
+    </message>
+    <message>
+        <source>by ± steps and the linearised model&apos;s eigenvalues</source>
+        <translation>по ± ступенькам и собственным числам линеаризованной модели</translation>
+    </message>
+    <message>
+        <source>overflow to the slop tank, kmol</source>
+        <translation>перелив в сборник некондиции, кмоль</translation>
     </message>
 </context>
 <context>

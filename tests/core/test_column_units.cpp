@@ -3,6 +3,7 @@
 // bubble points, the PID's anti-windup and bumpless transfer in closed form, the fuzzy
 // rule base's parse errors, and the study parser's field-named errors.
 #include "column/fuzzy.h"
+#include "column/mixture.h"
 #include "column/pid.h"
 #include "column/study.h"
 #include "column/thermo.h"
@@ -35,6 +36,15 @@ std::string parseError(const Json& study)
     return {};
 }
 
+const ComponentSpec& amine(int i)
+{
+    static const std::vector<ComponentSpec> amines = {*databankComponent("MEA"), *databankComponent("DEA"),
+                                                      *databankComponent("TEA")};
+    return amines[static_cast<std::size_t>(i)];
+}
+
+double saturationTemperature(int i, double P) { return column::saturationTemperature(amine(i), P); }
+
 } // namespace
 
 TEST(ColumnThermo, SteamSaturationMatchesIf97VerificationTables)
@@ -62,32 +72,38 @@ TEST(ColumnThermo, AmineSaturationMatchesTheDerivedTable)
     EXPECT_NEAR(saturationTemperature(2, p760), 609.2, 0.1);
     // Consistent with the databank's normal boiling points (TEA decomposes near its Tb,
     // the listed values span 608.6–623 K).
-    for (int i = 0; i < kComponents; ++i)
-        EXPECT_NEAR(saturationTemperature(i, 101325.0), normalBoilingPoint(i), 4.0) << componentName(i);
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(saturationTemperature(i, 101325.0), amine(i).normalBoilingPoint, 4.0) << amine(i).name;
 }
 
 TEST(ColumnThermo, BubblePointsAtColumnPressureAreOrderedAndSatisfyRaoult)
 {
     const Study study = parseStudy(articleJson(), "article.json");
+    const Mixture mixture(study.vle, study.components);
+    auto bubble = [&](std::vector<double> x, double P) { return mixture.bubbleTemperature(x.data(), P); };
     for (const ColumnSpec& column : study.columns) {
         const double P = column.pressure_kPa * 1000.0;
-        const double mea = bubbleTemperature({1.0, 0.0, 0.0}, P);
-        const double dea = bubbleTemperature({0.0, 1.0, 0.0}, P);
-        const double tea = bubbleTemperature({0.0, 0.0, 1.0}, P);
+        const double mea = bubble({1.0, 0.0, 0.0}, P);
+        const double dea = bubble({0.0, 1.0, 0.0}, P);
+        const double tea = bubble({0.0, 0.0, 1.0}, P);
         EXPECT_LT(mea, dea);
         EXPECT_LT(dea, tea);
         // Pure bubble point = saturation temperature; both ≥ 60 K below the normal boiling point (vacuum).
         EXPECT_NEAR(mea, saturationTemperature(0, P), 1e-6);
-        EXPECT_LT(tea, normalBoilingPoint(2) - 60.0);
+        EXPECT_LT(tea, amine(2).normalBoilingPoint - 60.0);
         // A mixture boils between its pure components and satisfies Σ xᵢ Psatᵢ(T) = P.
-        const Composition x{0.2, 0.5, 0.3};
-        const double T = bubbleTemperature(x, P);
+        const std::vector<double> x{0.2, 0.5, 0.3};
+        const double T = bubble(x, P);
         EXPECT_GT(T, mea);
         EXPECT_LT(T, tea);
         double sum = 0.0;
-        for (int i = 0; i < kComponents; ++i)
-            sum += x[static_cast<std::size_t>(i)] * vapourPressure(i, T);
+        for (int i = 0; i < 3; ++i)
+            sum += x[static_cast<std::size_t>(i)] * vapourPressure(amine(i), T);
         EXPECT_NEAR(sum / P, 1.0, 1e-9);
+        // Raoult's vapour sums to 1 at the bubble point.
+        std::vector<double> y(3);
+        mixture.vapour(x.data(), T, P, y.data());
+        EXPECT_NEAR(y[0] + y[1] + y[2], 1.0, 1e-9);
     }
 }
 
@@ -123,21 +139,24 @@ TEST(ColumnPid, BumplessTransferAndRetuning)
 
 TEST(ColumnFuzzy, RuleBaseErrorsNameTheRule)
 {
-    std::vector<std::string> rules = defaultFuzzyRules();
-    rules[1] = "if Xd is lowish and Xw is ok then dD is decrease";
+    FuzzySpec spec;
+    spec.variables = defaultFuzzyVariables();
+    spec.rules = defaultFuzzyRules();
+    spec.rules[1] = "if Xd is lowish and Xw is ok then dD is decrease";
     try {
-        FuzzyRegulator p4(rules, "fuzzy.rules");
+        FuzzyRegulator p4(spec, "fuzzy");
         FAIL() << "an unknown term was accepted";
     } catch (const InputError& e) {
         EXPECT_EQ(e.where(), "fuzzy.rules[1]");
         EXPECT_NE(std::string(e.what()).find("lowish"), std::string::npos) << e.what();
     }
-    rules = defaultFuzzyRules();
-    rules[4] = "if Xd is ok and Xq is ok then dD is hold";
-    EXPECT_THROW(FuzzyRegulator(rules, "fuzzy.rules"), InputError);
-    rules[4] = "Xd ok then hold";
-    EXPECT_THROW(FuzzyRegulator(rules, "fuzzy.rules"), InputError);
-    EXPECT_THROW(FuzzyRegulator({}, "fuzzy.rules"), InputError);
+    spec.rules = defaultFuzzyRules();
+    spec.rules[4] = "if Xd is ok and Xq is ok then dD is hold";
+    EXPECT_THROW(FuzzyRegulator(spec, "fuzzy"), InputError);
+    spec.rules[4] = "Xd ok then hold";
+    EXPECT_THROW(FuzzyRegulator(spec, "fuzzy"), InputError);
+    spec.rules.clear();
+    EXPECT_THROW(FuzzyRegulator(spec, "fuzzy"), InputError);
 
     Json study = articleJson();
     study["fuzzy"]["rules"][2] = "if Xd is low and Xw is high then dD is faster";
@@ -146,7 +165,10 @@ TEST(ColumnFuzzy, RuleBaseErrorsNameTheRule)
 
 TEST(ColumnFuzzy, DefaultRulesMoveTheDistillateTheRightWay)
 {
-    FuzzyRegulator p4(defaultFuzzyRules(), "fuzzy.rules");
+    FuzzySpec spec;
+    spec.variables = defaultFuzzyVariables();
+    spec.rules = defaultFuzzyRules();
+    FuzzyRegulator p4(spec, "fuzzy");
     EXPECT_NEAR(p4.evaluate(0.0, 0.0), 0.0, 1e-9);       // on target: hold (symmetric term)
     EXPECT_GT(p4.evaluate(0.0, 1.0), 0.3);               // light key lost in the bottoms: more D
     EXPECT_LT(p4.evaluate(-1.0, 0.0), -0.3);             // heavies in the distillate: less D
@@ -205,4 +227,105 @@ TEST(ColumnStudy, BadInputGetsFieldNamedErrors)
     s = articleJson();
     s["domain"] = "sdre";
     EXPECT_FALSE(parseError(s).empty());
+}
+
+TEST(ColumnFuzzy, BadMembershipFunctionsAreRefusedNamingTheTerm)
+{
+    auto terms = [](Json list) { return Json{{"terms", list}}; };
+    // A trapezoid whose points go back (a ≤ b ≤ c ≤ d broken).
+    Json s = articleJson();
+    s["fuzzy"]["variables"]["Xw"] = terms(Json::array({{{"name", "low"}, {"shape", "ramp"}, {"points", {0.0, -1.0}}},
+                                                       {{"name", "ok"}, {"shape", "trapezoid"}, {"points", {-0.5, 0.1, 0.0, 0.5}}},
+                                                       {{"name", "high"}, {"shape", "ramp"}, {"points", {0.0, 1.0}}}}));
+    std::string error = parseError(s);
+    EXPECT_NE(error.find("fuzzy.variables.Xw.terms[1] 'ok'"), std::string::npos) << error;
+    EXPECT_NE(error.find("must not decrease"), std::string::npos) << error;
+    // A term outside its variable's range.
+    s = articleJson();
+    s["fuzzy"]["variables"]["Xd"] = terms(Json::array({{{"name", "low"}, {"shape", "ramp"}, {"points", {0.0, -1.0}}},
+                                                       {{"name", "ok"}, {"shape", "triangle"}, {"points", {-0.5, 0.0, 0.5}}},
+                                                       {{"name", "high"}, {"shape", "ramp"}, {"points", {0.0, 1.5}}}}));
+    error = parseError(s);
+    EXPECT_NE(error.find("fuzzy.variables.Xd.terms[2] 'high'"), std::string::npos) << error;
+    EXPECT_NE(error.find("outside the range"), std::string::npos) << error;
+    // A rule naming a term the edit removed is refused at the rule.
+    s = articleJson();
+    s["fuzzy"]["variables"]["dD"] = terms(Json::array({{{"name", "less"}, {"shape", "triangle"}, {"points", {-1.0, -0.5, 0.0}}},
+                                                       {{"name", "hold"}, {"shape", "triangle"}, {"points", {-0.5, 0.0, 0.5}}},
+                                                       {{"name", "more"}, {"shape", "triangle"}, {"points", {0.0, 0.5, 1.0}}}}));
+    error = parseError(s);
+    EXPECT_NE(error.find("fuzzy.rules[0]"), std::string::npos) << error;
+}
+
+TEST(ColumnFuzzy, AnEditedOutputTermMovesTheCentroidAsComputedByHand)
+{
+    // Xd on target, Xw at +1: only "Xd is ok and Xw is high → increase" fires, fully, so dD is
+    // the centroid of the "increase" triangle: (a + b + c)/3 — 0.5 by default, 0.6 for (0, 0.8, 1).
+    Json s = articleJson();
+    Study study = parseStudy(s, "article.json");
+    FuzzyRegulator p4(study.fuzzy, "fuzzy");
+    EXPECT_NEAR(p4.evaluate(0.0, 1.0), 0.5, 2e-3);
+    study.fuzzy.variables[2].terms[3].points = {0.0, 0.8, 1.0};
+    const Study edited = parseStudy(toJson(study), "edited");
+    EXPECT_EQ(edited.fuzzy.variables[2].terms[3].points[1], 0.8);
+    FuzzyRegulator p4edited(edited.fuzzy, "fuzzy");
+    EXPECT_NEAR(p4edited.evaluate(0.0, 1.0), 0.6, 2e-3);
+    // A wider input range clips later: with Xd in [−2, 2] and "low" reaching 1 at −2, a
+    // deviation of −1 is only half "low".
+    study.fuzzy.variables[0].low = -2.0;
+    study.fuzzy.variables[0].high = 2.0;
+    study.fuzzy.variables[0].terms[0].points = {0.0, -2.0};
+    FuzzyRegulator wide(study.fuzzy, "fuzzy");
+    EXPECT_LT(std::abs(wide.evaluate(-1.0, 0.0)), std::abs(p4.evaluate(-1.0, 0.0)));
+}
+
+TEST(ColumnStudy, GeneralPlantConfigurationsParseAndRoundTrip)
+{
+    const Json a = loadJsonFile(std::string(VERSTAK_SOURCE_DIR) + "/resources/studies/column/benchmark_column_a.json");
+    const Study study = parseStudy(a, "benchmark_column_a.json");
+    EXPECT_EQ(study.vle, VleModel::ConstantAlpha);
+    EXPECT_EQ(study.columns.size(), 1u);
+    EXPECT_EQ(study.columns[0].stageCount(), 39);
+    EXPECT_EQ(study.columns[0].liquid, LiquidModel::Linear);
+    EXPECT_EQ(toJson(parseStudy(toJson(study), "round trip")), toJson(study));
+    // Field-named refusals of the new options.
+    Json s = a;
+    s["columns"][0]["heating"] = "steam";
+    EXPECT_NE(parseError(s).find("columns[0].heating"), std::string::npos) << parseError(s);
+    s = a;
+    s["components"][1]["alpha"] = 2.0;                          // heavier must be less volatile
+    EXPECT_NE(parseError(s).find("components[1].alpha"), std::string::npos) << parseError(s);
+    s = a;
+    s["columns"].push_back(s["columns"][0]);                     // 2 columns need 3 components
+    EXPECT_NE(parseError(s).find("columns: expected 1 to 1 columns"), std::string::npos) << parseError(s);
+    s = a;
+    s["experiments"][0]["input"] = "Q";
+    EXPECT_NE(parseError(s).find("experiments[0].input"), std::string::npos) << parseError(s);
+    s = a;
+    s["experiments"][5]["order"] = 8;                            // no trinomial shift register
+    EXPECT_NE(parseError(s).find("experiments[5].order"), std::string::npos) << parseError(s);
+    s = a;
+    s["columns"][0]["level_control"] = "ideal";                  // D cannot be moved under ideal control
+    s["experiments"] = Json::array({{{"input", "D"}, {"signal", "step"}, {"amplitude", 1.0}}});
+    EXPECT_NE(parseError(s).find("experiments[0].input"), std::string::npos) << parseError(s);
+}
+
+TEST(ColumnStudy, PrbsIsAMaximalLengthSequence)
+{
+    // A 5-bit register x^5 + x^3 + 1 runs through all 31 non-zero states: over one period
+    // 16 bits are high and 15 low, and it repeats with period 31.
+    Experiment e;
+    e.signal = Experiment::Signal::Prbs;
+    e.amplitude = 1.0;
+    e.bit_s = 10.0;
+    e.order = 5;
+    e.seed = 7;
+    int high = 0;
+    for (int k = 0; k < 31; ++k) {
+        const double v = experimentValue(e, 10.0 * k + 5.0);
+        EXPECT_EQ(v, experimentValue(e, 10.0 * (k + 31) + 5.0)) << k;
+        high += v > 0.0 ? 1 : 0;
+    }
+    EXPECT_EQ(high, 16);
+    EXPECT_EQ(experimentValue(e, -1.0), 0.0);
 }
