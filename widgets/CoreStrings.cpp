@@ -260,6 +260,49 @@ namespace {
     QT_TRANSLATE_NOOP("core", "flux, lm"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "life, h"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "note"), // core/lamps/run.cpp
+    QT_TRANSLATE_NOOP("core", "Density increment against the heating rate"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Density increment against the maximum temperature"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Distribution laws fitted (maximum likelihood, best AIC first) with the Kolmogorov–Smirnov test"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Distribution of the accumulated pulsations and its best fit"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Distribution of the maximum diameter and its best fit"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Heating rate achieved against the target"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Heating rate held by the supervisory loop (targets dashed)"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Maximum and minimum diameter of the plasma cloud"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Mode of the diameter and range of the pulsations against the heating rate"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Mode of the diameter and range of the pulsations against the maximum temperature"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Power supply set by the supervisor (ceiling dashed)"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Pulsations of the cloud accumulated over each second"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Relations across the trials (least squares)"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Simulated cloud diameters per frame"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Simulated thermocouple readings"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Spectrum of the optical signal (maximum diameter)"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Supervisory loop: heating rate against hardness gained and time in unwanted states"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Temperature and optical channels per trial"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Temperature of the holder and the heating-rate fit"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Temperature of the holder in the closed loop"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Trade-off: density increment gained against the target heating rate"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Trade-off: time in unwanted states against the target heating rate"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "accumulated pulsation, mm"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "accumulated pulsations"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "amplitude, mm"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "diameter law"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "diameter, mm"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "frequency, Hz"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "heating rate, °C/s"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "intercept"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "mean power"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "parameter a"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "parameter b"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "points"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "power scale"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "pulsation law"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "relation"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "slope"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "steady error, °C/s"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "supervisory loop"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "target heating rate, °C/s"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "target, °C/s"), // core/plasma/figures.cpp
+    QT_TRANSLATE_NOOP("core", "temperature, °C"), // core/plasma/figures.cpp
     QT_TRANSLATE_NOOP("core", "Amplitude spectrum of each state (its last record)"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "Analysis time and latency per record"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "Band powers per record"), // core/plasma/run.cpp
@@ -279,7 +322,6 @@ namespace {
     QT_TRANSLATE_NOOP("core", "detected at, s"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "distance"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "dropped samples"), // core/plasma/run.cpp
-    QT_TRANSLATE_NOOP("core", "frequency, Hz"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "from"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "latency per record, mean / max"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "mean current, mA"), // core/plasma/run.cpp
@@ -288,8 +330,10 @@ namespace {
     QT_TRANSLATE_NOOP("core", "power, mA²"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "sample rate"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "scripted at, s"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "simulated run"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "state"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "state index"), // core/plasma/run.cpp
+    QT_TRANSLATE_NOOP("core", "this run (simulated)"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "yes"), // core/plasma/run.cpp
     QT_TRANSLATE_NOOP("core", "Accumulated cost J(t) = ½∫(xᵀQx + uᵀRu)dt"), // core/sdre/run.cpp
     QT_TRANSLATE_NOOP("core", "Closed-loop spectral abscissa max Re λ(A(x) − B(x)K(x))"), // core/sdre/run.cpp

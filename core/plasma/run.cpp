@@ -402,16 +402,15 @@ Domain domain()
         return out;
     };
     // The commands that run one part of a study: the trials, the supervisory loop.
-    auto partCommand = [titleOf](const char* name, std::string summary, bool RunOptions::*part, bool (*has)(const Study&),
-                                 const char* missing, const char* titleSuffix) {
+    auto partCommand = [titleOf](const char* name, std::string summary, bool RunOptions::*part,
+                                 void (*require)(const Study&, const std::string& path), const char* titleSuffix) {
         Command c;
         c.name = name;
         c.usage = "STUDY.json";
         c.summary = std::move(summary);
         c.run = [=](const CommandInput& in, Progress& progress) {
             const Study study = parseStudy(in.study, in.path);
-            if (!has(study))
-                throw InputError(in.path, missing);
+            require(study, in.path);
             RunOptions options;
             options.acquisition = options.trials = options.supervisor = false;
             options.*part = true;
@@ -424,12 +423,16 @@ Domain domain()
         "channels",
         "the temperature and optical channels of the study's trials (CSV series or PNG/JPEG frames of the cloud): "
         "V_heat, T_max, pulsations, R_pl, M_d, distribution laws with goodness of fit, and their comparison",
-        &RunOptions::trials, [](const Study& s) { return !s.trials.empty(); }, "trials: the study has no trials to analyse", " — trials");
+        &RunOptions::trials,
+        [](const Study& s, const std::string& path) { if (s.trials.empty()) throw InputError(path, "trials: the study has no trials to analyse"); },
+        " — trials");
     const Command supervise = partCommand(
         "supervise",
         "the supervisory loop in simulation: hold each target heating rate by the power supply while the state "
         "detector watches; the trade-off of heating rate against hardness gained and time in unwanted states",
-        &RunOptions::supervisor, [](const Study& s) { return s.hasSupervisor; }, "supervisor: the study has no supervisory loop", " — supervisory loop");
+        &RunOptions::supervisor,
+        [](const Study& s, const std::string& path) { if (!s.hasSupervisor) throw InputError(path, "supervisor: the study has no supervisory loop"); },
+        " — supervisory loop");
     Domain plasma;
     plasma.id = "plasma";
     plasma.title = "Plasma — monitoring channel of low-temperature plasma hardening";

@@ -335,10 +335,6 @@
         <translation>Запустить моделирование исследования в реальном времени (заново, из проектного режима)</translation>
     </message>
     <message>
-        <source>Pause</source>
-        <translation>Пауза</translation>
-    </message>
-    <message>
         <source>Step</source>
         <translation>Шаг</translation>
     </message>
@@ -401,10 +397,6 @@
     <message>
         <source>Restart</source>
         <translation>Перезапуск</translation>
-    </message>
-    <message>
-        <source>Resume</source>
-        <translation>Продолжить</translation>
     </message>
     <message>
         <source>Start the live run first.</source>

@@ -152,10 +152,6 @@
         <translation>Пуск</translation>
     </message>
     <message>
-        <source>Pause</source>
-        <translation>Пауза</translation>
-    </message>
-    <message>
         <source>Stop</source>
         <translation>Стоп</translation>
     </message>
@@ -194,10 +190,6 @@
     <message>
         <source>HDF5 recordings (*.h5)</source>
         <translation>Записи HDF5 (*.h5)</translation>
-    </message>
-    <message>
-        <source>Resume</source>
-        <translation>Продолжить</translation>
     </message>
     <message>
         <source>Current</source>

@@ -27,6 +27,14 @@
         <source>SQLite archive (*.sqlite)</source>
         <translation>Архив SQLite (*.sqlite)</translation>
     </message>
+    <message>
+        <source>Pause</source>
+        <translation>Пауза</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Продолжить</translation>
+    </message>
 </context>
 <context>
     <name>MainWindow</name>
@@ -1662,6 +1670,182 @@
     <message>
         <source>overflow to the slop tank, kmol</source>
         <translation>перелив в сборник некондиции, кмоль</translation>
+    </message>
+    <message>
+        <source>Density increment against the heating rate</source>
+        <translation>Приращение плотности в зависимости от скорости нагрева</translation>
+    </message>
+    <message>
+        <source>Density increment against the maximum temperature</source>
+        <translation>Приращение плотности в зависимости от максимальной температуры</translation>
+    </message>
+    <message>
+        <source>Distribution laws fitted (maximum likelihood, best AIC first) with the Kolmogorov–Smirnov test</source>
+        <translation>Подобранные законы распределения (максимальное правдоподобие, лучший по AIC первым) с критерием Колмогорова–Смирнова</translation>
+    </message>
+    <message>
+        <source>Distribution of the accumulated pulsations and its best fit</source>
+        <translation>Распределение накопленных пульсаций и лучший подобранный закон</translation>
+    </message>
+    <message>
+        <source>Distribution of the maximum diameter and its best fit</source>
+        <translation>Распределение максимального диаметра и лучший подобранный закон</translation>
+    </message>
+    <message>
+        <source>Heating rate achieved against the target</source>
+        <translation>Достигнутая скорость нагрева в зависимости от заданной</translation>
+    </message>
+    <message>
+        <source>Heating rate held by the supervisory loop (targets dashed)</source>
+        <translation>Скорость нагрева, поддерживаемая контуром управления (заданные — штрихом)</translation>
+    </message>
+    <message>
+        <source>Maximum and minimum diameter of the plasma cloud</source>
+        <translation>Максимальный и минимальный диаметр плазменного облака</translation>
+    </message>
+    <message>
+        <source>Mode of the diameter and range of the pulsations against the heating rate</source>
+        <translation>Мода диаметра и размах пульсаций в зависимости от скорости нагрева</translation>
+    </message>
+    <message>
+        <source>Mode of the diameter and range of the pulsations against the maximum temperature</source>
+        <translation>Мода диаметра и размах пульсаций в зависимости от максимальной температуры</translation>
+    </message>
+    <message>
+        <source>Power supply set by the supervisor (ceiling dashed)</source>
+        <translation>Мощность источника питания, заданная контуром (верхний предел — штрихом)</translation>
+    </message>
+    <message>
+        <source>Pulsations of the cloud accumulated over each second</source>
+        <translation>Пульсации облака, накопленные за каждую секунду</translation>
+    </message>
+    <message>
+        <source>Relations across the trials (least squares)</source>
+        <translation>Зависимости по опытам (метод наименьших квадратов)</translation>
+    </message>
+    <message>
+        <source>Simulated cloud diameters per frame</source>
+        <translation>Смоделированные диаметры облака по кадрам</translation>
+    </message>
+    <message>
+        <source>Simulated thermocouple readings</source>
+        <translation>Смоделированные показания термопары</translation>
+    </message>
+    <message>
+        <source>Spectrum of the optical signal (maximum diameter)</source>
+        <translation>Спектр оптического сигнала (максимальный диаметр)</translation>
+    </message>
+    <message>
+        <source>Supervisory loop: heating rate against hardness gained and time in unwanted states</source>
+        <translation>Контур управления: скорость нагрева, полученное упрочнение и время в нежелательных состояниях</translation>
+    </message>
+    <message>
+        <source>Temperature and optical channels per trial</source>
+        <translation>Температурный и оптический каналы по опытам</translation>
+    </message>
+    <message>
+        <source>Temperature of the holder and the heating-rate fit</source>
+        <translation>Температура держателя и аппроксимация скорости нагрева</translation>
+    </message>
+    <message>
+        <source>Temperature of the holder in the closed loop</source>
+        <translation>Температура держателя в замкнутом контуре</translation>
+    </message>
+    <message>
+        <source>Trade-off: density increment gained against the target heating rate</source>
+        <translation>Компромисс: полученное приращение плотности в зависимости от заданной скорости нагрева</translation>
+    </message>
+    <message>
+        <source>Trade-off: time in unwanted states against the target heating rate</source>
+        <translation>Компромисс: время в нежелательных состояниях в зависимости от заданной скорости нагрева</translation>
+    </message>
+    <message>
+        <source>accumulated pulsation, mm</source>
+        <translation>накопленная пульсация, мм</translation>
+    </message>
+    <message>
+        <source>accumulated pulsations</source>
+        <translation>накопленные пульсации</translation>
+    </message>
+    <message>
+        <source>amplitude, mm</source>
+        <translation>амплитуда, мм</translation>
+    </message>
+    <message>
+        <source>diameter law</source>
+        <translation>закон для диаметра</translation>
+    </message>
+    <message>
+        <source>diameter, mm</source>
+        <translation>диаметр, мм</translation>
+    </message>
+    <message>
+        <source>heating rate, °C/s</source>
+        <translation>скорость нагрева, °C/с</translation>
+    </message>
+    <message>
+        <source>intercept</source>
+        <translation>свободный член</translation>
+    </message>
+    <message>
+        <source>mean power</source>
+        <translation>средняя мощность</translation>
+    </message>
+    <message>
+        <source>parameter a</source>
+        <translation>параметр a</translation>
+    </message>
+    <message>
+        <source>parameter b</source>
+        <translation>параметр b</translation>
+    </message>
+    <message>
+        <source>points</source>
+        <translation>точек</translation>
+    </message>
+    <message>
+        <source>power scale</source>
+        <translation>масштаб мощности</translation>
+    </message>
+    <message>
+        <source>pulsation law</source>
+        <translation>закон для пульсаций</translation>
+    </message>
+    <message>
+        <source>relation</source>
+        <translation>зависимость</translation>
+    </message>
+    <message>
+        <source>slope</source>
+        <translation>наклон</translation>
+    </message>
+    <message>
+        <source>steady error, °C/s</source>
+        <translation>установившаяся ошибка, °C/с</translation>
+    </message>
+    <message>
+        <source>supervisory loop</source>
+        <translation>контур управления</translation>
+    </message>
+    <message>
+        <source>target heating rate, °C/s</source>
+        <translation>заданная скорость нагрева, °C/с</translation>
+    </message>
+    <message>
+        <source>target, °C/s</source>
+        <translation>задано, °C/с</translation>
+    </message>
+    <message>
+        <source>temperature, °C</source>
+        <translation>температура, °C</translation>
+    </message>
+    <message>
+        <source>simulated run</source>
+        <translation>смоделированный прогон</translation>
+    </message>
+    <message>
+        <source>this run (simulated)</source>
+        <translation>этот прогон (модель)</translation>
     </message>
 </context>
 <context>
