@@ -205,6 +205,12 @@ void PlasmaLiveRun::publish(std::vector<PlasmaRecordRow> rows)
         frame.latency_ms = outcomes.back().latency_ms;
         frame.analysis_ms = outcomes.back().analysis_ms;
     }
+    if (const ProcessModel* plant = pipeline_->process()) {
+        if (!plant->temperature().temperature_c.empty())
+            frame.temperature_c = plant->temperature().temperature_c.back();
+        if (!plant->diameters().max_mm.empty())
+            frame.cloud_mm = plant->diameters().max_mm.back();
+    }
     frame.maxLatency_ms = maxLatency_;
     frame.records = int(outcomes.size());
     frame.achievedSpeed = achievedSpeed();

@@ -12,6 +12,7 @@
 #include <QString>
 #include <QVector>
 
+#include <limits>
 #include <memory>
 
 namespace verstak {
@@ -33,6 +34,10 @@ struct PlasmaFrame
     std::vector<double> amplitude_ma;
     int state = -1;
     std::vector<double> bandPower_ma2;
+    /// The temperature and optical channels of a simulated plant (study "process"): the
+    /// thermocouple's last reading and the cloud's last maximum diameter; NaN without them.
+    double temperature_c = std::numeric_limits<double>::quiet_NaN();
+    double cloud_mm = std::numeric_limits<double>::quiet_NaN();
     double latency_ms = 0.0, maxLatency_ms = 0.0, analysis_ms = 0.0;
     int records = 0;
     double achievedSpeed = 0.0;

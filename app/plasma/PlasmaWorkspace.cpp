@@ -348,6 +348,7 @@ QWidget* PlasmaWorkspace::buildLiveViews()
     auto* readouts = new QGridLayout;
     currentLabel_ = readout(page, QStringLiteral("current"));
     stateLabel_ = readout(page, QStringLiteral("state"));
+    temperatureLabel_ = readout(page, QStringLiteral("temperature"));
     bandLabel_ = new QLabel(QStringLiteral("—"), page);
     bandLabel_->setWordWrap(true);
     latencyLabel_ = new QLabel(QStringLiteral("—"), page);
@@ -356,12 +357,14 @@ QWidget* PlasmaWorkspace::buildLiveViews()
     readouts->addWidget(currentLabel_, 1, 0);
     readouts->addWidget(new QLabel(tr("Process state"), page), 0, 1);
     readouts->addWidget(stateLabel_, 1, 1);
-    readouts->addWidget(new QLabel(tr("Band powers"), page), 0, 2);
-    readouts->addWidget(bandLabel_, 1, 2);
-    readouts->addWidget(new QLabel(tr("Acquisition"), page), 0, 3);
-    readouts->addWidget(latencyLabel_, 1, 3);
-    readouts->setColumnStretch(2, 2);
+    readouts->addWidget(new QLabel(tr("Temperature, cloud"), page), 0, 2);
+    readouts->addWidget(temperatureLabel_, 1, 2);
+    readouts->addWidget(new QLabel(tr("Band powers"), page), 0, 3);
+    readouts->addWidget(bandLabel_, 1, 3);
+    readouts->addWidget(new QLabel(tr("Acquisition"), page), 0, 4);
+    readouts->addWidget(latencyLabel_, 1, 4);
     readouts->setColumnStretch(3, 2);
+    readouts->setColumnStretch(4, 2);
     layout->addLayout(readouts);
     auto* grid = new QSplitter(Qt::Vertical, page);
     auto* top = new QSplitter(Qt::Horizontal, grid);
@@ -423,6 +426,12 @@ void PlasmaWorkspace::startLive(Source source)
     QString error;
     if (!currentStudy(study, &error) || !openHistorian(&error)) {
         liveStatus_->setText(tr("Cannot start: %1").arg(error));
+        emit liveFailed(error);
+        return;
+    }
+    if (source == Source::Simulator && (study.states.empty() || study.schedule.empty())) {
+        error = tr("The study simulates no discharge (no states and schedule): its trials and loop run with Run (F5).");
+        liveStatus_->setText(error);
         emit liveFailed(error);
         return;
     }
@@ -550,6 +559,9 @@ bool PlasmaWorkspace::pullFrame()
             scrub_->setValue(scrub_->maximum());
     }
     currentLabel_->setText(tr("%1 mA").arg(number(frame_.current_ma, 5)));
+    temperatureLabel_->setText(std::isfinite(frame_.temperature_c)
+                                   ? tr("%1 °C, %2 mm").arg(number(frame_.temperature_c, 4), number(frame_.cloud_mm, 3))
+                                   : tr("no temperature channel"));
     if (following_) {
         stateLabel_->setText(stateText(frame_.state));
         QStringList bands;

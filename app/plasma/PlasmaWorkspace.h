@@ -64,6 +64,7 @@ public:
     verstak::TrendView* bandTrend() const { return bands_; }
     verstak::TrendView* stateTrend() const { return stateTrend_; }
     QLabel* stateReadout() const { return stateLabel_; }
+    QLabel* temperatureReadout() const { return temperatureLabel_; }
     QLabel* sourceStatus() const { return sourceStatus_; }
     QTabWidget* viewTabs() const { return tabs_; }
     ResultsView* results() const { return results_; }
@@ -105,6 +106,7 @@ private:
     QTabWidget* tabs_ = nullptr;
     QLabel* currentLabel_ = nullptr;
     QLabel* stateLabel_ = nullptr;
+    QLabel* temperatureLabel_ = nullptr;
     QLabel* bandLabel_ = nullptr;
     QLabel* latencyLabel_ = nullptr;
     verstak::PlotView* signal_ = nullptr;

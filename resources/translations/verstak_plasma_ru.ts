@@ -363,6 +363,22 @@
         <source>Plasma</source>
         <translation>Плазма</translation>
     </message>
+    <message>
+        <source>Temperature, cloud</source>
+        <translation>Температура, облако</translation>
+    </message>
+    <message>
+        <source>The study simulates no discharge (no states and schedule): its trials and loop run with Run (F5).</source>
+        <translation>Исследование не моделирует разряд (нет состояний и графика): его опыты и контур запускаются кнопкой «Запуск» (F5).</translation>
+    </message>
+    <message>
+        <source>%1 °C, %2 mm</source>
+        <translation>%1 °C, %2 мм</translation>
+    </message>
+    <message>
+        <source>no temperature channel</source>
+        <translation>нет температурного канала</translation>
+    </message>
 </context>
 <context>
     <name>SoundCardCapture</name>

@@ -3,12 +3,16 @@
 // every record analysed within 1 s of its end (latency printed), the recording equal to
 // what was acquired; the readouts, spectrum, spectrogram and trends fill; every state
 // change raises an alarm that is acknowledged (and logged); scrubbing back shows an older
-// record; the sound-card source says whether the machine has a device; the report.
+// record; the sound-card source says whether the machine has a device; the report. Then the
+// recording opened offline (replayed as fast as possible): the same states record by record,
+// and scrubbing through it. The batch run (F5) of the trials and of the hardening run: the
+// article's comparison plots, the channels' figures and the supervisory loop's trade-off.
 //
 // VERSTAK_PLASMA_SCREENSHOT=<png> saves a screenshot of the running tab.
 #include "AlarmList.h"
 #include "Historian.h"
 #include "PlotView.h"
+#include "ResultsView.h"
 #include "TrendView.h"
 #include "plasma/PlasmaWorkspace.h"
 #include "plasma/SoundCardCapture.h"
@@ -22,6 +26,9 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <cmath>
+#include <limits>
 
 class TestPlasmaWorkspace : public QObject
 {
@@ -99,6 +106,9 @@ private slots:
             acks += d.action == QLatin1String("ack");
         QCOMPARE(acks, acknowledged);
         QVERIFY(plasma->historian()->samples(QStringLiteral("PL-STATE"), -1e300, 1e300).size() == 60);
+        // The simulated plant's channels in the readouts: the holder heated from ambient.
+        QVERIFY2(plasma->temperatureReadout()->text().contains(QStringLiteral("°C")), qPrintable(plasma->temperatureReadout()->text()));
+        QVERIFY2(std::isfinite(frame.temperature_c) && frame.temperature_c > 25.0, qPrintable(QString::number(frame.temperature_c)));
         // The views have data.
         QVERIFY(!plasma->spectrumPlot()->figure().series.empty());
         QVERIFY(plasma->spectrumPlot()->figure().series[0].x.size() > 100);
@@ -127,6 +137,76 @@ private slots:
         QString error;
         QVERIFY2(plasma->writeReport(dir.filePath("report.pdf"), &error), qPrintable(error));
         QVERIFY(QFileInfo(dir.filePath("report.pdf")).size() > 2000);
+
+        // Offline: the recording opened again and run through as fast as possible gives the
+        // live run's states record by record; the slider scrubs through it.
+        std::vector<int> liveStates;
+        for (const PlasmaRecordRow& row : plasma->recordRows())
+            liveStates.push_back(row.outcome.decision.state);
+        plasma->setRecordingPath(QString());
+        plasma->setReplayFile(recording);
+        plasma->setSpeed(std::numeric_limits<double>::infinity());
+        QSignalSpy replayed(plasma, &PlasmaWorkspace::liveFinished);
+        plasma->startLive(PlasmaWorkspace::Source::Replay);
+        QTRY_VERIFY_WITH_TIMEOUT(replayed.count() == 1, 300000);
+        QCOMPARE(plasma->lastFrame().samples, std::uint64_t(60'000'000));
+        QCOMPARE(int(plasma->recordRows().size()), 60);
+        for (std::size_t i = 0; i < liveStates.size(); ++i)
+            QVERIFY2(plasma->recordRows()[i].outcome.decision.state == liveStates[i], qPrintable(QString::number(i)));
+        QVERIFY(plasma->temperatureReadout()->text().contains(QStringLiteral("no temperature channel")));
+        scrub = plasma->findChild<QSlider*>(QStringLiteral("scrub"));
+        scrub->setValue(11);
+        QVERIFY2(plasma->stateReadout()->text().contains(QStringLiteral("pulsating")), qPrintable(plasma->stateReadout()->text()));
+        scrub->setValue(20);
+        QVERIFY2(plasma->stateReadout()->text().contains(QStringLiteral("micro-arcing")), qPrintable(plasma->stateReadout()->text()));
+        plasma->stopLive();
+    }
+
+    void trialsAndSupervisoryLoopInTheRunResults()
+    {
+        QTemporaryDir dir;
+        PlasmaWorkspace workspace;
+        workspace.resize(1600, 1000);
+        workspace.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&workspace));
+        workspace.setArchivePath(dir.filePath("archive.sqlite"));
+        // The five trials: nothing to acquire live, everything in the batch run.
+        const QString trials = QStringLiteral(VERSTAK_SOURCE_DIR "/resources/studies/plasma/hardening_trials.json");
+        workspace.loadStudy(studyfile::read(trials), trials);
+        QSignalSpy failed(&workspace, &LiveWorkspace::liveFailed);
+        workspace.startLive(PlasmaWorkspace::Source::Simulator);
+        QCOMPARE(failed.count(), 1);
+        QVERIFY(failed.at(0).at(0).toString().contains(QStringLiteral("Run (F5)")));
+        QSignalSpy finished(&workspace, &Workspace::runFinished);
+        workspace.runStudy();
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 120000);
+        QVERIFY(workspace.hasOutput());
+        for (const char* id : {"density_vs_heating_rate", "density_vs_max_temperature", "cloud_vs_heating_rate", "cloud_vs_max_temperature",
+                               "channel_temperature", "channel_diameters", "channel_pulsation_distribution", "optical_spectrum"}) {
+            verstak::PlotView* plot = workspace.results()->plot(QLatin1String(id));
+            QVERIFY2(plot && !plot->figure().series.empty(), id);
+        }
+        QVERIFY(workspace.results()->table(QStringLiteral("trials")));
+        QCOMPARE(workspace.results()->table(QStringLiteral("trials"))->rowCount(), 5);
+        QString error;
+        QVERIFY2(workspace.writeReport(dir.filePath("trials.pdf"), &error), qPrintable(error));
+        if (qEnvironmentVariableIsSet("VERSTAK_PLASMA_REPORTS"))
+            QFile::copy(dir.filePath("trials.pdf"), qEnvironmentVariable("VERSTAK_PLASMA_REPORTS") + QStringLiteral("/trials.pdf"));
+
+        // The hardening run: acquisition, the simulated plant's channels and the loop's sweep.
+        const QString run = QStringLiteral(VERSTAK_SOURCE_DIR "/resources/studies/plasma/hardening_run.json");
+        workspace.loadStudy(studyfile::read(run), run);
+        workspace.runStudy();
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 2, 300000);
+        for (const char* id : {"states", "state_spectra", "channel_temperature", "loop_heating_rate", "loop_power", "tradeoff_hardness",
+                               "tradeoff_unwanted_states"}) {
+            verstak::PlotView* plot = workspace.results()->plot(QLatin1String(id));
+            QVERIFY2(plot && !plot->figure().series.empty(), id);
+        }
+        QCOMPARE(workspace.results()->table(QStringLiteral("tradeoff"))->rowCount(), 6);
+        QVERIFY2(workspace.writeReport(dir.filePath("run.pdf"), &error), qPrintable(error));
+        if (qEnvironmentVariableIsSet("VERSTAK_PLASMA_REPORTS"))
+            QFile::copy(dir.filePath("run.pdf"), qEnvironmentVariable("VERSTAK_PLASMA_REPORTS") + QStringLiteral("/run.pdf"));
     }
 };
 
