@@ -18,7 +18,10 @@ file(GLOB_RECURSE VERSTAK_STUDY_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_
 # Short recordings the example studies replay (Plasma), extracted next to a copy of the study.
 file(GLOB_RECURSE VERSTAK_RECORDING_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/resources
      ${CMAKE_SOURCE_DIR}/resources/recordings/*.h5)
-set(VERSTAK_RESOURCE_FILES ${VERSTAK_STUDY_FILES} ${VERSTAK_RECORDING_FILES})
+# The series and frames of the Plasma trials example, extracted the same way.
+file(GLOB_RECURSE VERSTAK_TRIAL_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_SOURCE_DIR}/resources
+     ${CMAKE_SOURCE_DIR}/resources/studies/plasma/trials/*.csv ${CMAKE_SOURCE_DIR}/resources/studies/plasma/trials/*.jpg)
+set(VERSTAK_RESOURCE_FILES ${VERSTAK_STUDY_FILES} ${VERSTAK_RECORDING_FILES} ${VERSTAK_TRIAL_FILES})
 foreach(f ${VERSTAK_RESOURCE_FILES})
   set_source_files_properties(${CMAKE_SOURCE_DIR}/resources/${f} PROPERTIES QT_RESOURCE_ALIAS ${f})
 endforeach()

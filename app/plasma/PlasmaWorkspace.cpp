@@ -45,6 +45,35 @@ namespace {
 
 QString number(double v, int digits = 4) { return verstak::shortNumber(v, digits); }
 
+/// The files a study refers to relative to itself (the replayed recording, the trials'
+/// series and every frame of their frame folders, listed in `studyDir`).
+QStringList referencedFiles(const verstak::Json& s, const QDir& studyDir)
+{
+    QStringList files;
+    auto relative = [&files](const std::string& path) {
+        const QString file = QString::fromStdString(path);
+        if (!file.isEmpty() && QFileInfo(file).isRelative())
+            files << file;
+    };
+    if (s.contains("acquisition") && s["acquisition"].value("source", std::string()) == "replay")
+        relative(s["acquisition"].value("replay_file", std::string()));
+    if (s.contains("trials") && s["trials"].is_array())
+        for (const verstak::Json& trial : s["trials"]) {
+            if (!trial.is_object())
+                continue;
+            for (const char* series : {"temperature", "diameters"})
+                if (trial.contains(series) && trial[series].is_object())
+                    relative(trial[series].value("file", std::string()));
+            if (trial.contains("frames") && trial["frames"].is_object()) {
+                const QString folder = QString::fromStdString(trial["frames"].value("folder", std::string()));
+                if (!folder.isEmpty() && QFileInfo(folder).isRelative())
+                    for (const QString& frame : QDir(studyDir.filePath(folder)).entryList(QDir::Files, QDir::Name))
+                        files << folder + QLatin1Char('/') + frame;
+            }
+        }
+    return files;
+}
+
 QLabel* readout(QWidget* parent, const QString& name)
 {
     auto* label = new QLabel(QStringLiteral("—"), parent);
@@ -235,22 +264,26 @@ QWidget* PlasmaWorkspace::buildEditor()
 
 void PlasmaWorkspace::showStudy()
 {
-    // A replay example from the resources: its recording must be a real file for HDF5.
-    // Mirror the study and the recording into the temporary folder (keeping the relative
-    // path between them) and load that copy instead.
+    // An example from the resources whose recording, series or frames the core must read as
+    // real files: mirror the study and those files into the temporary folder (keeping the
+    // relative paths between them) and load that copy instead.
     const verstak::Json& s = study();
-    if (source().startsWith(QLatin1Char(':')) && s.contains("acquisition") && s["acquisition"].value("source", std::string()) == "replay") {
-        const QString relative = QString::fromStdString(s["acquisition"].value("replay_file", std::string()));
-        const QString resource = QDir::cleanPath(QFileInfo(source()).dir().filePath(relative));
+    const QStringList files = source().startsWith(QLatin1Char(':')) ? referencedFiles(s, QFileInfo(source()).dir()) : QStringList();
+    if (!files.isEmpty()) {
         const QDir mirror(QDir::temp().filePath(QStringLiteral("verstak-examples")));
         const QString studyCopy = mirror.filePath(source().mid(2));
-        const QString recordingCopy = QDir::cleanPath(QFileInfo(studyCopy).dir().filePath(relative));
-        QDir().mkpath(QFileInfo(studyCopy).path());
-        QDir().mkpath(QFileInfo(recordingCopy).path());
-        if (QFile::exists(resource) && (QFile::exists(recordingCopy) || QFile::copy(resource, recordingCopy))) {
+        bool complete = true;
+        for (const QString& relative : files) {
+            const QString resource = QDir::cleanPath(QFileInfo(source()).dir().filePath(relative));
+            const QString copy = QDir::cleanPath(QFileInfo(studyCopy).dir().filePath(relative));
+            QDir().mkpath(QFileInfo(copy).path());
+            if (!QFile::exists(resource) || (!QFile::exists(copy) && !QFile::copy(resource, copy)))
+                complete = false;
+            QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
+        }
+        if (complete) {
             QFile::remove(studyCopy);
             QFile::copy(source(), studyCopy);
-            QFile::setPermissions(recordingCopy, QFile::ReadOwner | QFile::WriteOwner);
             const verstak::Json copy = s;
             QMetaObject::invokeMethod(this, [this, copy, studyCopy] { loadStudy(copy, studyCopy); }, Qt::QueuedConnection);
         }

@@ -4,10 +4,11 @@
 #include "column/ColumnWorkspace.h"
 #include "dock/DockWorkspace.h"
 #include "lamps/LampsWorkspace.h"
+#include "plasma/PlasmaWorkspace.h"
 #include "sdre/SdreWorkspace.h"
 
 QList<Workspace*> createWorkspaces(QWidget* parent)
 {
     return {new SdreWorkspace(parent), new LampsWorkspace(parent), new DockWorkspace(parent),
-            new ClusterWorkspace(parent), new ColumnWorkspace(parent)};
+            new ClusterWorkspace(parent), new ColumnWorkspace(parent), new PlasmaWorkspace(parent)};
 }

@@ -170,9 +170,14 @@ private slots:
         workspace.show();
         QVERIFY(QTest::qWaitForWindowExposed(&workspace));
         workspace.setArchivePath(dir.filePath("archive.sqlite"));
-        // The five trials: nothing to acquire live, everything in the batch run.
-        const QString trials = QStringLiteral(VERSTAK_SOURCE_DIR "/resources/studies/plasma/hardening_trials.json");
+        // The five trials, as the examples box opens them (from the resources): the tab
+        // mirrors the study with its series and frames into real files first. Nothing to
+        // acquire live, everything in the batch run.
+        const QString trials = QStringLiteral(":/studies/plasma/hardening_trials.json");
         workspace.loadStudy(studyfile::read(trials), trials);
+        QTRY_VERIFY_WITH_TIMEOUT(!workspace.source().startsWith(QLatin1Char(':')), 10000);
+        QVERIFY2(QFileInfo::exists(QFileInfo(workspace.source()).dir().filePath(QStringLiteral("trials/run_c_frames/frame_000400.jpg"))),
+                 qPrintable(workspace.source()));
         QSignalSpy failed(&workspace, &LiveWorkspace::liveFailed);
         workspace.startLive(PlasmaWorkspace::Source::Simulator);
         QCOMPARE(failed.count(), 1);
