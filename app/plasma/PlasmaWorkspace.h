@@ -54,6 +54,8 @@ public:
     const PlasmaFrame& lastFrame() const { return frame_; }
     const std::vector<PlasmaRecordRow>& recordRows() const { return rows_; }
     const std::vector<std::string>& stateNames() const { return states_; }
+    /// The study's file (for an example with files, its mirrored copy in the temporary folder).
+    QString studyFile() const { return source(); }
     /// Show record `index` of the run in the readouts, the spectrum and the trends' cursor.
     void scrubTo(int index);
 

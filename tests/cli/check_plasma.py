@@ -53,9 +53,20 @@ def case_short(cli, src, work):
     recording = os.path.join(src, "resources/recordings/plasma/short_run.h5")
     proc = run(cli, "plasma", "analyze", recording, "--json", "--out", os.path.join(work, "short"))
     result = json.loads(proc.stdout)
-    states = sorted({r["state"] for r in result["records"]})
-    if len(result["records"]) < 8 or len(states) < 3 or "unknown" in states:
+    states = sorted({r["state"] for r in result["records"]} - {"unknown"})
+    if len(result["records"]) < 8 or len(states) < 5:
         sys.exit(f"FAIL: short recording: {len(result['records'])} records, states {states}")
+    # A record is "unknown" only where it holds the blend of a scripted change (the source
+    # study's schedule changes state at the starts of those records).
+    with open(os.path.join(src, "resources/studies/plasma/short_run_source.json")) as f:
+        schedule = json.load(f)["schedule"]
+    changes, t = set(), 0.0
+    for step in schedule[:-1]:
+        t += step["duration_s"]
+        changes.add(round(t, 6))
+    unknown = [r["start_s"] for r in result["records"] if r["state"] == "unknown"]
+    if any(round(s, 6) not in changes for s in unknown):
+        sys.exit(f"FAIL: short recording: unknown records at {unknown}, changes at {sorted(changes)}")
 
 
 def case_bad(cli, src, work):

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <chrono>
 #include <cstdio>
@@ -179,7 +180,7 @@ TEST(PlasmaStreaming, TwoThreadSourceRethrowsTheProducersError)
         {
             if (at >= 5000)
                 throw InputError("broken.h5", "/signal: samples 5000… cannot be read");
-            const std::size_t n = std::min<std::size_t>(max, 1000);
+            const std::size_t n = std::min<std::size_t>({max, 1000, std::size_t(5000 - at)});
             std::fill(out, out + n, 7);
             at += n;
             return n;

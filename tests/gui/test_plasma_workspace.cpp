@@ -175,9 +175,9 @@ private slots:
         // acquire live, everything in the batch run.
         const QString trials = QStringLiteral(":/studies/plasma/hardening_trials.json");
         workspace.loadStudy(studyfile::read(trials), trials);
-        QTRY_VERIFY_WITH_TIMEOUT(!workspace.source().startsWith(QLatin1Char(':')), 10000);
-        QVERIFY2(QFileInfo::exists(QFileInfo(workspace.source()).dir().filePath(QStringLiteral("trials/run_c_frames/frame_000400.jpg"))),
-                 qPrintable(workspace.source()));
+        QTRY_VERIFY_WITH_TIMEOUT(!workspace.studyFile().startsWith(QLatin1Char(':')), 10000);
+        QVERIFY2(QFileInfo::exists(QFileInfo(workspace.studyFile()).dir().filePath(QStringLiteral("trials/run_c_frames/frame_000400.jpg"))),
+                 qPrintable(workspace.studyFile()));
         QSignalSpy failed(&workspace, &LiveWorkspace::liveFailed);
         workspace.startLive(PlasmaWorkspace::Source::Simulator);
         QCOMPARE(failed.count(), 1);
