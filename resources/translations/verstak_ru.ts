@@ -1847,6 +1847,322 @@
         <source>this run (simulated)</source>
         <translation>этот прогон (модель)</translation>
     </message>
+    <message>
+        <source>, truncated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Axial load carried by each roller (from the screw)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Axial load per thread turn of every roller at the study load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Axial section in the plane of the axes: profiles and contact points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Axial stiffness against load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Backlash (free axial play)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Contact ellipse there (a × b)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Convergence of the equilibrium at the study load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Engaged length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Equilibrium iterations, residual</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Force–displacement of the screw (loading and unloading)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kinematic lead (nut travel per screw turn)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>LM evaluations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest thread contact load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lead angles screw / roller / nut</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load of every thread contact at the study load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Material</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo: axial stiffness</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo: backlash (free axial play)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo: largest thread contact load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo: load of the most loaded roller over F/n</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Most loaded roller / (F/n)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Newton (elastic bodies)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Peak contact pressure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Profile angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rollers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Screw</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stiffness at the given loads</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Turns per roller and side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angle about roller axis, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angle about screw axis, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>axial clearance, mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>axial load, N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>backlash, mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>backlash, µm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>contact angle, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>contacts with the nut</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>contacts with the screw (turned into the plane)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>curvatures at the contact points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance from the screw axis, mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ellipse a, mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ellipse b, mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>equal share F/n</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>free play (backlash)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>helix tilt, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>largest force residual, N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>load per roller</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>load share</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>load, N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading towards +x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loading towards −x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lost motion, mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>normal clearance, mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>normal load, N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nut–roller</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>peak pressure, MPa</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>peak thread load, N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>radius on part, mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>radius on roller, mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>roller flank</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>roller share</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>screw displacement, µm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>screw position root (rigid bodies)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>screw–roller</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stiffness, N/mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stiffness, N/µm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tangent dF/dX</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>thread turn from the loaded end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unloading from +x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unloading from −x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>z (off the axes plane), mm</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -2006,6 +2322,33 @@
     <message>
         <source>Export bars as CSV</source>
         <translation>Экспорт полос в CSV</translation>
+    </message>
+</context>
+<context>
+    <name>verstak::HeatMapView</name>
+    <message>
+        <source>%1 %2, %3 %4: %5 %6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export image…</source>
+        <translation type="unfinished">Экспорт изображения…</translation>
+    </message>
+    <message>
+        <source>Export values as CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot render a %1×%2 image</source>
+        <translation type="unfinished">Не удалось отрисовать изображение %1×%2</translation>
+    </message>
+    <message>
+        <source>Export values as CSV</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
