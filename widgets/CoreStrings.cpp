@@ -208,7 +208,41 @@ namespace {
     QT_TRANSLATE_NOOP("core", "true gyro drift"), // core/ins/figures.cpp
     QT_TRANSLATE_NOOP("core", "true − estimate"), // core/ins/figures.cpp
     QT_TRANSLATE_NOOP("core", "velocity error δV"), // core/ins/figures.cpp
+    QT_TRANSLATE_NOOP("core", ", adaptive"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Aided solutions"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Aided throughout: distance from the GNSS fix before each update, and the cost"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS cut out (longest outage)"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS fixes"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "GNSS solution"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Heading (aided, unwrapped)"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "IMU log"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "INS on a recorded log"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "KF/AKF open loop, NKF/NAKF closed loop (errors fed back)"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Position and velocity error against GNSS during the outages"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS distance, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS position, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "RMS velocity, m/s"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "east, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "error, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "heading, °"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "innovation, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "max distance, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "max position, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "max velocity, m/s"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "north, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "ns / mechanisation step"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "outage, s"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "position at the end, m"), // core/ins/log/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPF / measured P"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPF efficacy"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPF efficacy, µmol/J"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPF, µmol/s"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPFD per klx"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "PPFD per klx, µmol m⁻² s⁻¹"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Photosynthetic photon quantities (PPF: the photon flux of the PAR range)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "Rhs,hj (rad)"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Spectral photon flux of the lamps with an absolute spectrum"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "Spectral radiant flux of the lamps with an absolute spectrum"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' / C'ref (normalised)"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' ref"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "a' test"), // core/lamps/figures.cpp
@@ -217,13 +251,16 @@ namespace {
     QT_TRANSLATE_NOOP("core", "b' test"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "complementary wavelength"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "dominant wavelength"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "efficacy, lm/W"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "excitation purity"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "flux / measured P"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "flux, lm"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "hue angle"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "luminous flux"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "method / note"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "out of sRGB gamut"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "peak wavelength"), // core/lamps/figures.cpp
+    QT_TRANSLATE_NOOP("core", "photon flux, µmol s⁻¹ nm⁻¹"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "power factor"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "relative spectral power"), // core/lamps/figures.cpp
     QT_TRANSLATE_NOOP("core", "relative spectrum: no flux"), // core/lamps/figures.cpp
@@ -255,9 +292,7 @@ namespace {
     QT_TRANSLATE_NOOP("core", "dominant λ, nm"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "efficacy declared, lm/W"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "efficacy measured (flux/P), lm/W"), // core/lamps/run.cpp
-    QT_TRANSLATE_NOOP("core", "efficacy, lm/W"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "flux measured / declared"), // core/lamps/run.cpp
-    QT_TRANSLATE_NOOP("core", "flux, lm"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "life, h"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "note"), // core/lamps/run.cpp
     QT_TRANSLATE_NOOP("core", "Density increment against the heating rate"), // core/plasma/figures.cpp

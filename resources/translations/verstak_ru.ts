@@ -1,5 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
+<?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="ru" sourcelanguage="en">
 <context>
     <name>LiveWorkspace</name>
@@ -27,7 +26,7 @@
         <source>SQLite archive (*.sqlite)</source>
         <translation>Архив SQLite (*.sqlite)</translation>
     </message>
-    <message>
+<message>
         <source>Pause</source>
         <translation>Пауза</translation>
     </message>
@@ -246,7 +245,7 @@
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <source>There is no table &quot;%1&quot;.</source>
+        <source>There is no table "%1".</source>
         <translation>Таблицы «%1» нет.</translation>
     </message>
 </context>
@@ -257,11 +256,11 @@
         <translation>Для отрисовки 3D-сцен нужен X-дисплей (переменная DISPLAY не задана); для работы без дисплея запускайте программу через xvfb-run.</translation>
     </message>
     <message>
-        <source>Cannot connect to the X display &quot;%1&quot; to render the 3D scene.</source>
+        <source>Cannot connect to the X display "%1" to render the 3D scene.</source>
         <translation>Не удаётся подключиться к X-дисплею «%1» для отрисовки 3D-сцены.</translation>
     </message>
     <message>
-        <source>The X display &quot;%1&quot; has no OpenGL (GLX) support; cannot render the 3D scene.</source>
+        <source>The X display "%1" has no OpenGL (GLX) support; cannot render the 3D scene.</source>
         <translation>X-дисплей «%1» не поддерживает OpenGL (GLX); отрисовать 3D-сцену невозможно.</translation>
     </message>
     <message>
@@ -724,28 +723,28 @@
         <translation>Rhs,hj (рад)</translation>
     </message>
     <message>
-        <source>a&apos; / C&apos;ref (normalised)</source>
-        <translation>a&apos; / C&apos;эт (нормированная)</translation>
+        <source>a' / C'ref (normalised)</source>
+        <translation>a' / C'эт (нормированная)</translation>
     </message>
     <message>
-        <source>a&apos; ref</source>
-        <translation>a&apos; эталон</translation>
+        <source>a' ref</source>
+        <translation>a' эталон</translation>
     </message>
     <message>
-        <source>a&apos; test</source>
-        <translation>a&apos; испыт.</translation>
+        <source>a' test</source>
+        <translation>a' испыт.</translation>
     </message>
     <message>
-        <source>b&apos; / C&apos;ref (normalised)</source>
-        <translation>b&apos; / C&apos;эт (нормированная)</translation>
+        <source>b' / C'ref (normalised)</source>
+        <translation>b' / C'эт (нормированная)</translation>
     </message>
     <message>
-        <source>b&apos; ref</source>
-        <translation>b&apos; эталон</translation>
+        <source>b' ref</source>
+        <translation>b' эталон</translation>
     </message>
     <message>
-        <source>b&apos; test</source>
-        <translation>b&apos; испыт.</translation>
+        <source>b' test</source>
+        <translation>b' испыт.</translation>
     </message>
     <message>
         <source>complementary wavelength</source>
@@ -884,7 +883,7 @@
         <translation>допустимый диапазон</translation>
     </message>
     <message>
-        <source>article&apos;s declared/measured tables</source>
+        <source>article's declared/measured tables</source>
         <translation>заявленные и измеренные таблицы статьи</translation>
     </message>
     <message>
@@ -1392,7 +1391,7 @@
         <translation>оценщик / модель</translation>
     </message>
     <message>
-        <source>filter&apos;s gyro model</source>
+        <source>filter's gyro model</source>
         <translation>модель гироскопа в фильтре</translation>
     </message>
     <message>
@@ -1628,7 +1627,7 @@
         <translation>ступени</translation>
     </message>
     <message>
-        <source>time constant of the L step&apos;s tail, min</source>
+        <source>time constant of the L step's tail, min</source>
         <translation>постоянная времени хвоста ступеньки L, мин</translation>
     </message>
     <message>
@@ -1664,7 +1663,7 @@
         <translation>паровой поток</translation>
     </message>
     <message>
-        <source>by ± steps and the linearised model&apos;s eigenvalues</source>
+        <source>by ± steps and the linearised model's eigenvalues</source>
         <translation>по ± ступенькам и собственным числам линеаризованной модели</translation>
     </message>
     <message>
@@ -1672,6 +1671,462 @@
         <translation>перелив в сборник некондиции, кмоль</translation>
     </message>
     <message>
+        <source>, truncated</source>
+        <translation>, усечено</translation>
+    </message>
+    <message>
+        <source>Axial load carried by each roller (from the screw)</source>
+        <translation>Осевая нагрузка на каждый ролик (со стороны винта)</translation>
+    </message>
+    <message>
+        <source>Axial load per thread turn of every roller at the study load</source>
+        <translation>Осевая нагрузка на виток каждого ролика при расчётной нагрузке</translation>
+    </message>
+    <message>
+        <source>Axial section in the plane of the axes: profiles and contact points</source>
+        <translation>Осевое сечение в плоскости осей: профили и точки контакта</translation>
+    </message>
+    <message>
+        <source>Axial stiffness against load</source>
+        <translation>Осевая жёсткость в зависимости от нагрузки</translation>
+    </message>
+    <message>
+        <source>Backlash (free axial play)</source>
+        <translation>Люфт (свободный осевой ход)</translation>
+    </message>
+    <message>
+        <source>Contact ellipse there (a × b)</source>
+        <translation>Эллипс контакта в ней (a × b)</translation>
+    </message>
+    <message>
+        <source>Convergence of the equilibrium at the study load</source>
+        <translation>Сходимость равновесия при расчётной нагрузке</translation>
+    </message>
+    <message>
+        <source>Engaged length</source>
+        <translation>Длина зацепления</translation>
+    </message>
+    <message>
+        <source>Equilibrium iterations, residual</source>
+        <translation>Итерации равновесия, невязка</translation>
+    </message>
+    <message>
+        <source>Force–displacement of the screw (loading and unloading)</source>
+        <translation>Сила–перемещение винта (нагружение и разгрузка)</translation>
+    </message>
+    <message>
+        <source>Kinematic lead (nut travel per screw turn)</source>
+        <translation>Кинематический ход (перемещение гайки за оборот винта)</translation>
+    </message>
+    <message>
+        <source>LM evaluations</source>
+        <translation>вычисления ЛМ</translation>
+    </message>
+    <message>
+        <source>Largest thread contact load</source>
+        <translation>Наибольшая нагрузка в контакте витка</translation>
+    </message>
+    <message>
+        <source>Lead angles screw / roller / nut</source>
+        <translation>Углы подъёма винт / ролик / гайка</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation>Нагрузка</translation>
+    </message>
+    <message>
+        <source>Load of every thread contact at the study load</source>
+        <translation>Нагрузка каждого контакта витков при расчётной нагрузке</translation>
+    </message>
+    <message>
+        <source>Material</source>
+        <translation>Материал</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Модель</translation>
+    </message>
+    <message>
+        <source>Monte Carlo</source>
+        <translation>Монте-Карло</translation>
+    </message>
+    <message>
+        <source>Monte Carlo samples</source>
+        <translation>Выборки Монте-Карло</translation>
+    </message>
+    <message>
+        <source>Monte Carlo: axial stiffness</source>
+        <translation>Монте-Карло: осевая жёсткость</translation>
+    </message>
+    <message>
+        <source>Monte Carlo: backlash (free axial play)</source>
+        <translation>Монте-Карло: люфт (свободный осевой ход)</translation>
+    </message>
+    <message>
+        <source>Monte Carlo: largest thread contact load</source>
+        <translation>Монте-Карло: наибольшая нагрузка в контакте витка</translation>
+    </message>
+    <message>
+        <source>Monte Carlo: load of the most loaded roller over F/n</source>
+        <translation>Монте-Карло: нагрузка самого нагруженного ролика к F/n</translation>
+    </message>
+    <message>
+        <source>Most loaded roller / (F/n)</source>
+        <translation>Самый нагруженный ролик / (F/n)</translation>
+    </message>
+    <message>
+        <source>Newton (elastic bodies)</source>
+        <translation>Ньютон (упругие тела)</translation>
+    </message>
+    <message>
+        <source>Peak contact pressure</source>
+        <translation>Наибольшее контактное давление</translation>
+    </message>
+    <message>
+        <source>Pitch</source>
+        <translation>Шаг</translation>
+    </message>
+    <message>
+        <source>Profile angle</source>
+        <translation>Угол профиля</translation>
+    </message>
+    <message>
+        <source>Rollers</source>
+        <translation>Ролики</translation>
+    </message>
+    <message>
+        <source>Screw</source>
+        <translation>Винт</translation>
+    </message>
+    <message>
+        <source>Stiffness at the given loads</source>
+        <translation>Жёсткость при заданных нагрузках</translation>
+    </message>
+    <message>
+        <source>Summary</source>
+        <translation>Сводка</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>Допуски</translation>
+    </message>
+    <message>
+        <source>Turns per roller and side</source>
+        <translation>Витков на ролик и сторону</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Тип</translation>
+    </message>
+    <message>
+        <source>angle about roller axis, °</source>
+        <translation>угол вокруг оси ролика, °</translation>
+    </message>
+    <message>
+        <source>angle about screw axis, °</source>
+        <translation>угол вокруг оси винта, °</translation>
+    </message>
+    <message>
+        <source>axial clearance, mm</source>
+        <translation>осевой зазор, мм</translation>
+    </message>
+    <message>
+        <source>axial load, N</source>
+        <translation>осевая нагрузка, Н</translation>
+    </message>
+    <message>
+        <source>backlash, mm</source>
+        <translation>люфт, мм</translation>
+    </message>
+    <message>
+        <source>backlash, µm</source>
+        <translation>люфт, мкм</translation>
+    </message>
+    <message>
+        <source>contact angle, °</source>
+        <translation>угол контакта, °</translation>
+    </message>
+    <message>
+        <source>contacts with the nut</source>
+        <translation>контакты с гайкой</translation>
+    </message>
+    <message>
+        <source>contacts with the screw (turned into the plane)</source>
+        <translation>контакты с винтом (повёрнуты в плоскость)</translation>
+    </message>
+    <message>
+        <source>curvatures at the contact points</source>
+        <translation>кривизны в точках контакта</translation>
+    </message>
+    <message>
+        <source>distance from the screw axis, mm</source>
+        <translation>расстояние от оси винта, мм</translation>
+    </message>
+    <message>
+        <source>ellipse a, mm</source>
+        <translation>эллипс a, мм</translation>
+    </message>
+    <message>
+        <source>ellipse b, mm</source>
+        <translation>эллипс b, мм</translation>
+    </message>
+    <message>
+        <source>equal share F/n</source>
+        <translation>равная доля F/n</translation>
+    </message>
+    <message>
+        <source>free play (backlash)</source>
+        <translation>свободный ход (люфт)</translation>
+    </message>
+    <message>
+        <source>helix tilt, °</source>
+        <translation>наклон винтовой линии, °</translation>
+    </message>
+    <message>
+        <source>largest force residual, N</source>
+        <translation>наибольшая невязка сил, Н</translation>
+    </message>
+    <message>
+        <source>load per roller</source>
+        <translation>нагрузка на ролик</translation>
+    </message>
+    <message>
+        <source>load share</source>
+        <translation>доля нагрузки</translation>
+    </message>
+    <message>
+        <source>load, N</source>
+        <translation>нагрузка, Н</translation>
+    </message>
+    <message>
+        <source>loading towards +x</source>
+        <translation>нагружение в сторону +x</translation>
+    </message>
+    <message>
+        <source>loading towards −x</source>
+        <translation>нагружение в сторону −x</translation>
+    </message>
+    <message>
+        <source>lost motion, mm</source>
+        <translation>мёртвый ход, мм</translation>
+    </message>
+    <message>
+        <source>normal clearance, mm</source>
+        <translation>нормальный зазор, мм</translation>
+    </message>
+    <message>
+        <source>normal load, N</source>
+        <translation>нормальная нагрузка, Н</translation>
+    </message>
+    <message>
+        <source>nut–roller</source>
+        <translation>гайка–ролик</translation>
+    </message>
+    <message>
+        <source>peak pressure, MPa</source>
+        <translation>наибольшее давление, МПа</translation>
+    </message>
+    <message>
+        <source>peak thread load, N</source>
+        <translation>наибольшая нагрузка на виток, Н</translation>
+    </message>
+    <message>
+        <source>radius on part, mm</source>
+        <translation>радиус на детали, мм</translation>
+    </message>
+    <message>
+        <source>radius on roller, mm</source>
+        <translation>радиус на ролике, мм</translation>
+    </message>
+    <message>
+        <source>roller flank</source>
+        <translation>боковая сторона ролика</translation>
+    </message>
+    <message>
+        <source>roller share</source>
+        <translation>доля ролика</translation>
+    </message>
+    <message>
+        <source>screw displacement, µm</source>
+        <translation>перемещение винта, мкм</translation>
+    </message>
+    <message>
+        <source>screw position root (rigid bodies)</source>
+        <translation>корень для положения винта (жёсткие тела)</translation>
+    </message>
+    <message>
+        <source>screw–roller</source>
+        <translation>винт–ролик</translation>
+    </message>
+    <message>
+        <source>stiffness, N/mm</source>
+        <translation>жёсткость, Н/мм</translation>
+    </message>
+    <message>
+        <source>stiffness, N/µm</source>
+        <translation>жёсткость, Н/мкм</translation>
+    </message>
+    <message>
+        <source>tangent dF/dX</source>
+        <translation>касательная dF/dX</translation>
+    </message>
+    <message>
+        <source>thread turn from the loaded end</source>
+        <translation>виток от нагруженного конца</translation>
+    </message>
+    <message>
+        <source>unloading from +x</source>
+        <translation>разгрузка от +x</translation>
+    </message>
+    <message>
+        <source>unloading from −x</source>
+        <translation>разгрузка от −x</translation>
+    </message>
+    <message>
+        <source>z (off the axes plane), mm</source>
+        <translation>z (от плоскости осей), мм</translation>
+    </message>
+    <message>
+        <source>PPF / measured P</source>
+        <translation>PPF / измеренная P</translation>
+    </message>
+    <message>
+        <source>PPF efficacy</source>
+        <translation>Фотосинтетическая эффективность (PPF/P)</translation>
+    </message>
+    <message>
+        <source>PPF efficacy, µmol/J</source>
+        <translation>Эффективность PPF, мкмоль/Дж</translation>
+    </message>
+    <message>
+        <source>PPF, µmol/s</source>
+        <translation>PPF, мкмоль/с</translation>
+    </message>
+    <message>
+        <source>PPFD per klx</source>
+        <translation>PPFD на 1 клк</translation>
+    </message>
+    <message>
+        <source>PPFD per klx, µmol m⁻² s⁻¹</source>
+        <translation>PPFD на 1 клк, мкмоль·м⁻²·с⁻¹</translation>
+    </message>
+    <message>
+        <source>Spectral radiant flux of the lamps with an absolute spectrum</source>
+        <translation>Спектральный поток излучения ламп с абсолютным спектром</translation>
+    </message>
+    <message>
+        <source>photon flux, µmol s⁻¹ nm⁻¹</source>
+        <translation>поток фотонов, мкмоль·с⁻¹·нм⁻¹</translation>
+    </message>
+    <message>
+        <source>Photosynthetic photon quantities (PPF: the photon flux of the PAR range)</source>
+        <translation>Фотосинтетические фотонные величины (PPF — поток фотонов в диапазоне ФАР)</translation>
+    </message>
+    <message>
+        <source>Spectral photon flux of the lamps with an absolute spectrum</source>
+        <translation>Спектральный поток фотонов ламп с абсолютным спектром</translation>
+    </message>
+    <message>
+        <source>, adaptive</source>
+        <translation>, адаптивный</translation>
+    </message>
+    <message>
+        <source>Aided solutions</source>
+        <translation>Решения с коррекцией</translation>
+    </message>
+    <message>
+        <source>Aided throughout: distance from the GNSS fix before each update, and the cost</source>
+        <translation>С коррекцией на всём участке: расстояние до отметки ГНСС перед каждой коррекцией и затраты</translation>
+    </message>
+    <message>
+        <source>GNSS cut out (longest outage)</source>
+        <translation>ГНСС вырезана (самый длинный перерыв)</translation>
+    </message>
+    <message>
+        <source>GNSS fixes</source>
+        <translation>отметки ГНСС</translation>
+    </message>
+    <message>
+        <source>GNSS solution</source>
+        <translation>решение ГНСС</translation>
+    </message>
+    <message>
+        <source>Heading (aided, unwrapped)</source>
+        <translation>Курс (с коррекцией, без скачков через ±180°)</translation>
+    </message>
+    <message>
+        <source>IMU log</source>
+        <translation>журнал ИИБ</translation>
+    </message>
+    <message>
+        <source>INS on a recorded log</source>
+        <translation>ИНС по записанному журналу</translation>
+    </message>
+    <message>
+        <source>KF/AKF open loop, NKF/NAKF closed loop (errors fed back)</source>
+        <translation>ФК/АФК — разомкнутая схема, НФК/НАФК — замкнутая (ошибки возвращаются в решение)</translation>
+    </message>
+    <message>
+        <source>Position and velocity error against GNSS during the outages</source>
+        <translation>Ошибки положения и скорости относительно ГНСС во время перерывов</translation>
+    </message>
+    <message>
+        <source>RMS distance, m</source>
+        <translation>СКО расстояния, м</translation>
+    </message>
+    <message>
+        <source>RMS position, m</source>
+        <translation>СКО положения, м</translation>
+    </message>
+    <message>
+        <source>RMS velocity, m/s</source>
+        <translation>СКО скорости, м/с</translation>
+    </message>
+    <message>
+        <source>east, m</source>
+        <translation>восток, м</translation>
+    </message>
+    <message>
+        <source>error, m</source>
+        <translation>ошибка, м</translation>
+    </message>
+    <message>
+        <source>heading, °</source>
+        <translation>курс, °</translation>
+    </message>
+    <message>
+        <source>innovation, m</source>
+        <translation>невязка, м</translation>
+    </message>
+    <message>
+        <source>max distance, m</source>
+        <translation>макс. расстояние, м</translation>
+    </message>
+    <message>
+        <source>max position, m</source>
+        <translation>макс. ошибка положения, м</translation>
+    </message>
+    <message>
+        <source>max velocity, m/s</source>
+        <translation>макс. ошибка скорости, м/с</translation>
+    </message>
+    <message>
+        <source>north, m</source>
+        <translation>север, м</translation>
+    </message>
+    <message>
+        <source>ns / mechanisation step</source>
+        <translation>нс / шаг алгоритма БИНС</translation>
+    </message>
+    <message>
+        <source>outage, s</source>
+        <translation>перерыв, с</translation>
+    </message>
+    <message>
+        <source>position at the end, m</source>
+        <translation>ошибка положения в конце, м</translation>
+    </message>
+<message>
         <source>Density increment against the heating rate</source>
         <translation>Приращение плотности в зависимости от скорости нагрева</translation>
     </message>
@@ -1847,323 +2302,7 @@
         <source>this run (simulated)</source>
         <translation>этот прогон (модель)</translation>
     </message>
-    <message>
-        <source>, truncated</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Axial load carried by each roller (from the screw)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Axial load per thread turn of every roller at the study load</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Axial section in the plane of the axes: profiles and contact points</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Axial stiffness against load</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Backlash (free axial play)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Contact ellipse there (a × b)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Convergence of the equilibrium at the study load</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Engaged length</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Equilibrium iterations, residual</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Force–displacement of the screw (loading and unloading)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Kinematic lead (nut travel per screw turn)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>LM evaluations</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Largest thread contact load</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Lead angles screw / roller / nut</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Load</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Load of every thread contact at the study load</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Material</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Monte Carlo</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Monte Carlo samples</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Monte Carlo: axial stiffness</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Monte Carlo: backlash (free axial play)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Monte Carlo: largest thread contact load</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Monte Carlo: load of the most loaded roller over F/n</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Most loaded roller / (F/n)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Newton (elastic bodies)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Peak contact pressure</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Pitch</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Profile angle</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Rollers</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Screw</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Stiffness at the given loads</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Summary</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Tolerances</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Turns per roller and side</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Type</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>angle about roller axis, °</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>angle about screw axis, °</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>axial clearance, mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>axial load, N</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>backlash, mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>backlash, µm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>contact angle, °</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>contacts with the nut</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>contacts with the screw (turned into the plane)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>curvatures at the contact points</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>distance from the screw axis, mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>ellipse a, mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>ellipse b, mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>equal share F/n</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>free play (backlash)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>helix tilt, °</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>largest force residual, N</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>load per roller</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>load share</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>load, N</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>loading towards +x</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>loading towards −x</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>lost motion, mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>normal clearance, mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>normal load, N</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>nut–roller</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>peak pressure, MPa</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>peak thread load, N</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>radius on part, mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>radius on roller, mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>roller flank</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>roller share</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>screw displacement, µm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>screw position root (rigid bodies)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>screw–roller</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>stiffness, N/mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>stiffness, N/µm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>tangent dF/dX</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>thread turn from the loaded end</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unloading from +x</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unloading from −x</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>z (off the axes plane), mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
+    </context>
 <context>
     <name>main</name>
     <message>
@@ -2194,11 +2333,11 @@
         <translation>ряд %1, точка %2: значение y = %3 невозможно отобразить на логарифмической оси</translation>
     </message>
     <message>
-        <source>series %1 has colour &apos;%2&apos;, expected #rrggbb</source>
+        <source>series %1 has colour '%2', expected #rrggbb</source>
         <translation>ряд %1: цвет «%2», ожидается формат #rrggbb</translation>
     </message>
     <message>
-        <source>figure &apos;%1&apos;: %2</source>
+        <source>figure '%1': %2</source>
         <translation>рисунок «%1»: %2</translation>
     </message>
     <message>
@@ -2210,7 +2349,7 @@
         <translation>Для экспорта рисунков в изображения нужен QApplication (например, на платформе offscreen)</translation>
     </message>
     <message>
-        <source>Unknown figure format &apos;%1&apos; (expected png, svg, pdf or csv)</source>
+        <source>Unknown figure format '%1' (expected png, svg, pdf or csv)</source>
         <translation>Неизвестный формат рисунка «%1» (ожидается png, svg, pdf или csv)</translation>
     </message>
 </context>
@@ -2328,27 +2467,27 @@
     <name>verstak::HeatMapView</name>
     <message>
         <source>%1 %2, %3 %4: %5 %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2, %3 %4: %5 %6</translation>
     </message>
     <message>
         <source>no value</source>
-        <translation type="unfinished"></translation>
+        <translation>нет значения</translation>
     </message>
     <message>
         <source>Export image…</source>
-        <translation type="unfinished">Экспорт изображения…</translation>
+        <translation>Экспорт изображения…</translation>
     </message>
     <message>
         <source>Export values as CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>Экспорт значений в CSV…</translation>
     </message>
     <message>
         <source>Cannot render a %1×%2 image</source>
-        <translation type="unfinished">Не удалось отрисовать изображение %1×%2</translation>
+        <translation>Не удаётся построить изображение %1×%2</translation>
     </message>
     <message>
         <source>Export values as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Экспорт значений в CSV</translation>
     </message>
 </context>
 <context>
@@ -2461,7 +2600,7 @@
         <translation>ошибка отрисовки</translation>
     </message>
     <message>
-        <source>unknown format &apos;%1&apos; (png, svg or pdf)</source>
+        <source>unknown format '%1' (png, svg or pdf)</source>
         <translation>неизвестный формат «%1» (png, svg или pdf)</translation>
     </message>
 </context>
@@ -2635,7 +2774,7 @@
         <translation>Для рисунков в отчёте нужен QApplication (например, на платформе offscreen)</translation>
     </message>
     <message>
-        <source>figure &apos;%1&apos;: %2</source>
+        <source>figure '%1': %2</source>
         <translation>рисунок «%1»: %2</translation>
     </message>
     <message>
@@ -2643,7 +2782,7 @@
         <translation>Рисунок %1.</translation>
     </message>
     <message>
-        <source>The image &quot;%1&quot; for the report is empty</source>
+        <source>The image "%1" for the report is empty</source>
         <translation>Изображение «%1» для отчёта пустое</translation>
     </message>
     <message>
