@@ -45,6 +45,35 @@ namespace {
 
 QString number(double v, int digits = 4) { return verstak::shortNumber(v, digits); }
 
+/// The files a study refers to relative to itself (the replayed recording, the trials'
+/// series and every frame of their frame folders, listed in `studyDir`).
+QStringList referencedFiles(const verstak::Json& s, const QDir& studyDir)
+{
+    QStringList files;
+    auto relative = [&files](const std::string& path) {
+        const QString file = QString::fromStdString(path);
+        if (!file.isEmpty() && QFileInfo(file).isRelative())
+            files << file;
+    };
+    if (s.contains("acquisition") && s["acquisition"].value("source", std::string()) == "replay")
+        relative(s["acquisition"].value("replay_file", std::string()));
+    if (s.contains("trials") && s["trials"].is_array())
+        for (const verstak::Json& trial : s["trials"]) {
+            if (!trial.is_object())
+                continue;
+            for (const char* series : {"temperature", "diameters"})
+                if (trial.contains(series) && trial[series].is_object())
+                    relative(trial[series].value("file", std::string()));
+            if (trial.contains("frames") && trial["frames"].is_object()) {
+                const QString folder = QString::fromStdString(trial["frames"].value("folder", std::string()));
+                if (!folder.isEmpty() && QFileInfo(folder).isRelative())
+                    for (const QString& frame : QDir(studyDir.filePath(folder)).entryList(QDir::Files, QDir::Name))
+                        files << folder + QLatin1Char('/') + frame;
+            }
+        }
+    return files;
+}
+
 QLabel* readout(QWidget* parent, const QString& name)
 {
     auto* label = new QLabel(QStringLiteral("—"), parent);
@@ -235,22 +264,26 @@ QWidget* PlasmaWorkspace::buildEditor()
 
 void PlasmaWorkspace::showStudy()
 {
-    // A replay example from the resources: its recording must be a real file for HDF5.
-    // Mirror the study and the recording into the temporary folder (keeping the relative
-    // path between them) and load that copy instead.
+    // An example from the resources whose recording, series or frames the core must read as
+    // real files: mirror the study and those files into the temporary folder (keeping the
+    // relative paths between them) and load that copy instead.
     const verstak::Json& s = study();
-    if (source().startsWith(QLatin1Char(':')) && s.contains("acquisition") && s["acquisition"].value("source", std::string()) == "replay") {
-        const QString relative = QString::fromStdString(s["acquisition"].value("replay_file", std::string()));
-        const QString resource = QDir::cleanPath(QFileInfo(source()).dir().filePath(relative));
+    const QStringList files = source().startsWith(QLatin1Char(':')) ? referencedFiles(s, QFileInfo(source()).dir()) : QStringList();
+    if (!files.isEmpty()) {
         const QDir mirror(QDir::temp().filePath(QStringLiteral("verstak-examples")));
         const QString studyCopy = mirror.filePath(source().mid(2));
-        const QString recordingCopy = QDir::cleanPath(QFileInfo(studyCopy).dir().filePath(relative));
-        QDir().mkpath(QFileInfo(studyCopy).path());
-        QDir().mkpath(QFileInfo(recordingCopy).path());
-        if (QFile::exists(resource) && (QFile::exists(recordingCopy) || QFile::copy(resource, recordingCopy))) {
+        bool complete = true;
+        for (const QString& relative : files) {
+            const QString resource = QDir::cleanPath(QFileInfo(source()).dir().filePath(relative));
+            const QString copy = QDir::cleanPath(QFileInfo(studyCopy).dir().filePath(relative));
+            QDir().mkpath(QFileInfo(copy).path());
+            if (!QFile::exists(resource) || (!QFile::exists(copy) && !QFile::copy(resource, copy)))
+                complete = false;
+            QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
+        }
+        if (complete) {
             QFile::remove(studyCopy);
             QFile::copy(source(), studyCopy);
-            QFile::setPermissions(recordingCopy, QFile::ReadOwner | QFile::WriteOwner);
             const verstak::Json copy = s;
             QMetaObject::invokeMethod(this, [this, copy, studyCopy] { loadStudy(copy, studyCopy); }, Qt::QueuedConnection);
         }
@@ -283,13 +316,10 @@ QWidget* PlasmaWorkspace::buildLiveControls()
     replay_->setPlaceholderText(tr("recording (.h5) to replay"));
     auto* browse = new QPushButton(tr("…"), box);
     browse->setMaximumWidth(30);
-    speed_ = new QComboBox(box);
-    speed_->addItem(tr("real time"), 1.0);
-    speed_->addItem(QStringLiteral("×4"), 4.0);
-    speed_->addItem(tr("as fast as possible"), std::numeric_limits<double>::infinity());
+    QComboBox* speed = createSpeedBox(
+        box, {{tr("real time"), 1.0}, {QStringLiteral("×4"), 4.0}, {tr("as fast as possible"), std::numeric_limits<double>::infinity()}}, 1.0);
     start_ = new QPushButton(tr("Start"), box);
-    pause_ = new QPushButton(tr("Pause"), box);
-    pause_->setCheckable(true);
+    QPushButton* pause = createPauseButton(box);
     stop_ = new QPushButton(tr("Stop"), box);
     record_ = new QCheckBox(tr("Record to HDF5"), box);
     recordPath_ = new QLineEdit(box);
@@ -306,10 +336,10 @@ QWidget* PlasmaWorkspace::buildLiveControls()
     grid->addWidget(browse, row++, 2);
     grid->addWidget(sourceStatus_, row++, 0, 1, 3);
     grid->addWidget(new QLabel(tr("Speed"), box), row, 0);
-    grid->addWidget(speed_, row++, 1, 1, 2);
+    grid->addWidget(speed, row++, 1, 1, 2);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(start_);
-    buttons->addWidget(pause_);
+    buttons->addWidget(pause);
     buttons->addWidget(stop_);
     grid->addLayout(buttons, row++, 0, 1, 3);
     grid->addWidget(record_, row, 0);
@@ -324,8 +354,6 @@ QWidget* PlasmaWorkspace::buildLiveControls()
             capture_->stop();
         liveStatus_->setText(tr("Stopped after %1 s, %2 records.").arg(number(frame_.time_s)).arg(frame_.records));
     });
-    connect(pause_, &QPushButton::toggled, this, &PlasmaWorkspace::setPaused);
-    connect(speed_, &QComboBox::activated, this, [this] { setSpeed(speed_->currentData().toDouble()); });
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Recording"), replay_->text(), tr("HDF5 recordings (*.h5)"));
         if (!path.isEmpty()) {
@@ -344,26 +372,6 @@ void PlasmaWorkspace::setRecordingPath(const QString& path)
     recordPath_->setText(path);
 }
 
-void PlasmaWorkspace::setSpeed(double factor)
-{
-    speedFactor_ = factor;
-    const int index = speed_->findData(factor);
-    if (index >= 0)
-        speed_->setCurrentIndex(index);
-    session()->setSpeed(factor);
-}
-
-void PlasmaWorkspace::setPaused(bool paused)
-{
-    paused_ = paused;
-    {
-        const QSignalBlocker block(pause_);
-        pause_->setChecked(paused);
-    }
-    pause_->setText(paused ? tr("Resume") : tr("Pause"));
-    session()->setPaused(paused);
-}
-
 // ---- live views --------------------------------------------------------------------------
 
 QWidget* PlasmaWorkspace::buildLiveViews()
@@ -373,6 +381,7 @@ QWidget* PlasmaWorkspace::buildLiveViews()
     auto* readouts = new QGridLayout;
     currentLabel_ = readout(page, QStringLiteral("current"));
     stateLabel_ = readout(page, QStringLiteral("state"));
+    temperatureLabel_ = readout(page, QStringLiteral("temperature"));
     bandLabel_ = new QLabel(QStringLiteral("—"), page);
     bandLabel_->setWordWrap(true);
     latencyLabel_ = new QLabel(QStringLiteral("—"), page);
@@ -381,12 +390,14 @@ QWidget* PlasmaWorkspace::buildLiveViews()
     readouts->addWidget(currentLabel_, 1, 0);
     readouts->addWidget(new QLabel(tr("Process state"), page), 0, 1);
     readouts->addWidget(stateLabel_, 1, 1);
-    readouts->addWidget(new QLabel(tr("Band powers"), page), 0, 2);
-    readouts->addWidget(bandLabel_, 1, 2);
-    readouts->addWidget(new QLabel(tr("Acquisition"), page), 0, 3);
-    readouts->addWidget(latencyLabel_, 1, 3);
-    readouts->setColumnStretch(2, 2);
+    readouts->addWidget(new QLabel(tr("Temperature, cloud"), page), 0, 2);
+    readouts->addWidget(temperatureLabel_, 1, 2);
+    readouts->addWidget(new QLabel(tr("Band powers"), page), 0, 3);
+    readouts->addWidget(bandLabel_, 1, 3);
+    readouts->addWidget(new QLabel(tr("Acquisition"), page), 0, 4);
+    readouts->addWidget(latencyLabel_, 1, 4);
     readouts->setColumnStretch(3, 2);
+    readouts->setColumnStretch(4, 2);
     layout->addLayout(readouts);
     auto* grid = new QSplitter(Qt::Vertical, page);
     auto* top = new QSplitter(Qt::Horizontal, grid);
@@ -448,6 +459,12 @@ void PlasmaWorkspace::startLive(Source source)
     QString error;
     if (!currentStudy(study, &error) || !openHistorian(&error)) {
         liveStatus_->setText(tr("Cannot start: %1").arg(error));
+        emit liveFailed(error);
+        return;
+    }
+    if (source == Source::Simulator && (study.states.empty() || study.schedule.empty())) {
+        error = tr("The study simulates no discharge (no states and schedule): its trials and loop run with Run (F5).");
+        liveStatus_->setText(error);
         emit liveFailed(error);
         return;
     }
@@ -530,8 +547,7 @@ void PlasmaWorkspace::onLiveReady()
     colorMap_->data()->clear();
     alarmList()->clear();
     scrub_->setEnabled(false);
-    session()->setSpeed(speedFactor_);
-    session()->setPaused(paused_);
+    applyPacing();
     startFrames();
     liveStatus_->setText(tr("Acquiring."));
     emit liveStarted();
@@ -576,6 +592,9 @@ bool PlasmaWorkspace::pullFrame()
             scrub_->setValue(scrub_->maximum());
     }
     currentLabel_->setText(tr("%1 mA").arg(number(frame_.current_ma, 5)));
+    temperatureLabel_->setText(std::isfinite(frame_.temperature_c)
+                                   ? tr("%1 °C, %2 mm").arg(number(frame_.temperature_c, 4), number(frame_.cloud_mm, 3))
+                                   : tr("no temperature channel"));
     if (following_) {
         stateLabel_->setText(stateText(frame_.state));
         QStringList bands;

@@ -51,11 +51,11 @@ public:
     void setReplayFile(const QString& path);
     /// Record the live run into `path` (empty: no recording).
     void setRecordingPath(const QString& path);
-    void setSpeed(double factor);
-    void setPaused(bool paused);
     const PlasmaFrame& lastFrame() const { return frame_; }
     const std::vector<PlasmaRecordRow>& recordRows() const { return rows_; }
     const std::vector<std::string>& stateNames() const { return states_; }
+    /// The study's file (for an example with files, its mirrored copy in the temporary folder).
+    QString studyFile() const { return source(); }
     /// Show record `index` of the run in the readouts, the spectrum and the trends' cursor.
     void scrubTo(int index);
 
@@ -66,6 +66,7 @@ public:
     verstak::TrendView* bandTrend() const { return bands_; }
     verstak::TrendView* stateTrend() const { return stateTrend_; }
     QLabel* stateReadout() const { return stateLabel_; }
+    QLabel* temperatureReadout() const { return temperatureLabel_; }
     QLabel* sourceStatus() const { return sourceStatus_; }
     QTabWidget* viewTabs() const { return tabs_; }
     ResultsView* results() const { return results_; }
@@ -97,9 +98,7 @@ private:
     // live controls
     QComboBox* source_ = nullptr;
     QLineEdit* replay_ = nullptr;
-    QComboBox* speed_ = nullptr;
     QPushButton* start_ = nullptr;
-    QPushButton* pause_ = nullptr;
     QPushButton* stop_ = nullptr;
     QCheckBox* record_ = nullptr;
     QLineEdit* recordPath_ = nullptr;
@@ -109,6 +108,7 @@ private:
     QTabWidget* tabs_ = nullptr;
     QLabel* currentLabel_ = nullptr;
     QLabel* stateLabel_ = nullptr;
+    QLabel* temperatureLabel_ = nullptr;
     QLabel* bandLabel_ = nullptr;
     QLabel* latencyLabel_ = nullptr;
     verstak::PlotView* signal_ = nullptr;
@@ -128,7 +128,5 @@ private:
     std::vector<bool> alarmStates_;
     std::vector<double> bins_;
     double timeOffset_ = 0.0;
-    double speedFactor_ = 1.0;
-    bool paused_ = false;
     bool following_ = true;
 };

@@ -152,10 +152,6 @@
         <translation>Пуск</translation>
     </message>
     <message>
-        <source>Pause</source>
-        <translation>Пауза</translation>
-    </message>
-    <message>
         <source>Stop</source>
         <translation>Стоп</translation>
     </message>
@@ -194,10 +190,6 @@
     <message>
         <source>HDF5 recordings (*.h5)</source>
         <translation>Записи HDF5 (*.h5)</translation>
-    </message>
-    <message>
-        <source>Resume</source>
-        <translation>Продолжить</translation>
     </message>
     <message>
         <source>Current</source>
@@ -370,6 +362,22 @@
     <message>
         <source>Plasma</source>
         <translation>Плазма</translation>
+    </message>
+    <message>
+        <source>Temperature, cloud</source>
+        <translation>Температура, облако</translation>
+    </message>
+    <message>
+        <source>The study simulates no discharge (no states and schedule): its trials and loop run with Run (F5).</source>
+        <translation>Исследование не моделирует разряд (нет состояний и графика): его опыты и контур запускаются кнопкой «Запуск» (F5).</translation>
+    </message>
+    <message>
+        <source>%1 °C, %2 mm</source>
+        <translation>%1 °C, %2 мм</translation>
+    </message>
+    <message>
+        <source>no temperature channel</source>
+        <translation>нет температурного канала</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
+<?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="ru" sourcelanguage="en">
 <context>
     <name>LiveWorkspace</name>
@@ -26,6 +25,14 @@
     <message>
         <source>SQLite archive (*.sqlite)</source>
         <translation>Архив SQLite (*.sqlite)</translation>
+    </message>
+<message>
+        <source>Pause</source>
+        <translation>Пауза</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Продолжить</translation>
     </message>
 </context>
 <context>
@@ -238,7 +245,7 @@
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <source>There is no table &quot;%1&quot;.</source>
+        <source>There is no table "%1".</source>
         <translation>Таблицы «%1» нет.</translation>
     </message>
 </context>
@@ -249,11 +256,11 @@
         <translation>Для отрисовки 3D-сцен нужен X-дисплей (переменная DISPLAY не задана); для работы без дисплея запускайте программу через xvfb-run.</translation>
     </message>
     <message>
-        <source>Cannot connect to the X display &quot;%1&quot; to render the 3D scene.</source>
+        <source>Cannot connect to the X display "%1" to render the 3D scene.</source>
         <translation>Не удаётся подключиться к X-дисплею «%1» для отрисовки 3D-сцены.</translation>
     </message>
     <message>
-        <source>The X display &quot;%1&quot; has no OpenGL (GLX) support; cannot render the 3D scene.</source>
+        <source>The X display "%1" has no OpenGL (GLX) support; cannot render the 3D scene.</source>
         <translation>X-дисплей «%1» не поддерживает OpenGL (GLX); отрисовать 3D-сцену невозможно.</translation>
     </message>
     <message>
@@ -716,28 +723,28 @@
         <translation>Rhs,hj (рад)</translation>
     </message>
     <message>
-        <source>a&apos; / C&apos;ref (normalised)</source>
-        <translation>a&apos; / C&apos;эт (нормированная)</translation>
+        <source>a' / C'ref (normalised)</source>
+        <translation>a' / C'эт (нормированная)</translation>
     </message>
     <message>
-        <source>a&apos; ref</source>
-        <translation>a&apos; эталон</translation>
+        <source>a' ref</source>
+        <translation>a' эталон</translation>
     </message>
     <message>
-        <source>a&apos; test</source>
-        <translation>a&apos; испыт.</translation>
+        <source>a' test</source>
+        <translation>a' испыт.</translation>
     </message>
     <message>
-        <source>b&apos; / C&apos;ref (normalised)</source>
-        <translation>b&apos; / C&apos;эт (нормированная)</translation>
+        <source>b' / C'ref (normalised)</source>
+        <translation>b' / C'эт (нормированная)</translation>
     </message>
     <message>
-        <source>b&apos; ref</source>
-        <translation>b&apos; эталон</translation>
+        <source>b' ref</source>
+        <translation>b' эталон</translation>
     </message>
     <message>
-        <source>b&apos; test</source>
-        <translation>b&apos; испыт.</translation>
+        <source>b' test</source>
+        <translation>b' испыт.</translation>
     </message>
     <message>
         <source>complementary wavelength</source>
@@ -876,7 +883,7 @@
         <translation>допустимый диапазон</translation>
     </message>
     <message>
-        <source>article&apos;s declared/measured tables</source>
+        <source>article's declared/measured tables</source>
         <translation>заявленные и измеренные таблицы статьи</translation>
     </message>
     <message>
@@ -1384,7 +1391,7 @@
         <translation>оценщик / модель</translation>
     </message>
     <message>
-        <source>filter&apos;s gyro model</source>
+        <source>filter's gyro model</source>
         <translation>модель гироскопа в фильтре</translation>
     </message>
     <message>
@@ -1620,7 +1627,7 @@
         <translation>ступени</translation>
     </message>
     <message>
-        <source>time constant of the L step&apos;s tail, min</source>
+        <source>time constant of the L step's tail, min</source>
         <translation>постоянная времени хвоста ступеньки L, мин</translation>
     </message>
     <message>
@@ -1656,7 +1663,7 @@
         <translation>паровой поток</translation>
     </message>
     <message>
-        <source>by ± steps and the linearised model&apos;s eigenvalues</source>
+        <source>by ± steps and the linearised model's eigenvalues</source>
         <translation>по ± ступенькам и собственным числам линеаризованной модели</translation>
     </message>
     <message>
@@ -2119,7 +2126,183 @@
         <source>position at the end, m</source>
         <translation>ошибка положения в конце, м</translation>
     </message>
-</context>
+<message>
+        <source>Density increment against the heating rate</source>
+        <translation>Приращение плотности в зависимости от скорости нагрева</translation>
+    </message>
+    <message>
+        <source>Density increment against the maximum temperature</source>
+        <translation>Приращение плотности в зависимости от максимальной температуры</translation>
+    </message>
+    <message>
+        <source>Distribution laws fitted (maximum likelihood, best AIC first) with the Kolmogorov–Smirnov test</source>
+        <translation>Подобранные законы распределения (максимальное правдоподобие, лучший по AIC первым) с критерием Колмогорова–Смирнова</translation>
+    </message>
+    <message>
+        <source>Distribution of the accumulated pulsations and its best fit</source>
+        <translation>Распределение накопленных пульсаций и лучший подобранный закон</translation>
+    </message>
+    <message>
+        <source>Distribution of the maximum diameter and its best fit</source>
+        <translation>Распределение максимального диаметра и лучший подобранный закон</translation>
+    </message>
+    <message>
+        <source>Heating rate achieved against the target</source>
+        <translation>Достигнутая скорость нагрева в зависимости от заданной</translation>
+    </message>
+    <message>
+        <source>Heating rate held by the supervisory loop (targets dashed)</source>
+        <translation>Скорость нагрева, поддерживаемая контуром управления (заданные — штрихом)</translation>
+    </message>
+    <message>
+        <source>Maximum and minimum diameter of the plasma cloud</source>
+        <translation>Максимальный и минимальный диаметр плазменного облака</translation>
+    </message>
+    <message>
+        <source>Mode of the diameter and range of the pulsations against the heating rate</source>
+        <translation>Мода диаметра и размах пульсаций в зависимости от скорости нагрева</translation>
+    </message>
+    <message>
+        <source>Mode of the diameter and range of the pulsations against the maximum temperature</source>
+        <translation>Мода диаметра и размах пульсаций в зависимости от максимальной температуры</translation>
+    </message>
+    <message>
+        <source>Power supply set by the supervisor (ceiling dashed)</source>
+        <translation>Мощность источника питания, заданная контуром (верхний предел — штрихом)</translation>
+    </message>
+    <message>
+        <source>Pulsations of the cloud accumulated over each second</source>
+        <translation>Пульсации облака, накопленные за каждую секунду</translation>
+    </message>
+    <message>
+        <source>Relations across the trials (least squares)</source>
+        <translation>Зависимости по опытам (метод наименьших квадратов)</translation>
+    </message>
+    <message>
+        <source>Simulated cloud diameters per frame</source>
+        <translation>Смоделированные диаметры облака по кадрам</translation>
+    </message>
+    <message>
+        <source>Simulated thermocouple readings</source>
+        <translation>Смоделированные показания термопары</translation>
+    </message>
+    <message>
+        <source>Spectrum of the optical signal (maximum diameter)</source>
+        <translation>Спектр оптического сигнала (максимальный диаметр)</translation>
+    </message>
+    <message>
+        <source>Supervisory loop: heating rate against hardness gained and time in unwanted states</source>
+        <translation>Контур управления: скорость нагрева, полученное упрочнение и время в нежелательных состояниях</translation>
+    </message>
+    <message>
+        <source>Temperature and optical channels per trial</source>
+        <translation>Температурный и оптический каналы по опытам</translation>
+    </message>
+    <message>
+        <source>Temperature of the holder and the heating-rate fit</source>
+        <translation>Температура держателя и аппроксимация скорости нагрева</translation>
+    </message>
+    <message>
+        <source>Temperature of the holder in the closed loop</source>
+        <translation>Температура держателя в замкнутом контуре</translation>
+    </message>
+    <message>
+        <source>Trade-off: density increment gained against the target heating rate</source>
+        <translation>Компромисс: полученное приращение плотности в зависимости от заданной скорости нагрева</translation>
+    </message>
+    <message>
+        <source>Trade-off: time in unwanted states against the target heating rate</source>
+        <translation>Компромисс: время в нежелательных состояниях в зависимости от заданной скорости нагрева</translation>
+    </message>
+    <message>
+        <source>accumulated pulsation, mm</source>
+        <translation>накопленная пульсация, мм</translation>
+    </message>
+    <message>
+        <source>accumulated pulsations</source>
+        <translation>накопленные пульсации</translation>
+    </message>
+    <message>
+        <source>amplitude, mm</source>
+        <translation>амплитуда, мм</translation>
+    </message>
+    <message>
+        <source>diameter law</source>
+        <translation>закон для диаметра</translation>
+    </message>
+    <message>
+        <source>diameter, mm</source>
+        <translation>диаметр, мм</translation>
+    </message>
+    <message>
+        <source>heating rate, °C/s</source>
+        <translation>скорость нагрева, °C/с</translation>
+    </message>
+    <message>
+        <source>intercept</source>
+        <translation>свободный член</translation>
+    </message>
+    <message>
+        <source>mean power</source>
+        <translation>средняя мощность</translation>
+    </message>
+    <message>
+        <source>parameter a</source>
+        <translation>параметр a</translation>
+    </message>
+    <message>
+        <source>parameter b</source>
+        <translation>параметр b</translation>
+    </message>
+    <message>
+        <source>points</source>
+        <translation>точек</translation>
+    </message>
+    <message>
+        <source>power scale</source>
+        <translation>масштаб мощности</translation>
+    </message>
+    <message>
+        <source>pulsation law</source>
+        <translation>закон для пульсаций</translation>
+    </message>
+    <message>
+        <source>relation</source>
+        <translation>зависимость</translation>
+    </message>
+    <message>
+        <source>slope</source>
+        <translation>наклон</translation>
+    </message>
+    <message>
+        <source>steady error, °C/s</source>
+        <translation>установившаяся ошибка, °C/с</translation>
+    </message>
+    <message>
+        <source>supervisory loop</source>
+        <translation>контур управления</translation>
+    </message>
+    <message>
+        <source>target heating rate, °C/s</source>
+        <translation>заданная скорость нагрева, °C/с</translation>
+    </message>
+    <message>
+        <source>target, °C/s</source>
+        <translation>задано, °C/с</translation>
+    </message>
+    <message>
+        <source>temperature, °C</source>
+        <translation>температура, °C</translation>
+    </message>
+    <message>
+        <source>simulated run</source>
+        <translation>смоделированный прогон</translation>
+    </message>
+    <message>
+        <source>this run (simulated)</source>
+        <translation>этот прогон (модель)</translation>
+    </message>
+    </context>
 <context>
     <name>main</name>
     <message>
@@ -2150,11 +2333,11 @@
         <translation>ряд %1, точка %2: значение y = %3 невозможно отобразить на логарифмической оси</translation>
     </message>
     <message>
-        <source>series %1 has colour &apos;%2&apos;, expected #rrggbb</source>
+        <source>series %1 has colour '%2', expected #rrggbb</source>
         <translation>ряд %1: цвет «%2», ожидается формат #rrggbb</translation>
     </message>
     <message>
-        <source>figure &apos;%1&apos;: %2</source>
+        <source>figure '%1': %2</source>
         <translation>рисунок «%1»: %2</translation>
     </message>
     <message>
@@ -2166,7 +2349,7 @@
         <translation>Для экспорта рисунков в изображения нужен QApplication (например, на платформе offscreen)</translation>
     </message>
     <message>
-        <source>Unknown figure format &apos;%1&apos; (expected png, svg, pdf or csv)</source>
+        <source>Unknown figure format '%1' (expected png, svg, pdf or csv)</source>
         <translation>Неизвестный формат рисунка «%1» (ожидается png, svg, pdf или csv)</translation>
     </message>
 </context>
@@ -2417,7 +2600,7 @@
         <translation>ошибка отрисовки</translation>
     </message>
     <message>
-        <source>unknown format &apos;%1&apos; (png, svg or pdf)</source>
+        <source>unknown format '%1' (png, svg or pdf)</source>
         <translation>неизвестный формат «%1» (png, svg или pdf)</translation>
     </message>
 </context>
@@ -2591,7 +2774,7 @@
         <translation>Для рисунков в отчёте нужен QApplication (например, на платформе offscreen)</translation>
     </message>
     <message>
-        <source>figure &apos;%1&apos;: %2</source>
+        <source>figure '%1': %2</source>
         <translation>рисунок «%1»: %2</translation>
     </message>
     <message>
@@ -2599,7 +2782,7 @@
         <translation>Рисунок %1.</translation>
     </message>
     <message>
-        <source>The image &quot;%1&quot; for the report is empty</source>
+        <source>The image "%1" for the report is empty</source>
         <translation>Изображение «%1» для отчёта пустое</translation>
     </message>
     <message>
