@@ -396,8 +396,13 @@ QWidget* PlasmaWorkspace::buildLiveViews()
     readouts->addWidget(bandLabel_, 1, 3);
     readouts->addWidget(new QLabel(tr("Acquisition"), page), 0, 4);
     readouts->addWidget(latencyLabel_, 1, 4);
+    // The three large readouts get equal shares so a long state name never runs into the
+    // temperature; the band powers and acquisition text wrap in the wider columns.
+    for (int c = 0; c < 3; ++c)
+        readouts->setColumnStretch(c, 1);
     readouts->setColumnStretch(3, 2);
     readouts->setColumnStretch(4, 2);
+    readouts->setHorizontalSpacing(18);
     layout->addLayout(readouts);
     auto* grid = new QSplitter(Qt::Vertical, page);
     auto* top = new QSplitter(Qt::Horizontal, grid);
@@ -410,11 +415,12 @@ QWidget* PlasmaWorkspace::buildLiveViews()
     grid->addWidget(top);
     auto* bottom = new QSplitter(Qt::Horizontal, grid);
     bands_ = new verstak::TrendView(bottom);
-    bands_->setLabels(QStringLiteral("band_trend"), tr("Band powers"), tr("power, mA²"));
+    const QString runTime = tr("time since start");
+    bands_->setLabels(QStringLiteral("band_trend"), tr("Band powers"), tr("power, mA²"), runTime);
     features_ = new verstak::TrendView(bottom);
-    features_->setLabels(QStringLiteral("feature_trend"), tr("Features"), tr("value"));
+    features_->setLabels(QStringLiteral("feature_trend"), tr("Features"), tr("value"), runTime);
     stateTrend_ = new verstak::TrendView(bottom);
-    stateTrend_->setLabels(QStringLiteral("state_trend"), tr("State timeline"), tr("state index"));
+    stateTrend_->setLabels(QStringLiteral("state_trend"), tr("State timeline"), tr("state"), runTime);
     for (verstak::TrendView* t : {bands_, features_, stateTrend_}) {
         t->setTimeWindow(120);
         t->setHistoryProvider(historyProvider());
@@ -543,6 +549,12 @@ void PlasmaWorkspace::onLiveReady()
     features_->addPen(pen(QStringLiteral("PL-RMS"), tr("RMS in band"), QStringLiteral("mA")));
     features_->addPen(pen(QStringLiteral("PL-CENTROID"), tr("centroid / 10 kHz"), QString()));
     stateTrend_->addPen(pen(QStringLiteral("PL-STATE"), tr("state"), QString()));
+    // The state axis names the states (the index is what is archived and exported).
+    auto stateTicks = QSharedPointer<QCPAxisTickerText>::create();
+    stateTicks->addTick(-1, stateText(-1));
+    for (std::size_t i = 0; i < states_.size(); ++i)
+        stateTicks->addTick(double(i), stateText(int(i)));
+    stateTrend_->customPlot()->yAxis->setTicker(stateTicks);
     // Spectrogram grid: records along x, the log-spaced bins along y.
     colorMap_->data()->clear();
     alarmList()->clear();
