@@ -482,6 +482,10 @@
         <source>Live run, %1</source>
         <translation>Моделирование, %1</translation>
     </message>
+    <message>
+        <source>P4 terms</source>
+        <translation>Термы P4</translation>
+    </message>
 </context>
 <context>
     <name>Faceplate</name>
@@ -576,6 +580,61 @@
     <message>
         <source>low %1, high %2 %3</source>
         <translation>нижн. %1, верхн. %2 %3</translation>
+    </message>
+</context>
+<context>
+    <name>FuzzyTermsEditor</name>
+    <message>
+        <source>Membership functions. Shapes: triangle (a b c), trapezoid (a b c d), ramp (start end: 0 at start, 1 at end). Points lie in the variable&apos;s range.</source>
+        <translation>Функции принадлежности. Формы: triangle — треугольник (a b c), trapezoid — трапеция (a b c d), ramp — рампа (начало конец: 0 в начале, 1 в конце). Точки лежат в диапазоне переменной.</translation>
+    </message>
+    <message>
+        <source>Variable</source>
+        <translation>Переменная</translation>
+    </message>
+    <message>
+        <source>Low</source>
+        <translation>Нижняя</translation>
+    </message>
+    <message>
+        <source>High</source>
+        <translation>Верхняя</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>Терм</translation>
+    </message>
+    <message>
+        <source>Shape</source>
+        <translation>Форма</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Точки</translation>
+    </message>
+    <message>
+        <source>Add term</source>
+        <translation>Добавить терм</translation>
+    </message>
+    <message>
+        <source>Remove term</source>
+        <translation>Удалить терм</translation>
+    </message>
+    <message>
+        <source>Edit fuzzy range</source>
+        <translation>Изменение диапазона нечёткой переменной</translation>
+    </message>
+    <message>
+        <source>Edit fuzzy term</source>
+        <translation>Изменение терма</translation>
+    </message>
+    <message>
+        <source>Add fuzzy term</source>
+        <translation>Добавление терма</translation>
+    </message>
+    <message>
+        <source>Remove fuzzy term</source>
+        <translation>Удаление терма</translation>
     </message>
 </context>
 <context>

@@ -224,10 +224,6 @@
         <translation>Последовательность состояний</translation>
     </message>
     <message>
-        <source>state index</source>
-        <translation>номер состояния</translation>
-    </message>
-    <message>
         <source>time, s</source>
         <translation>время, с</translation>
     </message>
@@ -378,6 +374,10 @@
     <message>
         <source>no temperature channel</source>
         <translation>нет температурного канала</translation>
+    </message>
+    <message>
+        <source>time since start</source>
+        <translation>время от начала</translation>
     </message>
 </context>
 <context>

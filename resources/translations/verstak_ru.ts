@@ -1,4 +1,5 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="ru" sourcelanguage="en">
 <context>
     <name>LiveWorkspace</name>
@@ -26,7 +27,7 @@
         <source>SQLite archive (*.sqlite)</source>
         <translation>Архив SQLite (*.sqlite)</translation>
     </message>
-<message>
+    <message>
         <source>Pause</source>
         <translation>Пауза</translation>
     </message>
@@ -245,7 +246,7 @@
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <source>There is no table "%1".</source>
+        <source>There is no table &quot;%1&quot;.</source>
         <translation>Таблицы «%1» нет.</translation>
     </message>
 </context>
@@ -256,11 +257,11 @@
         <translation>Для отрисовки 3D-сцен нужен X-дисплей (переменная DISPLAY не задана); для работы без дисплея запускайте программу через xvfb-run.</translation>
     </message>
     <message>
-        <source>Cannot connect to the X display "%1" to render the 3D scene.</source>
+        <source>Cannot connect to the X display &quot;%1&quot; to render the 3D scene.</source>
         <translation>Не удаётся подключиться к X-дисплею «%1» для отрисовки 3D-сцены.</translation>
     </message>
     <message>
-        <source>The X display "%1" has no OpenGL (GLX) support; cannot render the 3D scene.</source>
+        <source>The X display &quot;%1&quot; has no OpenGL (GLX) support; cannot render the 3D scene.</source>
         <translation>X-дисплей «%1» не поддерживает OpenGL (GLX); отрисовать 3D-сцену невозможно.</translation>
     </message>
     <message>
@@ -723,28 +724,28 @@
         <translation>Rhs,hj (рад)</translation>
     </message>
     <message>
-        <source>a' / C'ref (normalised)</source>
-        <translation>a' / C'эт (нормированная)</translation>
+        <source>a&apos; / C&apos;ref (normalised)</source>
+        <translation>a&apos; / C&apos;эт (нормированная)</translation>
     </message>
     <message>
-        <source>a' ref</source>
-        <translation>a' эталон</translation>
+        <source>a&apos; ref</source>
+        <translation>a&apos; эталон</translation>
     </message>
     <message>
-        <source>a' test</source>
-        <translation>a' испыт.</translation>
+        <source>a&apos; test</source>
+        <translation>a&apos; испыт.</translation>
     </message>
     <message>
-        <source>b' / C'ref (normalised)</source>
-        <translation>b' / C'эт (нормированная)</translation>
+        <source>b&apos; / C&apos;ref (normalised)</source>
+        <translation>b&apos; / C&apos;эт (нормированная)</translation>
     </message>
     <message>
-        <source>b' ref</source>
-        <translation>b' эталон</translation>
+        <source>b&apos; ref</source>
+        <translation>b&apos; эталон</translation>
     </message>
     <message>
-        <source>b' test</source>
-        <translation>b' испыт.</translation>
+        <source>b&apos; test</source>
+        <translation>b&apos; испыт.</translation>
     </message>
     <message>
         <source>complementary wavelength</source>
@@ -883,7 +884,7 @@
         <translation>допустимый диапазон</translation>
     </message>
     <message>
-        <source>article's declared/measured tables</source>
+        <source>article&apos;s declared/measured tables</source>
         <translation>заявленные и измеренные таблицы статьи</translation>
     </message>
     <message>
@@ -1391,7 +1392,7 @@
         <translation>оценщик / модель</translation>
     </message>
     <message>
-        <source>filter's gyro model</source>
+        <source>filter&apos;s gyro model</source>
         <translation>модель гироскопа в фильтре</translation>
     </message>
     <message>
@@ -1627,7 +1628,7 @@
         <translation>ступени</translation>
     </message>
     <message>
-        <source>time constant of the L step's tail, min</source>
+        <source>time constant of the L step&apos;s tail, min</source>
         <translation>постоянная времени хвоста ступеньки L, мин</translation>
     </message>
     <message>
@@ -1663,7 +1664,7 @@
         <translation>паровой поток</translation>
     </message>
     <message>
-        <source>by ± steps and the linearised model's eigenvalues</source>
+        <source>by ± steps and the linearised model&apos;s eigenvalues</source>
         <translation>по ± ступенькам и собственным числам линеаризованной модели</translation>
     </message>
     <message>
@@ -2126,7 +2127,7 @@
         <source>position at the end, m</source>
         <translation>ошибка положения в конце, м</translation>
     </message>
-<message>
+    <message>
         <source>Density increment against the heating rate</source>
         <translation>Приращение плотности в зависимости от скорости нагрева</translation>
     </message>
@@ -2302,7 +2303,7 @@
         <source>this run (simulated)</source>
         <translation>этот прогон (модель)</translation>
     </message>
-    </context>
+</context>
 <context>
     <name>main</name>
     <message>
@@ -2333,11 +2334,11 @@
         <translation>ряд %1, точка %2: значение y = %3 невозможно отобразить на логарифмической оси</translation>
     </message>
     <message>
-        <source>series %1 has colour '%2', expected #rrggbb</source>
+        <source>series %1 has colour &apos;%2&apos;, expected #rrggbb</source>
         <translation>ряд %1: цвет «%2», ожидается формат #rrggbb</translation>
     </message>
     <message>
-        <source>figure '%1': %2</source>
+        <source>figure &apos;%1&apos;: %2</source>
         <translation>рисунок «%1»: %2</translation>
     </message>
     <message>
@@ -2349,7 +2350,7 @@
         <translation>Для экспорта рисунков в изображения нужен QApplication (например, на платформе offscreen)</translation>
     </message>
     <message>
-        <source>Unknown figure format '%1' (expected png, svg, pdf or csv)</source>
+        <source>Unknown figure format &apos;%1&apos; (expected png, svg, pdf or csv)</source>
         <translation>Неизвестный формат рисунка «%1» (ожидается png, svg, pdf или csv)</translation>
     </message>
 </context>
@@ -2600,7 +2601,7 @@
         <translation>ошибка отрисовки</translation>
     </message>
     <message>
-        <source>unknown format '%1' (png, svg or pdf)</source>
+        <source>unknown format &apos;%1&apos; (png, svg or pdf)</source>
         <translation>неизвестный формат «%1» (png, svg или pdf)</translation>
     </message>
 </context>
@@ -2774,7 +2775,7 @@
         <translation>Для рисунков в отчёте нужен QApplication (например, на платформе offscreen)</translation>
     </message>
     <message>
-        <source>figure '%1': %2</source>
+        <source>figure &apos;%1&apos;: %2</source>
         <translation>рисунок «%1»: %2</translation>
     </message>
     <message>
@@ -2782,7 +2783,7 @@
         <translation>Рисунок %1.</translation>
     </message>
     <message>
-        <source>The image "%1" for the report is empty</source>
+        <source>The image &quot;%1&quot; for the report is empty</source>
         <translation>Изображение «%1» для отчёта пустое</translation>
     </message>
     <message>
