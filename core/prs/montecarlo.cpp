@@ -1,7 +1,7 @@
 #include "prs/montecarlo.h"
 
 #include "common/error.h"
-#include "prs/pending.h"
+#include "common/threads.h"
 
 #include <algorithm>
 #include <atomic>
@@ -176,8 +176,8 @@ std::vector<SampleResult> runSamples(const Study& study, const LoadModel& model,
             }
         }
     };
-    const int workers = std::min<int>(pending::resolveThreadCount(threads), static_cast<int>(std::max<std::size_t>(1, count)));
-    pending::runOnThreads(workers, work, [&] { stop.store(true); });
+    const int workers = std::min<int>(resolveThreadCount(threads), static_cast<int>(std::max<std::size_t>(1, count)));
+    runOnThreads(workers, work, [&] { stop.store(true); });
     progress.checkCancelled();
     if (cancelled.load())
         throw Cancelled();

@@ -1,7 +1,9 @@
 #include "prs/run.h"
 
 #include "common/error.h"
-#include "prs/pending.h"
+#include "common/limits.h"
+#include "common/text.h"
+#include "common/threads.h"
 #include "prs/scene.h"
 #include "prs/study.h"
 
@@ -150,10 +152,10 @@ void checkRunWork(const Study& study, const LoadModel& model, bool allowLarge)
 {
     const double contacts = static_cast<double>(model.rollers) * model.turns;
     const double perSample = 2.0 * contacts * (model.elastic ? 2000.0 : 700.0);
-    pending::checkWork(perSample * study.monteCarlo.samples, pending::kStepLimit, "monte_carlo.samples", "thread-contact evaluations",
+    checkWork(perSample * study.monteCarlo.samples, kStepLimit, "monte_carlo.samples", "thread-contact evaluations",
               allowLarge);
-    pending::checkWork(perSample * (2.0 * study.load.curvePoints + 2.0 * study.load.stiffnessLoads.size()), pending::kStepLimit,
-              "load.curve_points", "thread-contact evaluations", allowLarge);
+    checkWork(perSample * (2.0 * study.load.curvePoints + 2.0 * static_cast<double>(study.load.stiffnessLoads.size())),
+              kStepLimit, "load.curve_points", "thread-contact evaluations", allowLarge);
 }
 
 int optionThreads(const CommandInput& in, const Study& study)
@@ -163,9 +165,9 @@ int optionThreads(const CommandInput& in, const Study& study)
         return study.monteCarlo.threads;
     char* end = nullptr;
     const long value = std::strtol(it->second.c_str(), &end, 10);
-    if (it->second.empty() || *end != '\0' || value < 0 || value > pending::kMaxThreads)
-        throw InputError("--threads", "expected 0…" + std::to_string(pending::kMaxThreads) + ", found '" +
-                                          pending::clipForMessage(it->second) + "'");
+    if (it->second.empty() || *end != '\0' || value < 0 || value > kMaxThreads)
+        throw InputError("--threads", "expected 0…" + std::to_string(kMaxThreads) +
+                                          " (0 = all hardware threads), found '" + clipForMessage(it->second) + "'");
     return static_cast<int>(value);
 }
 
@@ -252,7 +254,7 @@ Domain domain()
         const Study study = parseStudy(in.study, in.path);
         const ContactSet contacts = solveContacts(study);
         const LoadModel model = makeLoadModel(study, contacts);
-        checkRunWork(study, model, false /* CommandInput::allowLarge arrives with #13 */);
+        checkRunWork(study, model, in.allowLarge);
         const auto total = static_cast<std::uint64_t>(study.monteCarlo.samples);
         const auto share = [&](int p) { return total * static_cast<std::uint64_t>(p) / static_cast<std::uint64_t>(parts); };
         const std::uint64_t first = share(part), end = share(part + 1);

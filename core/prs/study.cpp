@@ -2,7 +2,8 @@
 
 #include "common/error.h"
 #include "common/output.h"
-#include "prs/pending.h"
+#include "common/text.h"
+#include "common/threads.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -38,7 +39,7 @@ int readHand(const JsonField& part, int starts)
         return 1;
     if (hand == "left")
         return -1;
-    field.fail("expected \"right\" or \"left\", found \"" + hand + "\"");
+    field.fail("expected \"right\" or \"left\", found \"" + clipForMessage(hand) + "\"");
 }
 
 Part readPart(const JsonField& object, double pitch, int minStarts, const std::set<std::string>& extra)
@@ -48,12 +49,12 @@ Part readPart(const JsonField& object, double pitch, int minStarts, const std::s
     known.insert(extra.begin(), extra.end());
     rejectUnknownFields(object, known);
     Part part;
-    part.starts = static_cast<int>(pending::integerIn(object["starts"], minStarts, 100));
+    part.starts = static_cast<int>(object["starts"].integerIn(minStarts, 100));
     part.hand = readHand(object, part.starts);
-    part.pitchDiameter = pending::numberIn(object["pitch_diameter_mm"], 0.1, 10000.0);
-    part.crestDiameter = pending::numberIn(object["crest_diameter_mm"], 0.1, 10000.0);
-    part.rootDiameter = pending::numberIn(object["root_diameter_mm"], 0.1, 10000.0);
-    part.toothThickness = pending::numberInOr(object, "tooth_thickness_mm", 0.01 * pitch, 0.99 * pitch, 0.5 * pitch);
+    part.pitchDiameter = object["pitch_diameter_mm"].numberIn(0.1, 10000.0);
+    part.crestDiameter = object["crest_diameter_mm"].numberIn(0.1, 10000.0);
+    part.rootDiameter = object["root_diameter_mm"].numberIn(0.1, 10000.0);
+    part.toothThickness = object.numberInOr("tooth_thickness_mm", 0.01 * pitch, 0.99 * pitch, 0.5 * pitch);
     return part;
 }
 
@@ -212,14 +213,14 @@ T choice(const JsonField& field, const std::vector<std::pair<std::string, T>>& o
             return option;
         list += (list.empty() ? "\"" : ", \"") + name + "\"";
     }
-    field.fail("unknown value \"" + pending::clipForMessage(value) + "\" (expected " + list + ")");
+    field.fail("unknown value \"" + clipForMessage(value) + "\" (expected " + list + ")");
 }
 
 Tolerance readTolerance(const JsonField& object, double limit)
 {
     rejectUnknownFields(object, {"screw", "roller", "nut"});
-    return {pending::numberInOr(object, "screw", 0.0, limit, 0.0), pending::numberInOr(object, "roller", 0.0, limit, 0.0),
-            pending::numberInOr(object, "nut", 0.0, limit, 0.0)};
+    return {object.numberInOr("screw", 0.0, limit, 0.0), object.numberInOr("roller", 0.0, limit, 0.0),
+            object.numberInOr("nut", 0.0, limit, 0.0)};
 }
 
 } // namespace
@@ -237,46 +238,46 @@ Study parseStudy(const Json& json, const std::string& source)
                                             {"inverted", PrsType::Inverted},
                                             {"recirculating", PrsType::Recirculating},
                                             {"differential", PrsType::Differential}});
-    s.pitch = pending::numberIn(root["pitch_mm"], 0.05, 50.0);
-    s.halfAngle = 0.5 * pending::numberIn(root["profile_angle_deg"], 20.0, 140.0) * kDegree;
+    s.pitch = root["pitch_mm"].numberIn(0.05, 50.0);
+    s.halfAngle = 0.5 * root["profile_angle_deg"].numberIn(20.0, 140.0) * kDegree;
     s.screw = readPart(root["screw"], s.pitch, 0, {});
     s.nut = readPart(root["nut"], s.pitch, 0, {"outer_diameter_mm"});
     const JsonField rollers = root["rollers"];
     static_cast<Part&>(s.rollers) = readPart(rollers, s.pitch, 0, {"count", "flank", "profile_radius_mm"});
-    s.rollers.count = static_cast<int>(pending::integerIn(rollers["count"], 1, 64));
+    s.rollers.count = static_cast<int>(rollers["count"].integerIn(1, 64));
     s.rollers.flank = choice<FlankShape>(rollers["flank"], {{"arc", FlankShape::Arc}, {"straight", FlankShape::Straight}});
     if (s.rollers.flank == FlankShape::Arc)
-        s.rollers.profileRadius = pending::numberIn(rollers["profile_radius_mm"], 0.01, 10000.0);
+        s.rollers.profileRadius = rollers["profile_radius_mm"].numberIn(0.01, 10000.0);
     checkDiameters(root["screw"], s.screw, false);
     checkDiameters(root["nut"], s.nut, true);
     checkDiameters(rollers, s.rollers, false);
-    s.engagedLength = pending::numberIn(root["engaged_length_mm"], s.pitch, 2000.0 * s.pitch);
+    s.engagedLength = root["engaged_length_mm"].numberIn(s.pitch, 2000.0 * s.pitch);
 
     if (root.has("material"))
     {
         const JsonField material = root["material"];
         rejectUnknownFields(material, {"E_GPa", "poisson"});
-        s.material.E = pending::numberIn(material["E_GPa"], 1.0, 1500.0) * 1000.0;
-        s.material.nu = pending::numberIn(material["poisson"], 0.0, 0.49);
+        s.material.E = material["E_GPa"].numberIn(1.0, 1500.0) * 1000.0;
+        s.material.nu = material["poisson"].numberIn(0.0, 0.49);
     }
     else
         root["material"].fail("missing ({\"E_GPa\": 206, \"poisson\": 0.3} for steel)");
 
     const JsonField load = root["load"];
     rejectUnknownFields(load, {"axial_N", "stiffness_loads_N", "curve_points", "small_load_fraction"});
-    s.load.axial = pending::numberIn(load["axial_N"], 1e-3, 1e8);
+    s.load.axial = load["axial_N"].numberIn(1e-3, 1e8);
     if (load.has("stiffness_loads_N"))
     {
         const JsonField loads = load["stiffness_loads_N"];
         if (loads.size() > 50)
             loads.fail("expected at most 50 loads, found " + std::to_string(loads.size()));
         for (std::size_t k = 0; k < loads.size(); ++k)
-            s.load.stiffnessLoads.push_back(pending::numberIn(loads[k], 1e-3, 1e8));
+            s.load.stiffnessLoads.push_back(loads[k].numberIn(1e-3, 1e8));
     }
     else
         s.load.stiffnessLoads = {s.load.axial};
-    s.load.curvePoints = static_cast<int>(pending::integerInOr(load, "curve_points", 3, 201, 21));
-    s.load.smallLoadFraction = pending::numberInOr(load, "small_load_fraction", 1e-4, 0.5, 0.01);
+    s.load.curvePoints = static_cast<int>(load.integerInOr("curve_points", 3, 201, 21));
+    s.load.smallLoadFraction = load.numberInOr("small_load_fraction", 1e-4, 0.5, 0.01);
 
     if (root.has("model"))
     {
@@ -290,11 +291,11 @@ Study parseStudy(const Json& json, const std::string& source)
         if (model.has("nut_support"))
             s.model.nutSupport = choice<NutSupport>(
                 model["nut_support"], {{"same_end", NutSupport::SameEnd}, {"opposite_end", NutSupport::OppositeEnd}});
-        s.model.screwBoreDiameter = pending::numberInOr(model, "screw_bore_mm", 0.0, 0.9 * s.screw.rootDiameter, 0.0);
+        s.model.screwBoreDiameter = model.numberInOr("screw_bore_mm", 0.0, 0.9 * s.screw.rootDiameter, 0.0);
     }
     const JsonField nut = root["nut"];
     if (nut.has("outer_diameter_mm"))
-        s.model.nutOuterDiameter = pending::numberIn(nut["outer_diameter_mm"], s.nut.rootDiameter * 1.01, 20000.0);
+        s.model.nutOuterDiameter = nut["outer_diameter_mm"].numberIn(s.nut.rootDiameter * 1.01, 20000.0);
     else if (s.model.bodies == BodyModel::Elastic)
         nut["outer_diameter_mm"].fail("missing: the elastic model needs the nut's outer diameter for its axial compliance");
 
@@ -306,17 +307,17 @@ Study parseStudy(const Json& json, const std::string& source)
             s.tolerances.pitch = readTolerance(t["pitch_mm"], 0.25 * s.pitch);
         if (t.has("diameter_mm"))
             s.tolerances.diameter = readTolerance(t["diameter_mm"], 0.25 * s.pitch);
-        s.tolerances.sigmasPerTolerance = pending::numberInOr(t, "sigmas", 1.0, 10.0, 3.0);
+        s.tolerances.sigmasPerTolerance = t.numberInOr("sigmas", 1.0, 10.0, 3.0);
         s.tolerances.truncate = t.booleanOr("truncate", true);
     }
     if (root.has("monte_carlo"))
     {
         const JsonField mc = root["monte_carlo"];
         rejectUnknownFields(mc, {"samples", "seed", "threads", "histogram_bins"});
-        s.monteCarlo.samples = static_cast<int>(pending::integerInOr(mc, "samples", 0, 1000000, 0));
-        s.monteCarlo.seed = static_cast<unsigned long long>(pending::integerInOr(mc, "seed", 0, 9007199254740992LL, 1));
-        s.monteCarlo.threads = static_cast<int>(pending::integerInOr(mc, "threads", 0, pending::kMaxThreads, 0));
-        s.monteCarlo.histogramBins = static_cast<int>(pending::integerInOr(mc, "histogram_bins", 5, 200, 20));
+        s.monteCarlo.samples = static_cast<int>(mc.integerInOr("samples", 0, 1000000, 0));
+        s.monteCarlo.seed = static_cast<unsigned long long>(mc.integerInOr("seed", 0, 9007199254740992LL, 1));
+        s.monteCarlo.threads = static_cast<int>(mc.integerInOr("threads", 0, kMaxThreads, 0));
+        s.monteCarlo.histogramBins = static_cast<int>(mc.integerInOr("histogram_bins", 5, 200, 20));
     }
 
     checkFit(root, s);

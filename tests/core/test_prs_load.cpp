@@ -7,6 +7,7 @@
 #include "io/json.h"
 #include "prs/analysis.h"
 #include "prs/montecarlo.h"
+#include "prs/run.h"
 #include "prs/study.h"
 
 #include <gtest/gtest.h>
@@ -281,6 +282,49 @@ TEST(PrsStudy, BadGeometryNamesTheField)
     noOuter["nut"].erase("outer_diameter_mm");
     noOuter["model"]["bodies"] = "elastic";
     EXPECT_EQ(inputError(noOuter).rfind("bad.json: nut.outer_diameter_mm:", 0), 0u) << inputError(noOuter);
+}
+
+TEST(PrsStudy, OutOfRangeValuesAreEchoedWithTheRange)
+{
+    Json json = exampleJson("standard_published");
+    json["rollers"]["count"] = 2.5;
+    EXPECT_EQ(inputError(json), "bad.json: rollers.count: expected an integer in 1…64, found 2.5");
+    json["rollers"]["count"] = 65;
+    EXPECT_EQ(inputError(json), "bad.json: rollers.count: expected 1…64, found 65");
+    json = exampleJson("standard_published");
+    json["profile_angle_deg"] = 150;
+    EXPECT_EQ(inputError(json), "bad.json: profile_angle_deg: expected 20…140, found 150");
+    json = exampleJson("standard_published");
+    json["rollers"]["hand"] = std::string(500, 'x');
+    const std::string hand = inputError(json);
+    EXPECT_EQ(hand.rfind("bad.json: rollers.hand: expected \"right\" or \"left\", found \"xxx", 0), 0u) << hand;
+    EXPECT_LT(hand.size(), 200u) << hand;
+}
+
+TEST(PrsRun, WorkBeyondTheLimitIsRefusedUnlessAllowLarge)
+{
+    // 10⁶ samples × 5 rollers × 31 turns × two equilibria ≈ 2·10¹¹ contact evaluations.
+    Json json = exampleJson("standard_published");
+    json["monte_carlo"]["samples"] = 1000000;
+    const Domain prs = domain();
+    const Command& run = prs.commands.front();
+    CommandInput in{"big.json", json, {{"threads", "1"}}};
+    Progress progress;
+    try
+    {
+        run.runPart(in, 0, 1, progress);
+        ADD_FAILURE() << "a run of 10⁶ samples was not refused";
+    }
+    catch (const InputError& e)
+    {
+        const std::string message = e.what();
+        EXPECT_EQ(message.rfind("monte_carlo.samples: the run would need about", 0), 0u) << message;
+        EXPECT_NE(message.find("--allow-large"), std::string::npos) << message;
+    }
+    // Allowed, the run starts: a cancelled progress stops it at once.
+    in.allowLarge = true;
+    progress.cancel();
+    EXPECT_THROW(run.runPart(in, 0, 1, progress), Cancelled);
 }
 
 TEST(PrsStudy, EveryExampleRunsCleanly)
