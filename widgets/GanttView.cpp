@@ -672,34 +672,19 @@ void GanttView::contextMenuEvent(QContextMenuEvent* event)
 
 // ---- export ----------------------------------------------------------------------------
 
+PaintPicture GanttView::picture() const
+{
+    return [this](QPainter& painter, QSize layoutSize) { paint(painter, layoutSize, false); };
+}
+
 QImage GanttView::renderImage(QSize layoutSize, double devicePixelRatio) const
 {
-    if (!(devicePixelRatio > 0))
-        devicePixelRatio = 1.0;
-    if (layoutSize.isEmpty())
-        return {};
-    QImage image(qRound(layoutSize.width() * devicePixelRatio), qRound(layoutSize.height() * devicePixelRatio),
-                 QImage::Format_RGB32);
-    if (image.isNull())
-        return {};
-    QPainter painter(&image);
-    painter.scale(devicePixelRatio, devicePixelRatio);
-    paint(painter, layoutSize, false);
-    painter.end();
-    image.setDevicePixelRatio(devicePixelRatio);
-    return image;
+    return renderPicture(layoutSize, devicePixelRatio, picture());
 }
 
 bool GanttView::exportPng(const QString& path, QSize layoutSize, double scale, QString* error) const
 {
-    QImage image = renderImage(layoutSize, scale);
-    if (image.isNull())
-    {
-        if (error)
-            *error = tr("Cannot render a %1×%2 image").arg(layoutSize.width()).arg(layoutSize.height());
-        return false;
-    }
-    return writePngFile(std::move(image), scale, path, error);
+    return writePicturePng(path, layoutSize, scale, picture(), error);
 }
 
 QString GanttView::exportTitle() const
@@ -707,25 +692,14 @@ QString GanttView::exportTitle() const
     return charts_.empty() ? QString() : charts_.front().title;
 }
 
-bool GanttView::paintOn(QPaintDevice* device, QSize layoutSize) const
-{
-    QPainter painter;
-    if (!painter.begin(device))
-        return false;
-    paint(painter, layoutSize, false);
-    return painter.end();
-}
-
 bool GanttView::exportSvg(const QString& path, QSize layoutSize, QString* error) const
 {
-    return writeSvgFile(path, layoutSize, exportTitle(),
-                        [&](QPaintDevice* device) { return paintOn(device, layoutSize); }, error);
+    return writePictureSvg(path, layoutSize, exportTitle(), picture(), error);
 }
 
 bool GanttView::exportPdf(const QString& path, QSizeF size, PageUnit unit, QString* error) const
 {
-    return writePdfFile(path, pageSizeMm(size, unit), exportTitle(),
-                        [this](QPaintDevice* device, QSize layoutSize) { return paintOn(device, layoutSize); }, error);
+    return writePicturePdf(path, pageSizeMm(size, unit), exportTitle(), picture(), error);
 }
 
 bool GanttView::exportCsv(const QString& path, QString* error) const
@@ -745,14 +719,7 @@ bool GanttView::exportCsv(const QString& path, QString* error) const
 void GanttView::exportImageInteractively()
 {
     const QSize current = isVisible() && !size().isEmpty() ? size() : naturalSize(1200);
-    exportImageWithDialog(this, current, exportStem_,
-                          {[this](const QString& path, QSize layout, double scale, QString* error) {
-                               return exportPng(path, layout, scale, error);
-                           },
-                           [this](const QString& path, QSize layout, QString* error) { return exportSvg(path, layout, error); },
-                           [this](const QString& path, QSizeF page, PageUnit unit, QString* error) {
-                               return exportPdf(path, page, unit, error);
-                           }});
+    exportPictureWithDialog(this, current, exportStem_, exportTitle(), picture());
 }
 
 void GanttView::exportCsvInteractively()

@@ -147,8 +147,8 @@ private:
     struct Geometry;
     Geometry geometry(QSizeF size) const;
     void paint(class QPainter& painter, QSizeF size, bool interactive) const;
-    /// Paint the charts (not interactive) on an export device; false if it cannot be painted on.
-    bool paintOn(class QPaintDevice* device, QSize layoutSize) const;
+    /// The charts as exported (not interactive), for PaintExport.
+    PaintPicture picture() const;
     QString exportTitle() const;
     void updateHover(QPointF position);
     void setHover(int chart, int bar, QPointF position);

@@ -205,60 +205,29 @@ void HeatMapView::contextMenuEvent(QContextMenuEvent* event)
     menu.exec(event->globalPos());
 }
 
+PaintPicture HeatMapView::picture() const
+{
+    return [this](QPainter& painter, QSize layoutSize) { paint(painter, layoutSize); };
+}
+
 QImage HeatMapView::renderImage(QSize layoutSize, double devicePixelRatio) const
 {
-    if (!(devicePixelRatio > 0) || layoutSize.isEmpty())
-        return {};
-    QImage image(qRound(layoutSize.width() * devicePixelRatio), qRound(layoutSize.height() * devicePixelRatio),
-                 QImage::Format_RGB32);
-    if (image.isNull())
-        return {};
-    QPainter painter(&image);
-    painter.scale(devicePixelRatio, devicePixelRatio);
-    paint(painter, layoutSize);
-    painter.end();
-    image.setDevicePixelRatio(devicePixelRatio);
-    return image;
+    return renderPicture(layoutSize, devicePixelRatio, picture());
 }
 
 bool HeatMapView::exportPng(const QString& path, QSize layoutSize, double scale, QString* error) const
 {
-    QImage image = renderImage(layoutSize, scale);
-    if (image.isNull())
-    {
-        if (error)
-            *error = tr("Cannot render a %1×%2 image").arg(layoutSize.width()).arg(layoutSize.height());
-        return false;
-    }
-    return writePngFile(std::move(image), scale, path, error);
+    return writePicturePng(path, layoutSize, scale, picture(), error);
 }
 
 bool HeatMapView::exportSvg(const QString& path, QSize layoutSize, QString* error) const
 {
-    return writeSvgFile(
-        path, layoutSize, data_.title,
-        [&](QPaintDevice* device) {
-            QPainter painter;
-            if (!painter.begin(device))
-                return false;
-            paint(painter, layoutSize);
-            return painter.end();
-        },
-        error);
+    return writePictureSvg(path, layoutSize, data_.title, picture(), error);
 }
 
 bool HeatMapView::exportPdf(const QString& path, QSizeF sizeMm, QString* error) const
 {
-    return writePdfFile(
-        path, sizeMm, data_.title,
-        [this](QPaintDevice* device, QSize layoutSize) {
-            QPainter painter;
-            if (!painter.begin(device))
-                return false;
-            paint(painter, layoutSize);
-            return painter.end();
-        },
-        error);
+    return writePicturePdf(path, sizeMm, data_.title, picture(), error);
 }
 
 bool HeatMapView::exportCsv(const QString& path, QString* error) const
@@ -282,14 +251,7 @@ bool HeatMapView::exportCsv(const QString& path, QString* error) const
 
 void HeatMapView::exportImageInteractively()
 {
-    exportImageWithDialog(this, size(), QStringLiteral("heat_map"),
-                          {[this](const QString& path, QSize layout, double scale, QString* error) {
-                               return exportPng(path, layout, scale, error);
-                           },
-                           [this](const QString& path, QSize layout, QString* error) { return exportSvg(path, layout, error); },
-                           [this](const QString& path, QSizeF page, PageUnit unit, QString* error) {
-                               return exportPdf(path, pageSizeMm(page, unit), error);
-                           }});
+    exportPictureWithDialog(this, size(), QStringLiteral("heat_map"), data_.title, picture());
 }
 
 void HeatMapView::exportCsvInteractively()

@@ -9,6 +9,8 @@
 //   view.exportPng("loads.png", {900, 400});
 #pragma once
 
+#include "PaintExport.h"
+
 #include <QImage>
 #include <QSize>
 #include <QString>
@@ -69,6 +71,8 @@ private:
     struct Layout;
     Layout layoutFor(QSize size) const;
     void paint(QPainter& painter, QSize size) const;
+    /// The map as exported, for PaintExport.
+    PaintPicture picture() const;
 
     Data data_;
     double low_ = 0, high_ = 1;

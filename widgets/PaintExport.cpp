@@ -20,6 +20,7 @@
 #include <QMessageBox>
 #include <QPageLayout>
 #include <QPageSize>
+#include <QPainter>
 #include <QPdfWriter>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -148,6 +149,62 @@ bool writePdfFile(const QString& path, QSizeF pageMm, const QString& title,
         return false;
     }
     return true;
+}
+
+QImage renderPicture(QSize layoutSize, double devicePixelRatio, const PaintPicture& paint)
+{
+    if (!(devicePixelRatio > 0))
+        devicePixelRatio = 1.0;
+    if (layoutSize.isEmpty())
+        return {};
+    QImage image(qRound(layoutSize.width() * devicePixelRatio), qRound(layoutSize.height() * devicePixelRatio),
+                 QImage::Format_RGB32);
+    if (image.isNull())
+        return {};
+    QPainter painter(&image);
+    painter.scale(devicePixelRatio, devicePixelRatio);
+    paint(painter, layoutSize);
+    painter.end();
+    image.setDevicePixelRatio(devicePixelRatio);
+    return image;
+}
+
+bool writePicturePng(const QString& path, QSize layoutSize, double scale, const PaintPicture& paint, QString* error)
+{
+    QImage image = renderPicture(layoutSize, scale, paint);
+    if (image.isNull()) {
+        if (error)
+            *error = PlotView::tr("Cannot render a %1×%2 image").arg(layoutSize.width()).arg(layoutSize.height());
+        return false;
+    }
+    return writePngFile(std::move(image), scale, path, error);
+}
+
+namespace {
+/// `paint` on an export device (SVG generator, PDF writer); false if it cannot be painted on.
+bool paintOn(QPaintDevice* device, QSize layoutSize, const PaintPicture& paint)
+{
+    QPainter painter;
+    if (!painter.begin(device))
+        return false;
+    paint(painter, layoutSize);
+    return painter.end();
+}
+} // namespace
+
+bool writePictureSvg(const QString& path, QSize layoutSize, const QString& title, const PaintPicture& paint,
+                     QString* error)
+{
+    return writeSvgFile(
+        path, layoutSize, title, [&](QPaintDevice* device) { return paintOn(device, layoutSize, paint); }, error);
+}
+
+bool writePicturePdf(const QString& path, QSizeF pageMm, const QString& title, const PaintPicture& paint,
+                     QString* error)
+{
+    return writePdfFile(
+        path, pageMm, title, [&](QPaintDevice* device, QSize layoutSize) { return paintOn(device, layoutSize, paint); },
+        error);
 }
 
 namespace {
@@ -314,6 +371,21 @@ void exportImageWithDialog(QWidget* parent, QSize currentSize, const QString& st
         rememberExportDirectory(request->path);
     else
         QMessageBox::warning(parent, PlotView::tr("Export image"), error);
+}
+
+void exportPictureWithDialog(QWidget* parent, QSize currentSize, const QString& stem, const QString& title,
+                             const PaintPicture& paint)
+{
+    exportImageWithDialog(parent, currentSize, stem,
+                          {[&](const QString& path, QSize layout, double scale, QString* error) {
+                               return writePicturePng(path, layout, scale, paint, error);
+                           },
+                           [&](const QString& path, QSize layout, QString* error) {
+                               return writePictureSvg(path, layout, title, paint, error);
+                           },
+                           [&](const QString& path, QSizeF page, PageUnit unit, QString* error) {
+                               return writePicturePdf(path, pageSizeMm(page, unit), title, paint, error);
+                           }});
 }
 
 void exportCsvWithDialog(QWidget* parent, const QString& title, const QString& stem,

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Painting a widget's picture into image and vector files, shared by every view that
-// exports what it draws (PlotView, GanttView): one PNG writer, one SVG writer, one PDF
-// writer, the common export dialog, and the pixel-sized fonts and palette of all plots.
+// exports what it draws (PlotView, GanttView, HeatMapView): one PNG writer, one SVG writer,
+// one PDF writer, the common export dialog, and the pixel-sized fonts and palette of all
+// plots. A view that draws itself with a QPainter at any layout size passes that drawing
+// as a PaintPicture and gets its image and all three exports from here.
 //
 // Sizes: a "layout size" is in logical pixels of 1/96 inch; fonts are pixel-sized, so a
 // picture looks the same on screen, in a PNG, an SVG or a PDF of the same layout size.
@@ -18,6 +20,7 @@
 #include <array>
 #include <functional>
 
+class QPainter;
 class QPaintDevice;
 class QWidget;
 
@@ -62,10 +65,31 @@ struct ImageWriters
     std::function<bool(const QString& path, QSizeF size, PageUnit unit, QString* error)> pdf;
 };
 
+/// A view's whole picture drawn at `layoutSize` (logical pixels), as for an export: no
+/// hover marks, nothing that depends on the widget being shown.
+using PaintPicture = std::function<void(QPainter& painter, QSize layoutSize)>;
+
+/// `paint` rendered into an RGB32 image of layoutSize × devicePixelRatio pixels, tagged
+/// with that ratio (a ratio ≤ 0 counts as 1); a null image if the size is empty or the
+/// image cannot be allocated.
+QImage renderPicture(QSize layoutSize, double devicePixelRatio, const PaintPicture& paint);
+/// PNG of the picture at `scale` × layoutSize pixels; "Cannot render a W×H image" if it is
+/// too large to allocate.
+bool writePicturePng(const QString& path, QSize layoutSize, double scale, const PaintPicture& paint,
+                     QString* error = nullptr);
+bool writePictureSvg(const QString& path, QSize layoutSize, const QString& title, const PaintPicture& paint,
+                     QString* error = nullptr);
+bool writePicturePdf(const QString& path, QSizeF pageMm, const QString& title, const PaintPicture& paint,
+                     QString* error = nullptr);
+
 /// The export dialog (file, format, size in px or mm, PNG resolution; a size is the
 /// picture's physical size, px are 1/96 inch), then the writer of the chosen format.
 /// Failures are shown in a message box; the folder is remembered for the next export.
 void exportImageWithDialog(QWidget* parent, QSize currentSize, const QString& stem, const ImageWriters& writers);
+
+/// The export dialog for a picture: writePicturePng/Svg/Pdf of the chosen format.
+void exportPictureWithDialog(QWidget* parent, QSize currentSize, const QString& stem, const QString& title,
+                             const PaintPicture& paint);
 
 /// A save dialog for `stem`.csv, then `write`; failures are shown in a message box.
 void exportCsvWithDialog(QWidget* parent, const QString& title, const QString& stem,

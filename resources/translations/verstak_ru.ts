@@ -2272,10 +2272,6 @@
         <translation>Экспорт полос в CSV…</translation>
     </message>
     <message>
-        <source>Cannot render a %1×%2 image</source>
-        <translation>Не удалось отрисовать изображение %1×%2</translation>
-    </message>
-    <message>
         <source>Export bars as CSV</source>
         <translation>Экспорт полос в CSV</translation>
     </message>
@@ -2297,10 +2293,6 @@
     <message>
         <source>Export values as CSV…</source>
         <translation>Экспорт значений в CSV…</translation>
-    </message>
-    <message>
-        <source>Cannot render a %1×%2 image</source>
-        <translation>Не удаётся построить изображение %1×%2</translation>
     </message>
     <message>
         <source>Export values as CSV</source>

@@ -24,6 +24,7 @@ target_link_libraries(test_historian PRIVATE Qt6::Sql)
 target_compile_definitions(test_historian PRIVATE HISTORIAN_WRITER="$<TARGET_FILE:historian_writer>")
 add_dependencies(test_historian historian_writer)
 verstak_widget_test(test_ganttview test_ganttview.cpp)
+verstak_widget_test(test_heatmapview test_heatmapview.cpp)
 
 # The image checker renders scenes registered by every scenes_*.cpp here (plots, VTK views).
 if(NOT TARGET verstak_image_check)
