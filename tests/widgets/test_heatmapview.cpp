@@ -6,6 +6,7 @@
 #include "HeatMapView.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -99,22 +100,31 @@ private slots:
         QCOMPARE(view.data().values.size(), std::size_t(6)); // unchanged
     }
 
-    void exportsContainTheMap()
+    void pngHasTheScaledSizeAndItsResolution()
     {
         HeatMapView view;
         view.setData(twoByThree());
-        QTemporaryDir dir;
-        QVERIFY(dir.isValid());
         QString error;
-
-        const QString png = dir.filePath(QStringLiteral("m.png"));
+        const QString png = dir_.filePath(QStringLiteral("m.png"));
         QVERIFY2(view.exportPng(png, {600, 300}, 2.0, &error), qPrintable(error));
         const QImage image(png);
         QCOMPARE(image.size(), QSize(1200, 600));
         QCOMPARE(image.dotsPerMeterX(), qRound(96.0 * 2.0 / 25.4 * 1000.0)); // 192 dpi
         QVERIFY(near(image.pixel(cellCentre(1, 1) * 2), qRgb(0xd7, 0x30, 0x27)));
+        // A picture too large to allocate and a folder that does not exist: errors, no file.
+        QVERIFY(!view.exportPng(dir_.filePath(QStringLiteral("huge.png")), {100000, 100000}, 4.0, &error));
+        QCOMPARE(error, QStringLiteral("Cannot render a 100000×100000 image"));
+        QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("huge.png"))));
+        QVERIFY(!view.exportPng(dir_.filePath(QStringLiteral("missing/dir/m.png")), {600, 300}, 1.0, &error));
+        QVERIFY(error.contains(QStringLiteral("missing/dir/m.png")));
+    }
 
-        const QString svg = dir.filePath(QStringLiteral("m.svg"));
+    void vectorAndCsvExportsHoldTheMap()
+    {
+        HeatMapView view;
+        view.setData(twoByThree());
+        QString error;
+        const QString svg = dir_.filePath(QStringLiteral("m.svg"));
         QVERIFY2(view.exportSvg(svg, {600, 300}, &error), qPrintable(error));
         const QByteArray svgText = readAll(svg);
         QVERIFY(svgText.contains("width=\"600\" height=\"300\""));
@@ -122,23 +132,19 @@ private slots:
         for (const char* label : {"roller", "turn", ">A<", ">B<"})
             QVERIFY2(svgText.contains(label), label);
 
-        const QString pdf = dir.filePath(QStringLiteral("m.pdf"));
+        const QString pdf = dir_.filePath(QStringLiteral("m.pdf"));
         QVERIFY2(view.exportPdf(pdf, {150, 75}, &error), qPrintable(error));
-        const QByteArray pdfBytes = readAll(pdf);
-        QVERIFY(pdfBytes.startsWith("%PDF-"));
-        QVERIFY(pdfBytes.size() > 1000);
+        QVERIFY(readAll(pdf).startsWith("%PDF-"));
+        QVERIFY(QFileInfo(pdf).size() > 1000);
 
-        const QString csv = dir.filePath(QStringLiteral("m.csv"));
+        const QString csv = dir_.filePath(QStringLiteral("m.csv"));
         QVERIFY2(view.exportCsv(csv, &error), qPrintable(error));
         const QStringList lines = QString::fromUtf8(readAll(csv)).split(QStringLiteral("\r\n"), Qt::SkipEmptyParts);
         QCOMPARE(lines, QStringList({QStringLiteral("roller,1,2,3"), QStringLiteral("A,0,1,2"), QStringLiteral("B,3,4,")}));
-
-        // A picture too large to allocate and a folder that does not exist: errors, no file.
-        QVERIFY(!view.exportPng(dir.filePath(QStringLiteral("huge.png")), {100000, 100000}, 4.0, &error));
-        QCOMPARE(error, QStringLiteral("Cannot render a 100000×100000 image"));
-        QVERIFY(!view.exportPng(dir.filePath(QStringLiteral("missing/dir/m.png")), {600, 300}, 1.0, &error));
-        QVERIFY(error.contains(QStringLiteral("missing/dir/m.png")));
     }
+
+private:
+    QTemporaryDir dir_;
 };
 
 QTEST_MAIN(TestHeatMapView)
