@@ -143,9 +143,18 @@ QWidget* PrsWorkspace::buildResults()
     loads->addWidget(screwMap_);
     loads->addWidget(nutMap_);
     loads->addWidget(loadPlots);
-    loads->setStretchFactor(0, 1);
-    loads->setStretchFactor(1, 1);
-    loads->setStretchFactor(2, 2);
+    // Five rows of a heat map read well in a fifth of the page each; the plots below (one
+    // line per roller and side, with their legend) get the rest, and any extra height. The
+    // sizes are proportions: QSplitter scales them to the page when it is first laid out.
+    loads->setChildrenCollapsible(false);
+    loads->setSizes({240, 240, 520});
+    loads->setStretchFactor(0, 0);
+    loads->setStretchFactor(1, 0);
+    loads->setStretchFactor(2, 1);
+    loadPlots->setChildrenCollapsible(false);
+    loadPlots->setSizes({1, 1}); // halves: both titles fit at the tab's usual width
+    loadPlots->setStretchFactor(0, 1);
+    loadPlots->setStretchFactor(1, 1);
     tabs_->addTab(loads, tr("Loads"));
 
     auto* stiffness = new QSplitter(Qt::Horizontal, tabs_);

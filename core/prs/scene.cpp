@@ -203,14 +203,17 @@ Scene3D threadScene(const Analysis& analysis, const SceneOptions& options)
     }
     scene.meshes.front().valueTitle = "axial clearance to the mating flank, mm";
 
-    // Loaded contacts of every roller and turn: points coloured by load, normals, ellipses.
+    // Loaded contacts of every roller and turn: small points coloured by load, normals, and
+    // the contact ellipses as outlines, so that the clearance colour of the flanks under
+    // them stays readable (filled ellipses and full-size markers covered just that patch).
     ScalarPoints3D points;
     points.title = "axial load per thread contact, N";
     points.colorMap = "green-red";
     points.labelsShown = false;
     Polyline3D normals{"contact normals", {}, "#202830", 1.0};
+    Polyline3D ellipses{"contact ellipses ×" + formatNumber(options.ellipseScale, 3), {}, "#6a3d9a", 0.6};
     const double nan = kNoValue;
-    bool firstEllipse = true;
+    constexpr int kEllipseSegments = 32;
     for (const Body body : {Body::Screw, Body::Nut})
         for (const int facing : {-1, 1})
         {
@@ -239,23 +242,23 @@ Scene3D threadScene(const Analysis& analysis, const SceneOptions& options)
                     normals.points.push_back({at.x(), at.y(), at.z()});
                     normals.points.push_back({tip.x(), tip.y(), tip.z()});
                     normals.points.push_back({nan, nan, nan});
-                    Ellipsoid3D e;
-                    e.name = firstEllipse ? "contact ellipses ×" + formatNumber(options.ellipseScale, 3) : "";
-                    firstEllipse = false;
-                    e.center = {at.x(), at.y(), at.z()};
                     const Vec3 a = options.ellipseScale * h.a * direction(c.majorAxis);
                     const Vec3 b = options.ellipseScale * h.b * direction(minor);
-                    const Vec3 t = 0.02 * options.ellipseScale * h.b * direction(c.normal);
-                    e.semiAxes = {{{a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}, {t.x(), t.y(), t.z()}}};
-                    e.color = "#e04f39";
-                    e.opacity = 0.8;
-                    scene.ellipsoids.push_back(e);
+                    for (int k = 0; k <= kEllipseSegments; ++k)
+                    {
+                        const double t = 2.0 * kPi * k / kEllipseSegments;
+                        const Vec3 q = at + std::cos(t) * a + std::sin(t) * b;
+                        ellipses.points.push_back({q.x(), q.y(), q.z()});
+                    }
+                    ellipses.points.push_back({nan, nan, nan});
                 }
         }
     if (!points.points.empty())
         scene.scalarPoints.push_back(std::move(points));
     if (!normals.points.empty())
         scene.polylines.push_back(std::move(normals));
+    if (!ellipses.points.empty())
+        scene.polylines.push_back(std::move(ellipses));
     return scene;
 }
 

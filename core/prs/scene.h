@@ -1,6 +1,7 @@
 // 3D view of a PRS: the thread surfaces of screw, rollers and nut as helicoid meshes, the
-// loaded contact points with their normals and (magnified) contact ellipses, and the
-// flanks coloured by their axial clearance to the mating flank.
+// loaded contact points (small markers) with their normals and the outlines of the
+// (magnified) contact ellipses, and the flanks coloured by their axial clearance to the
+// mating flank, readable through the outlines.
 #pragma once
 
 #include "common/output.h"

@@ -17,6 +17,7 @@
 #include <QFile>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QSplitter>
 #include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -103,7 +104,13 @@ void TestPrsWorkspace::publishedExampleRunsAndShowsTheThreads()
     // One marker per loaded contact: 5 rollers × 31 turns on the screw and on the nut.
     QCOMPARE(scene.scalarPoints.size(), std::size_t(1));
     QCOMPARE(scene.scalarPoints.front().points.size(), std::size_t(2 * 5 * 31));
-    QCOMPARE(scene.ellipsoids.size(), std::size_t(2 * 5 * 31));
+    // The contact ellipses are outlines (one closed ring each), so the flank's clearance
+    // colour under them stays visible.
+    QVERIFY(scene.ellipsoids.empty());
+    QCOMPARE(scene.polylines.size(), std::size_t(2));
+    const auto& rings = scene.polylines[1].points;
+    QCOMPARE(std::count_if(rings.begin(), rings.end(), [](const auto& p) { return !std::isfinite(p[0]); }),
+             std::ptrdiff_t(2 * 5 * 31));
 
     // The section in the plane of the axes cuts every mesh: fewer triangles drawn.
     const vtkIdType before = sizes[0];
@@ -120,6 +127,18 @@ void TestPrsWorkspace::publishedExampleRunsAndShowsTheThreads()
             sum += v;
         QVERIFY(std::abs(sum - 5467.0) < 1e-6);
     }
+    // The Loads page: each heat map readable (its five rows), the line plots below not
+    // squeezed to a strip: they get the largest share of the height.
+    workspace.tabs()->setCurrentIndex(2);
+    auto* loads = qobject_cast<QSplitter*>(workspace.tabs()->currentWidget());
+    QVERIFY(loads);
+    QTRY_VERIFY(loads->isVisible());
+    const QList<int> heights = loads->sizes();
+    QCOMPARE(heights.size(), 3);
+    const int total = heights[0] + heights[1] + heights[2];
+    QVERIFY2(heights[0] >= 160 && heights[1] >= 160, qPrintable(QStringLiteral("%1 %2").arg(heights[0]).arg(heights[1])));
+    QVERIFY2(heights[2] > 0.4 * total, qPrintable(QStringLiteral("%1 of %2").arg(heights[2]).arg(total)));
+    workspace.tabs()->setCurrentIndex(0);
     QVERIFY(workspace.plot(QStringLiteral("force_displacement"))->figure().series.size() >= 4);
     QVERIFY(!workspace.plot(QStringLiteral("mc_stiffness"))->figure().series.empty());
 
