@@ -577,7 +577,8 @@ void addScalarPoints(vtkRenderer* renderer, const verstak::ScalarPoints3D& set, 
         const std::string label = i < set.labels.size() ? set.labels[i] : std::string();
         // Smaller than plain markers: these usually sit inside ellipsoids or on other geometry.
         vtkActor* actor = addMarker(renderer, set.labelsShown ? label : std::string(), set.points[i],
-                                    sceneDiagonal * 0.6, dpiScale, mappedColor(table, value));
+                                    sceneDiagonal * 0.6 * std::clamp(set.markerScale, 0.05, 4.0), dpiScale,
+                                    mappedColor(table, value));
         if (pickable)
             pickable->push_back({actor, label});
     }

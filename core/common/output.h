@@ -54,6 +54,9 @@ struct ScalarPoints3D
     std::vector<double> values;                ///< one per point; non-finite = no value (drawn grey)
     std::string colorMap = "green-red";        ///< "green-red" (small = green), "red-green" or "viridis"
     bool labelsShown = true;                   ///< false: labels only reported when picked (dense sets)
+    /// Marker radius relative to the default one: smaller for dense sets that sit on
+    /// coloured surfaces, so that the surface's colour stays readable around them.
+    double markerScale = 1.0;
 };
 
 /// A filled, translucent ellipsoid (e.g. an error ellipsoid): its centre and its three

@@ -210,6 +210,7 @@ Scene3D threadScene(const Analysis& analysis, const SceneOptions& options)
     points.title = "axial load per thread contact, N";
     points.colorMap = "green-red";
     points.labelsShown = false;
+    points.markerScale = options.markerScale;
     Polyline3D normals{"contact normals", {}, "#202830", 1.0};
     Polyline3D ellipses{"contact ellipses ×" + formatNumber(options.ellipseScale, 3), {}, "#6a3d9a", 0.6};
     const double nan = kNoValue;

@@ -16,6 +16,7 @@ struct SceneOptions
 {
     int turnsShown = 0;            ///< engaged turns drawn (0 = all)
     double ellipseScale = 5.0;     ///< contact ellipses drawn this many times their size
+    double markerScale = 0.4;      ///< contact markers this size of the default (ScalarPoints3D::markerScale)
     double clearanceCap = 0.1;     ///< mm: flank points farther from their mate are not coloured
     bool cutNut = true;            ///< cut the nut open towards the default camera
 };

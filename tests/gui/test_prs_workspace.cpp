@@ -111,6 +111,7 @@ void TestPrsWorkspace::publishedExampleRunsAndShowsTheThreads()
     const auto& rings = scene.polylines[1].points;
     QCOMPARE(std::count_if(rings.begin(), rings.end(), [](const auto& p) { return !std::isfinite(p[0]); }),
              std::ptrdiff_t(2 * 5 * 31));
+    QVERIFY(scene.scalarPoints.front().markerScale < 0.5); // small: the flank colour shows around them
 
     // The section in the plane of the axes cuts every mesh: fewer triangles drawn.
     const vtkIdType before = sizes[0];

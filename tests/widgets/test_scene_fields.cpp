@@ -3,7 +3,7 @@
 // The Scene3D fields beyond polylines and markers, on a real GL context: scalar points
 // take their colour map's colours and a colour bar, a scalar grid draws one cell per
 // finite node, an ellipsoid spans its semi-axes, glyphs and points can be picked by a
-// click in a VtkView. Needs an X display (ctest: xcb under xvfb-run).
+// click in a VtkView, a set's markerScale sizes its spheres. Needs an X display (ctest: xcb under xvfb-run).
 #include "SceneRenderer.h"
 #include "VtkView.h"
 
@@ -173,6 +173,42 @@ private slots:
         // Something other than background is drawn.
         const QImage image = view->grabImage();
         QVERIFY(!image.isNull());
+    }
+
+    void markerScaleSetsTheSphereSize()
+    {
+        // Two sets of one point each in the same scene: the second's spheres are a quarter
+        // the size of the first's (same tessellation, so the bounds scale exactly).
+        verstak::Scene3D scene;
+        scene.id = "marker_scale";
+        for (const double scale : {1.0, 0.25})
+        {
+            verstak::ScalarPoints3D set;
+            set.title = scale == 1.0 ? "default" : "small";
+            set.points = {{{scale == 1.0 ? 0.0 : 10.0, 0, 0}}};
+            set.values = {1.0};
+            set.markerScale = scale;
+            scene.scalarPoints.push_back(set);
+        }
+        QMainWindow window;
+        auto* view = new VtkView(&window);
+        window.setCentralWidget(view);
+        window.resize(480, 360);
+        view->setScene(scene);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QTRY_VERIFY_WITH_TIMEOUT(view->renderedFrameCount() > 0, 10000);
+        double widths[2] = {0, 0};
+        vtkActorCollection* actors = view->renderer()->GetActors();
+        actors->InitTraversal();
+        while (vtkActor* actor = actors->GetNextActor())
+        {
+            const double* b = actor->GetBounds();
+            if (b[1] - b[0] < 5.0) // the spheres, not the cube axes
+                widths[(b[0] + b[1]) / 2 > 5.0 ? 1 : 0] = b[1] - b[0];
+        }
+        QVERIFY(widths[0] > 0);
+        QVERIFY2(std::abs(widths[1] / widths[0] - 0.25) < 1e-9, qPrintable(QString::number(widths[1] / widths[0])));
     }
 };
 
