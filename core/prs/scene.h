@@ -1,6 +1,7 @@
 // 3D view of a PRS: the thread surfaces of screw, rollers and nut as helicoid meshes, the
-// loaded contact points with their normals and (magnified) contact ellipses, and the
-// flanks coloured by their axial clearance to the mating flank.
+// loaded contact points (small markers) with their normals and the outlines of the
+// (magnified) contact ellipses, and the flanks coloured by their axial clearance to the
+// mating flank, readable through the outlines.
 #pragma once
 
 #include "common/output.h"
@@ -15,6 +16,7 @@ struct SceneOptions
 {
     int turnsShown = 0;            ///< engaged turns drawn (0 = all)
     double ellipseScale = 5.0;     ///< contact ellipses drawn this many times their size
+    double markerScale = 0.4;      ///< contact markers this size of the default (ScalarPoints3D::markerScale)
     double clearanceCap = 0.1;     ///< mm: flank points farther from their mate are not coloured
     bool cutNut = true;            ///< cut the nut open towards the default camera
 };
