@@ -13,10 +13,16 @@
 // LAPACK (Fortran) routines. The trailing size_t arguments are the hidden lengths of the
 // CHARACTER arguments that gfortran-built LAPACK expects.
 extern "C" {
-using LapackSelect2 = int (*)(const double* realPart, const double* imagPart);
-void dgees_(const char* jobvs, const char* sort, LapackSelect2 select, const int* n, double* a, const int* lda,
-            int* sdim, double* wr, double* wi, double* vs, const int* ldvs, double* work, const int* lwork,
-            int* bwork, int* info, std::size_t jobvsLength, std::size_t sortLength);
+void dlahqr_(const int* wantt, const int* wantz, const int* n, const int* ilo, const int* ihi, double* h,
+             const int* ldh, double* wr, double* wi, const int* iloz, const int* ihiz, double* z, const int* ldz,
+             int* info);
+void dhseqr_(const char* job, const char* compz, const int* n, const int* ilo, const int* ihi, double* h,
+             const int* ldh, double* wr, double* wi, double* z, const int* ldz, double* work, const int* lwork,
+             int* info, std::size_t jobLength, std::size_t compzLength);
+void dtrsen_(const char* job, const char* compq, const int* select, const int* n, double* t, const int* ldt,
+             double* q, const int* ldq, double* wr, double* wi, int* m, double* s, double* sep, double* work,
+             const int* lwork, int* iwork, const int* liwork, int* info, std::size_t jobLength,
+             std::size_t compqLength);
 void dtrsyl_(const char* trana, const char* tranb, const int* isgn, const int* m, const int* n, const double* a,
              const int* lda, const double* b, const int* ldb, double* c, const int* ldc, double* scale, int* info,
              std::size_t tranaLength, std::size_t tranbLength);
@@ -39,9 +45,14 @@ using Eigen::VectorXd;
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
-extern "C" int selectOpenLeftHalfPlane(const double* realPart, const double* /*imagPart*/)
+/// Per-thread LAPACK scratch space, grown to the largest size seen and reused, so that
+/// repeated solves (SDRE solves one CARE per evaluation) allocate nothing for it.
+double* lapackWork(std::size_t size)
 {
-    return *realPart < 0.0 ? 1 : 0;
+    thread_local std::vector<double> buffer;
+    if (buffer.size() < size)
+        buffer.resize(size);
+    return buffer.data();
 }
 
 std::string sizeText(const MatrixXd& m)
@@ -63,8 +74,8 @@ std::string complexText(double re, double im)
     return number(re) + (im < 0 ? " − " : " + ") + number(std::abs(im)) + "i";
 }
 
-/// Real Schur form M = U T Uᵀ from dgees, optionally with the open-left-half-plane
-/// eigenvalues ordered first.
+/// Real Schur form M = U T Uᵀ, optionally with the open-left-half-plane eigenvalues
+/// ordered first.
 struct RealSchur
 {
     MatrixXd T;
@@ -72,34 +83,74 @@ struct RealSchur
     VectorXd realParts;
     VectorXd imagParts;
     int selectedCount = 0;  ///< eigenvalues with Re < 0 moved to the leading block (if ordered)
-    int info = 0;
+    bool reorderingFailed = false;  ///< dtrsen could not swap, or the swaps moved eigenvalues across Re = 0
 };
 
+/// The steps of LAPACK dgees, chosen for the sizes a CARE has here (N = 2n ≤ a few hundred)
+/// with Debian's reference BLAS: Eigen's Hessenberg reduction and accumulation (vectorised
+/// Householder updates, 3× faster than the unblocked dgehd2/dorg2r that dgehrd/dorghr run
+/// below N = 128), the double-shift QR dlahqr (1.5× faster than dhseqr's multishift dlaqr0,
+/// which dhseqr picks above N = 75, on reference BLAS), dhseqr only if dlahqr does not
+/// converge, and dtrsen for the reordering. dgees' permutation step is left out (the
+/// Hamiltonian is balanced by its caller) and so is its overflow scaling (inputs are finite
+/// and the balanced Hamiltonian is far from overflow).
 RealSchur realSchur(const MatrixXd& M, bool orderStableFirst)
 {
     const int n = static_cast<int>(M.rows());
     RealSchur s;
-    s.T = M;
-    s.U.resize(n, n);
     s.realParts.resize(n);
     s.imagParts.resize(n);
-    std::vector<int> bwork(static_cast<std::size_t>(n));
-    const char jobvs = 'V';
-    const char sort = orderStableFirst ? 'S' : 'N';
-    const int lda = std::max(1, n);
-    int lwork = -1;
-    double workSize = 0.0;
-    dgees_(&jobvs, &sort, selectOpenLeftHalfPlane, &n, s.T.data(), &lda, &s.selectedCount, s.realParts.data(),
-           s.imagParts.data(), s.U.data(), &lda, &workSize, &lwork, bwork.data(), &s.info, 1, 1);
-    lwork = std::max(static_cast<int>(workSize), 3 * n);
-    std::vector<double> work(static_cast<std::size_t>(std::max(1, lwork)));
-    dgees_(&jobvs, &sort, selectOpenLeftHalfPlane, &n, s.T.data(), &lda, &s.selectedCount, s.realParts.data(),
-           s.imagParts.data(), s.U.data(), &lda, work.data(), &lwork, bwork.data(), &s.info, 1, 1);
-    if (s.info < 0)
-        throw NumericError("internal error: dgees argument " + std::to_string(-s.info) + " is invalid");
-    if (s.info > 0 && s.info <= n)
-        throw NumericError("the QR algorithm (LAPACK dgees) failed to converge on a " + std::to_string(n) + "×" +
+    const Eigen::HessenbergDecomposition<MatrixXd> hessenberg(M);
+    s.T = hessenberg.matrixH();
+    s.U = hessenberg.matrixQ();
+    const int one = 1;
+    const int ld = std::max(1, n);
+    const int wantAll = 1;
+    int info = 0;
+    dlahqr_(&wantAll, &wantAll, &n, &one, &n, s.T.data(), &ld, s.realParts.data(), s.imagParts.data(), &one, &n,
+            s.U.data(), &ld, &info);
+    if (info > 0) {
+        // dhseqr's own fallback for this case: start again with the multishift code.
+        s.T = hessenberg.matrixH();
+        s.U = hessenberg.matrixQ();
+        const char schurForm = 'S';
+        const char accumulate = 'V';
+        int lwork = -1;
+        double workSize = 0.0;
+        dhseqr_(&schurForm, &accumulate, &n, &one, &n, s.T.data(), &ld, s.realParts.data(), s.imagParts.data(),
+                s.U.data(), &ld, &workSize, &lwork, &info, 1, 1);
+        lwork = std::max(static_cast<int>(workSize), n);
+        dhseqr_(&schurForm, &accumulate, &n, &one, &n, s.T.data(), &ld, s.realParts.data(), s.imagParts.data(),
+                s.U.data(), &ld, lapackWork(static_cast<std::size_t>(lwork)), &lwork, &info, 1, 1);
+    }
+    if (info < 0)
+        throw NumericError("internal error: LAPACK Schur argument " + std::to_string(-info) + " is invalid");
+    if (info > 0)
+        throw NumericError("the QR algorithm (LAPACK dhseqr) failed to converge on a " + std::to_string(n) + "×" +
                            std::to_string(n) + " matrix");
+    if (!orderStableFirst)
+        return s;
+
+    std::vector<int> select(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k)
+        select[static_cast<std::size_t>(k)] = s.realParts(k) < 0.0 ? 1 : 0;
+    const char noConditionNumbers = 'N';
+    const char updateVectors = 'V';
+    const int lwork = std::max(1, n);  // JOB = 'N' needs N; IWORK is not referenced
+    int liwork = 1;
+    int iwork = 0;
+    double conditionUnused = 0.0;
+    double separationUnused = 0.0;
+    dtrsen_(&noConditionNumbers, &updateVectors, select.data(), &n, s.T.data(), &ld, s.U.data(), &ld,
+            s.realParts.data(), s.imagParts.data(), &s.selectedCount, &conditionUnused, &separationUnused,
+            lapackWork(static_cast<std::size_t>(lwork)), &lwork, &iwork, &liwork, &info, 1, 1);
+    if (info < 0)
+        throw NumericError("internal error: dtrsen argument " + std::to_string(-info) + " is invalid");
+    // As dgees does (its INFO = N+1, N+2): a failed swap, or swaps whose rounding moved an
+    // eigenvalue across Re = 0, leave a leading block that is not the stable one.
+    s.reorderingFailed = info > 0;
+    for (int k = 0; k < n && !s.reorderingFailed; ++k)
+        s.reorderingFailed = (s.realParts(k) < 0.0) != (k < s.selectedCount);
     return s;
 }
 
@@ -232,13 +283,13 @@ VectorXd eigenvalueReciprocalConditions(const MatrixXd& T)
     MatrixXd left(n, n);
     MatrixXd right(n, n);
     std::vector<int> select(static_cast<std::size_t>(n), 0);  // not referenced for HOWMNY = 'A'
-    std::vector<double> work(static_cast<std::size_t>(3 * n));
+    double* work = lapackWork(static_cast<std::size_t>(3 * n));
     int columns = 0;
     int info = 0;
     const char both = 'B';
     const char all = 'A';
-    dtrevc_(&both, &all, select.data(), &n, T.data(), &n, left.data(), &n, right.data(), &n, &n, &columns,
-            work.data(), &info, 1, 1);
+    dtrevc_(&both, &all, select.data(), &n, T.data(), &n, left.data(), &n, right.data(), &n, &n, &columns, work,
+            &info, 1, 1);
     // On a (never expected) LAPACK failure fall back to s = 1, i.e. the plain rounding test.
     VectorXd reciprocal = VectorXd::Ones(n);
     if (info != 0)
@@ -248,7 +299,7 @@ VectorXd eigenvalueReciprocalConditions(const MatrixXd& T)
     double separation = 0.0;
     std::vector<int> iwork(1);
     dtrsna_(&eigenvaluesOnly, &all, select.data(), &n, T.data(), &n, left.data(), &n, right.data(), &n,
-            reciprocal.data(), &separation, &n, &columns, work.data(), &ldwork, iwork.data(), &info, 1, 1);
+            reciprocal.data(), &separation, &n, &columns, work, &ldwork, iwork.data(), &info, 1, 1);
     if (info != 0)
         reciprocal.setOnes();
     return reciprocal;
@@ -362,7 +413,7 @@ CareSolution solveCare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, 
                                       number(hamiltonianNorm) + ")"
                                 : std::string()) +
                            indefiniteQNote(Qs));
-    if (schur.info == 2 * n + 2)
+    if (schur.reorderingFailed)
         throw NumericError("no stabilising solution: reordering the Hamiltonian Schur form changed eigenvalues "
                            "close to the imaginary axis (the problem is too ill-conditioned)");
     if (schur.selectedCount != n)
@@ -387,9 +438,14 @@ CareSolution solveCare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, 
     // ---- Newton–Kleinman refinement in the correction form ----------------------------
     // With Ac = A − G X, the residual of X + Δ is Res(X) + Acᵀ Δ + Δ Ac − Δ G Δ, so each step
     // solves the Lyapunov equation Acᵀ Δ + Δ Ac + Res(X) = 0 for a small correction Δ.
+    // A step costs an n×n Schur form, about a quarter of a solve at n ≤ 5 and a tenth at
+    // n = 50, so it is taken only when the Schur solution's residual is not already well
+    // under the 1e-12 that callers rely on; once started, it goes on to rounding level.
+    constexpr double kRefineAbove = 2.5e-13;
     CareSolution solution;
     constexpr int kMaxRefinementSteps = 10;
-    for (int step = 0; step < kMaxRefinementSteps && residual.absolute > 0.0; ++step) {
+    const bool refine = residual.relative > kRefineAbove;
+    for (int step = 0; refine && step < kMaxRefinementSteps && residual.absolute > 0.0; ++step) {
         const RealSchur closedLoop = realSchur(A - G * X, false);
         if (closedLoop.realParts.maxCoeff() >= 0.0)
             break;  // not stabilising: Newton's theory (and its Lyapunov solve) does not apply
