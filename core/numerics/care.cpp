@@ -371,15 +371,17 @@ CareSolution solveCare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, 
     const MatrixXd G = W * W.transpose();
 
     // ---- Hamiltonian, balanced ------------------------------------------------------------
-    MatrixXd H(2 * n, 2 * n);
-    H << A, -G, -Qs, -A.transpose();
-    const VectorXd d = symplecticBalancing(H);
-    const VectorXd dInverse = d.cwiseInverse();
-    const MatrixXd Ab = dInverse.asDiagonal() * A * d.asDiagonal();
-    const MatrixXd Gb = dInverse.asDiagonal() * G * dInverse.asDiagonal();
-    const MatrixXd Qb = d.asDiagonal() * Qs * d.asDiagonal();
     MatrixXd Hb(2 * n, 2 * n);
-    Hb << Ab, -Gb, -Qb, -Ab.transpose();
+    Hb << A, -G, -Qs, -A.transpose();
+    const VectorXd d = symplecticBalancing(Hb);
+    const VectorXd dInverse = d.cwiseInverse();
+    // diag(D⁻¹, D) H diag(D, D⁻¹) = [D⁻¹AD, −D⁻¹GD⁻¹; −DQD, −(D⁻¹AD)ᵀ], in place; skipped when
+    // the balancing found nothing to scale (d = 1), as for most well-scaled problems.
+    if ((d.array() != 1.0).any()) {
+        VectorXd similarity(2 * n);
+        similarity << d, dInverse;
+        Hb = similarity.cwiseInverse().asDiagonal() * Hb * similarity.asDiagonal();
+    }
 
     // ---- ordered Schur form: the leading n Schur vectors span the stable subspace ----------
     const RealSchur schur = realSchur(Hb, true);
