@@ -178,7 +178,8 @@ private slots:
     void markerScaleSetsTheSphereSize()
     {
         // Two sets of one point each in the same scene: the second's spheres are a quarter
-        // the size of the first's (same tessellation, so the bounds scale exactly).
+        // the size of the first's (same tessellation, so the bounds scale; VTK keeps the points
+        // in float, hence the 1e-5 tolerance).
         verstak::Scene3D scene;
         scene.id = "marker_scale";
         for (const double scale : {1.0, 0.25})
@@ -208,7 +209,7 @@ private slots:
                 widths[(b[0] + b[1]) / 2 > 5.0 ? 1 : 0] = b[1] - b[0];
         }
         QVERIFY(widths[0] > 0);
-        QVERIFY2(std::abs(widths[1] / widths[0] - 0.25) < 1e-9, qPrintable(QString::number(widths[1] / widths[0])));
+        QVERIFY2(std::abs(widths[1] / widths[0] - 0.25) < 1e-5, qPrintable(QString::number(widths[1] / widths[0])));
     }
 };
 
