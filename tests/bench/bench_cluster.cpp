@@ -146,7 +146,8 @@ int main(int argc, char** argv)
             in.study = json;
             in.options = {{"threads", "1"}};
             Progress progress;
-            const Command* search = findCommand(domain(), "search-layout");
+            const Domain cluster = domain(); // findCommand points into it: keep it alive
+            const Command* search = findCommand(cluster, "search-layout");
             start = std::chrono::steady_clock::now();
             const RunOutput out = search->run(in, progress);
             const double wall = secondsSince(start);
