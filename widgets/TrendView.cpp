@@ -33,8 +33,9 @@ QString hms(double seconds)
         .arg(whole % 60, 2, 10, QLatin1Char('0'));
 }
 
-// Linear interpolation in a sorted container; NaN outside [first, last] key.
-double interpolate(const QCPGraphDataContainer& data, double t)
+// Linear interpolation in a sorted container (or the earlier sample, for a held value);
+// NaN outside [first, last] key.
+double interpolate(const QCPGraphDataContainer& data, double t, bool held)
 {
     if (data.isEmpty() || t < data.constBegin()->key || t > (data.constEnd() - 1)->key)
         return std::numeric_limits<double>::quiet_NaN();
@@ -44,6 +45,8 @@ double interpolate(const QCPGraphDataContainer& data, double t)
     if (after->key == t || after == data.constBegin())
         return after->value;
     auto before = after - 1;
+    if (held)
+        return before->value;
     const double span = after->key - before->key;
     return span > 0 ? before->value + (after->value - before->value) * (t - before->key) / span : after->value;
 }
@@ -162,6 +165,10 @@ void TrendView::createGraphs(Pen& pen, const QSharedPointer<QCPGraphDataContaine
     pen.history->setAdaptiveSampling(true);
     pen.history->setSelectable(QCP::stNone);
     pen.history->removeFromLegend();
+    if (pen.spec.held) {
+        pen.graph->setLineStyle(QCPGraph::lsStepLeft);
+        pen.history->setLineStyle(QCPGraph::lsStepLeft);
+    }
     pen.historyFrom = pen.historyTo = std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -477,8 +484,8 @@ int TrendView::historySamples(int pen) const { return pens_.at(std::size_t(pen))
 double TrendView::valueAt(int index, double t) const
 {
     const Pen& pen = pens_.at(std::size_t(index));
-    const double inMemory = interpolate(*pen.graph->data(), t);
-    return std::isnan(inMemory) ? interpolate(*pen.history->data(), t) : inMemory;
+    const double inMemory = interpolate(*pen.graph->data(), t, pen.spec.held);
+    return std::isnan(inMemory) ? interpolate(*pen.history->data(), t, pen.spec.held) : inMemory;
 }
 
 void TrendView::setCursorTime(double time)

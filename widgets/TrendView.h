@@ -55,6 +55,9 @@ struct TrendPen
     QColor color;        ///< invalid = next palette colour
     double lowLimit = std::numeric_limits<double>::quiet_NaN();  ///< dashed line; NaN = none
     double highLimit = std::numeric_limits<double>::quiet_NaN();
+    /// A discrete value (a state, a mode) held until the next sample: drawn as steps and
+    /// read at the cursor without interpolating between samples.
+    bool held = false;
 };
 
 class TrendView : public PlotView

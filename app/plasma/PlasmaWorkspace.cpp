@@ -548,7 +548,9 @@ void PlasmaWorkspace::onLiveReady()
     }
     features_->addPen(pen(QStringLiteral("PL-RMS"), tr("RMS in band"), QStringLiteral("mA")));
     features_->addPen(pen(QStringLiteral("PL-CENTROID"), tr("centroid / 10 kHz"), QString()));
-    stateTrend_->addPen(pen(QStringLiteral("PL-STATE"), tr("state"), QString()));
+    verstak::TrendPen state = pen(QStringLiteral("PL-STATE"), tr("state"), QString());
+    state.held = true; // a state holds until the next record's decision
+    stateTrend_->addPen(state);
     // The state axis names the states (the index is what is archived and exported).
     auto stateTicks = QSharedPointer<QCPAxisTickerText>::create();
     stateTicks->addTick(-1, stateText(-1));

@@ -180,6 +180,25 @@ private slots:
         QVERIFY(std::isnan(trend.valueAt(line, 500.0)));
     }
 
+    void heldPenIsReadAndDrawnAsSteps()
+    {
+        TrendView trend;
+        TrendPen state = makePen("PL-STATE", "");
+        state.held = true;
+        const int held = trend.addPen(state);
+        const int linear = trend.addPen(makePen("FC-103", "kmol/h"));
+        for (int i = 0; i <= 10; ++i) {
+            trend.append(held, i, i % 3);
+            trend.append(linear, i, i % 3);
+        }
+        trend.flushPending();
+        // Between the samples at 4 (state 1) and 5 (state 2) the held pen stays at 1.
+        QCOMPARE(trend.valueAt(held, 4.75), 1.0);
+        QCOMPARE(trend.valueAt(linear, 4.75), 1.75);
+        QCOMPARE(trend.valueAt(held, 5.0), 2.0);
+        QCOMPARE(trend.customPlot()->graph(0)->lineStyle(), QCPGraph::lsStepLeft);
+    }
+
     void scrollingBackFetchesHistory()
     {
         TrendView trend;
