@@ -208,7 +208,8 @@ TEST(PlasmaDetection, FindsEveryScriptedStateChangeWithinOneRecord)
         const double limit = time + study.acquisition.transition_s + study.records.period_s;
         bool found = false;
         for (const StateEvent& e : r.events)
-            if (e.time_s >= time - study.records.period_s && e.time_s <= limit && r.stateNames[std::size_t(e.to)] == state)
+            if (e.time_s >= time - study.records.period_s && e.time_s <= limit && e.to >= 0 && // -1: unknown
+                r.stateNames[std::size_t(e.to)] == state)
                 found = true;
         EXPECT_TRUE(found) << state << " at " << time << " s";
     }
@@ -225,7 +226,8 @@ TEST(PlasmaDetection, FindsEveryScriptedStateChangeWithinOneRecord)
         if (straddles)
             continue;
         ++inside;
-        EXPECT_EQ(r.stateNames[std::size_t(o.decision.state)], o.scripted) << "record at " << o.features.start_s << " s";
+        const std::string detected = o.decision.state >= 0 ? r.stateNames[std::size_t(o.decision.state)] : "unknown";
+        EXPECT_EQ(detected, o.scripted) << "record at " << o.features.start_s << " s";
     }
     EXPECT_GE(inside, 20);
     for (const RecordOutcome& o : r.records)
