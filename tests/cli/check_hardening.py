@@ -24,8 +24,13 @@ DOMAINS = {
     "column": "resources/studies/column/article.json",
 }
 BAD_INPUT, RUN_FAILED, USAGE, CANCELLED = 65, 70, 64, 130
+# AddressSanitizer reserves terabytes of shadow address space at start-up, so an address-
+# space limit kills a sanitized CLI before main(); scripts/sanitize sets ASAN_OPTIONS, and
+# there the memory bound is left to the RSS check, with room for ASan's shadow memory and
+# quarantine (the normal build keeps both bounds at their tight values).
+SANITIZED = "ASAN_OPTIONS" in os.environ
 # Peak resident memory any refusal may take (a normal start of the CLI is ~150 MB).
-REFUSAL_RSS_MB = 400
+REFUSAL_RSS_MB = 1200 if SANITIZED else 400
 ADDRESS_SPACE_LIMIT = 8 << 30
 
 
@@ -34,7 +39,8 @@ def fail(message):
 
 
 def limit_address_space():
-    resource.setrlimit(resource.RLIMIT_AS, (ADDRESS_SPACE_LIMIT, ADDRESS_SPACE_LIMIT))
+    if not SANITIZED:
+        resource.setrlimit(resource.RLIMIT_AS, (ADDRESS_SPACE_LIMIT, ADDRESS_SPACE_LIMIT))
 
 
 class Result:
@@ -292,6 +298,10 @@ def case_threads(cli, src, work):
     os.makedirs(work, exist_ok=True)
     article = os.path.join(src, "resources/studies/cluster/article.json")
     limit = 1_000_000 * 1024  # ulimit -v 1000000: 200 thread stacks of 8 MiB do not fit
+
+    if SANITIZED:
+        print("note: no address-space limit under AddressSanitizer; the thread cap is checked by the normal build")
+        return
 
     def small_address_space():
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
