@@ -71,16 +71,15 @@ FuzzyTermsEditor::FuzzyTermsEditor(QWidget* parent) : QWidget(parent)
     connect(remove, &QPushButton::clicked, this, &FuzzyTermsEditor::removeTerm);
     // Queued: the table must not be refilled (by the workspace's showStudy) inside its own
     // itemChanged.
-    connect(ranges_, &QTableWidget::itemChanged, this, [this] {
-        const auto variables = read();
-        QMetaObject::invokeMethod(this, [this, variables] { emit edited(variables, tr("Edit fuzzy range")); },
-                                  Qt::QueuedConnection);
-    });
-    connect(terms_, &QTableWidget::itemChanged, this, [this] {
-        const auto variables = read();
-        QMetaObject::invokeMethod(this, [this, variables] { emit edited(variables, tr("Edit fuzzy term")); },
-                                  Qt::QueuedConnection);
-    });
+    auto emitOnChange = [this](QTableWidget* table, const QString& description) {
+        connect(table, &QTableWidget::itemChanged, this, [this, description] {
+            const auto variables = read();
+            QMetaObject::invokeMethod(this, [this, variables, description] { emit edited(variables, description); },
+                                      Qt::QueuedConnection);
+        });
+    };
+    emitOnChange(ranges_, tr("Edit fuzzy range"));
+    emitOnChange(terms_, tr("Edit fuzzy term"));
 }
 
 void FuzzyTermsEditor::setVariables(const std::vector<FuzzyVariable>& variables)
@@ -154,11 +153,13 @@ void FuzzyTermsEditor::removeTerm()
         return;
     std::vector<FuzzyVariable> variables = shown_;
     const std::size_t v = std::size_t(variableOfRow(row));
-    int first = 0;
+    if (v >= variables.size())
+        return;
+    int first = 0; // the variable's first row: rows list the terms variable by variable
     for (std::size_t i = 0; i < v; ++i)
         first += int(variables[i].terms.size());
     const int index = row - first;
-    if (v >= variables.size() || index < 0 || std::size_t(index) >= variables[v].terms.size())
+    if (index < 0 || std::size_t(index) >= variables[v].terms.size())
         return;
     variables[v].terms.erase(variables[v].terms.begin() + index);
     emit edited(variables, tr("Remove fuzzy term"));
