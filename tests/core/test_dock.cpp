@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch_folder.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -439,7 +441,7 @@ TEST(DockRun, StudiesProduceTheResultFields)
 
 TEST(DockInput, MeasuredAnglesFromACsvFileNextToTheStudy)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("dock_test_" + std::to_string(::getpid()));
+    const auto dir = verstak::test::scratchFolder() / "angles_csv";
     std::filesystem::create_directories(dir);
     Json json = studyJson("network.json");
     const std::string csv = json["measured_angles"]["csv"].get<std::string>();

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch_folder.h"
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -38,9 +40,7 @@ std::string inputError(Body&& body)
 
 std::filesystem::path scratch(const std::string& name)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("verstak-hardening-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return dir / name;
+    return verstak::test::scratchPath(name);
 }
 
 } // namespace

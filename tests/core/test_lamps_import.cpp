@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch_folder.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -191,7 +193,7 @@ TEST(LampsImport, ErrorsNameFileAndLine)
 
 TEST(LampsImport, FileRoundTripGivesTheSameCri)
 {
-    const auto path = std::filesystem::temp_directory_path() / "verstak_lamps_f7.txt";
+    const auto path = verstak::test::scratchPath("f7.txt");
     {
         std::ofstream out(path);
         out << "Title: F7\n" << f2Text(" ", true).size() << "\n"; // a metadata line that is a lone number

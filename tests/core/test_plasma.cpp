@@ -14,6 +14,8 @@
 #include "common/progress.h"
 
 #include <gtest/gtest.h>
+
+#include "scratch_folder.h"
 #include <hdf5.h>
 
 #include <cmath>
@@ -30,9 +32,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 std::string tempPath(const std::string& name)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("verstak-plasma-test-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
+    return verstak::test::scratchPath(name).string();
 }
 
 Json exampleJson()

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch_folder.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +31,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 std::filesystem::path scratch(const std::string& name)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("verstak_plasma_frames_" + name + "_" + std::to_string(::getpid()));
+    const auto dir = verstak::test::scratchFolder() / ("frames_" + name);
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

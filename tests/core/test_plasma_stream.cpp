@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scratch_folder.h"
+
 #include <algorithm>
 #include <csignal>
 #include <chrono>
@@ -33,9 +35,7 @@ Study example()
 
 std::string tempPath(const std::string& name)
 {
-    const auto dir = std::filesystem::temp_directory_path() / ("verstak-plasma-stream-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
+    return verstak::test::scratchPath(name).string();
 }
 
 } // namespace
