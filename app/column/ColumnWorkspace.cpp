@@ -158,7 +158,7 @@ ColumnWorkspace::ColumnWorkspace(QWidget* parent)
     splitter->setStretchFactor(0, 0);
     splitter->setStretchFactor(1, 1);
     splitter->setStretchFactor(2, 0);
-    splitter->setSizes({400, 900, 330});
+    splitter->setSizes({440, 860, 330});
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(splitter);
@@ -414,7 +414,10 @@ QWidget* ColumnWorkspace::buildEditor()
     // Regulation limits.
     auto* limitsPage = new QWidget(tabs);
     auto* limitsLayout = new QVBoxLayout(limitsPage);
-    limitsLayout->addWidget(new QLabel(tr("Regulation band per tag (empty = open side); outside it is a violation and an alarm."), limitsPage));
+    // Wrapped: one unbroken line made the whole editor wider than its panel.
+    auto* limitsHint = new QLabel(tr("Regulation band per tag (empty = open side); outside it is a violation and an alarm."), limitsPage);
+    limitsHint->setWordWrap(true);
+    limitsLayout->addWidget(limitsHint);
     limits_ = makeTable(limitsPage, {tr("Tag"), tr("Low"), tr("High")});
     limitsLayout->addWidget(limits_, 1);
     auto* limitButtons = new QHBoxLayout;

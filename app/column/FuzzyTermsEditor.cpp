@@ -4,6 +4,7 @@
 #include "TableWidgets.h"
 
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -58,6 +59,11 @@ FuzzyTermsEditor::FuzzyTermsEditor(QWidget* parent) : QWidget(parent)
     terms_ = verstak::makeTable(this, {tr("Variable"), tr("Term"), tr("Shape"), tr("Points")});
     terms_->setObjectName(QStringLiteral("fuzzyTerms"));
     terms_->setMinimumHeight(180);
+    // Fit the editor panel's width: no column pushed out of sight behind a scroll bar.
+    ranges_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    for (int column : {0, 1, 2})
+        terms_->horizontalHeader()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
+    terms_->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
     layout->addWidget(terms_, 1);
     auto* buttons = new QHBoxLayout;
     auto* add = new QPushButton(tr("Add term"), this);

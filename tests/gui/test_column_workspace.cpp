@@ -25,6 +25,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -369,6 +370,14 @@ private slots:
         QVERIFY(editor);
         auto* validation = column->findChild<QLabel*>(QStringLiteral("validation"));
         QVERIFY(validation);
+        if (const QByteArray shot = qgetenv("VERSTAK_SCREENSHOT_TERMS"); !shot.isEmpty()) {
+            // The P4 terms page in front (README): its QTabWidget is the stack's parent.
+            auto* pages = qobject_cast<QTabWidget*>(editor->parentWidget()->parentWidget());
+            QVERIFY(pages);
+            pages->setCurrentWidget(editor);
+            QTest::qWait(300);
+            QVERIFY(window.grab().save(QString::fromLocal8Bit(shot)));
+        }
         const verstak::Json original = column->study();
         QTableWidget* terms = editor->terms();
         // The Xd "ok" triangle (row 1 of the default terms).
