@@ -50,3 +50,8 @@ target_link_libraries(verstak-cli PRIVATE verstak_widgets verstak_warnings MPI::
 # The C API from C++: keep OpenMPI's deprecated C++ bindings (libmpi_cxx) out.
 target_compile_definitions(verstak-cli PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 vtk_module_autoinit(TARGETS verstak-cli MODULES ${VTK_LIBRARIES})
+if(VERSTAK_SANITIZE)
+  # Modules stay mapped until exit so that LeakSanitizer can name them (keep_modules.c).
+  target_sources(verstak-cli PRIVATE ${CMAKE_SOURCE_DIR}/tests/sanitize/keep_modules.c)
+  target_link_options(verstak-cli PRIVATE -Wl,--export-dynamic-symbol=dlclose)
+endif()
