@@ -44,7 +44,8 @@ endif()
 add_library(verstak_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports a false -Wrestrict inside <bits/char_traits.h> for plain
 # std::string concatenation at -O2 (GCC bug 105329), which is not about our code.
-target_compile_options(verstak_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+# -Wshadow=local is GCC's spelling; clang (scripts/fuzz) would warn that it does not know it.
+target_compile_options(verstak_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
                        $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
                        $<$<BOOL:${VERSTAK_WERROR}>:-Werror>)
 
