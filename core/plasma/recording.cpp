@@ -1,6 +1,7 @@
 #include "plasma/recording.h"
 
 #include "common/error.h"
+#include "common/output.h"
 
 #include <hdf5.h>
 
@@ -443,8 +444,10 @@ Recording::Recording(const std::string& path) : path_(path)
         if (format != kFormat)
             throw InputError(path, "format: expected \"" + std::string(kFormat) + "\", found \"" + format.substr(0, 60) + "\"");
         const double version = readNumberAttribute(file_, "version", path);
-        if (version < 1 || version > kVersion)
-            throw InputError(path, "version " + std::to_string(int(version)) + " is not supported (1…" + std::to_string(kVersion) + ")");
+        // Compared so that NaN fails too, and printed as a double: a damaged file's 3.4e38
+        // does not fit an int (scripts/fuzz found that cast).
+        if (!(version >= 1 && version <= kVersion && version == std::floor(version)))
+            throw InputError(path, "version " + formatNumber(version) + " is not supported (1…" + std::to_string(kVersion) + ")");
         header_.studyJson = readStringAttribute(file_, "study", path);
         header_.stateNames = jsonStrings(readStringAttribute(file_, "state_names", path), path, "state_names");
         header_.featureNames = jsonStrings(readStringAttribute(file_, "feature_names", path), path, "feature_names");
@@ -473,15 +476,20 @@ Recording::Recording(const std::string& path) : path_(path)
         s.sample_rate_hz = readNumberAttribute(signal_, "sample_rate_hz", where);
         if (!(s.sample_rate_hz >= 1 && s.sample_rate_hz <= 100e6))
             throw InputError(where, "sample_rate_hz: expected 1…1e8");
-        s.adc_bits = int(readNumberAttribute(signal_, "adc_bits", where));
-        if (s.adc_bits < 2 || s.adc_bits > 32)
-            throw InputError(where, "adc_bits: expected 2…32");
+        // Each number is range-checked as a double before any cast (NaN fails the check).
+        const double adcBits = readNumberAttribute(signal_, "adc_bits", where);
+        if (!(adcBits >= 2 && adcBits <= 32 && adcBits == std::floor(adcBits)))
+            throw InputError(where, "adc_bits: expected a whole number 2…32, found " + formatNumber(adcBits));
+        s.adc_bits = int(adcBits);
         s.volts_per_count = readNumberAttribute(signal_, "volts_per_count", where);
         s.shunt_ohm = readNumberAttribute(signal_, "shunt_ohm", where);
-        if (!(s.volts_per_count > 0) || !(s.shunt_ohm > 0))
-            throw InputError(where, "volts_per_count and shunt_ohm must be above 0");
+        if (!(s.volts_per_count > 0 && std::isfinite(s.volts_per_count)) || !(s.shunt_ohm > 0 && std::isfinite(s.shunt_ohm)))
+            throw InputError(where, "volts_per_count and shunt_ohm must be finite and above 0");
         s.source = readStringAttribute(signal_, "source", where);
-        header_.chunkSamples = std::size_t(readNumberAttribute(file_, "chunk_samples", path));
+        const double chunkSamples = readNumberAttribute(file_, "chunk_samples", path);
+        if (!(chunkSamples >= 0 && chunkSamples <= 1e12))
+            throw InputError(path, "chunk_samples: expected 0…1e12, found " + formatNumber(chunkSamples));
+        header_.chunkSamples = std::size_t(chunkSamples);
     } catch (...) {
         if (signal_ >= 0)
             H5Dclose(signal_);
