@@ -8,9 +8,9 @@
 // batch (mean, standard deviation, coverage interval). The §7.9.4 stopping rule is applied
 // to batches 0, 1, 2, … in order as they complete, so it stops at the same batch h for
 // any number of threads; batches beyond h that other threads had started are dropped.
-// Summaries: batch moments merged (Chan et al.) and the coverage interval's two order
-// statistics selected in one pass over the final sample (a threshold and nth_element on
-// the few values that pass it).
+// Summaries: batch moments merged (Chan et al.) and the coverage interval's order
+// statistics selected over the final sample (a branch-free threshold scan and nth_element
+// on the few values that pass it), the six (axis, end) selections spread over the threads.
 #include "dock/analysis.h"
 
 #include "common/error.h"
@@ -18,12 +18,14 @@
 #include "numerics/random.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -77,70 +79,52 @@ std::pair<std::size_t, std::size_t> coverageRanks(std::size_t values, double cov
     return {static_cast<std::size_t>(r - 1), static_cast<std::size_t>(std::min(M - 1, r + q - 1))};
 }
 
-/// The `keep` first values in `Before` order of those offered (finite), for one order
-/// statistic: they collect in a buffer that is cut back to `keep` by nth_element whenever
-/// it doubles; only values before the threshold (the keep-th so far) can still matter.
+/// The keep-th value (1-based) in `Before` order of the values in `parts` (each of `size`
+/// values): one pass that keeps, chunk by chunk, the values before a threshold — the
+/// keep-th of those kept so far, updated when the buffer is cut back to `keep` by
+/// nth_element — written without a branch per value so that the scan runs at memory speed.
+/// A value equal to the threshold can be left out: `keep` values at most as far are kept.
+/// Order statistics are values, so the answer does not depend on the order of the parts.
 template <typename Before>
-class Tail
+double orderStatistic(const std::vector<const double*>& parts, std::size_t size, std::size_t keep)
 {
-public:
-    /// `last` is the extreme that comes after every finite value (+∞ for std::less).
-    Tail(std::size_t keep, double last) : keep_(keep), threshold_(last) { buffer_.reserve(2 * keep_ + 64); }
-    /// The threshold a value must be before to be offered.
-    double threshold() const { return threshold_; }
-    void add(double v)
-    {
-        buffer_.push_back(v);
-        if (buffer_.size() >= 2 * keep_ + 64)
-            cut();
-    }
-    /// The keep-th value in `Before` order (1-based).
-    double value()
-    {
-        cut();
-        return threshold_;
-    }
-
-private:
-    void cut()
-    {
-        std::nth_element(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(keep_ - 1), buffer_.end(),
-                         Before());
-        buffer_.resize(keep_);
-        threshold_ = buffer_[keep_ - 1];
-    }
-    std::size_t keep_;
-    double threshold_;
-    std::vector<double> buffer_;
-};
+    constexpr std::size_t kChunk = 256;
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    const Before before;
+    double threshold = before(0.0, kInfinity) ? kInfinity : -kInfinity; // after every finite value
+    std::vector<double> buffer(2 * keep + kChunk);
+    std::size_t kept = 0;
+    auto cut = [&] {
+        std::nth_element(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(keep - 1),
+                         buffer.begin() + static_cast<std::ptrdiff_t>(kept), before);
+        kept = keep;
+        threshold = buffer[keep - 1];
+    };
+    for (const double* part : parts)
+        for (std::size_t offset = 0; offset < size; offset += kChunk)
+        {
+            const std::size_t end = std::min(size, offset + kChunk);
+            double* out = buffer.data();
+            for (std::size_t i = offset; i < end; ++i)
+            {
+                const double v = part[i];
+                out[kept] = v;
+                kept += before(v, threshold) ? 1 : 0;
+            }
+            if (kept >= 2 * keep)
+                cut();
+        }
+    cut();
+    return threshold;
+}
 
 /// The order statistics y_(low) and y_(high) (0-based ranks) of the values in `parts`
-/// (each of `size` values, together M) in one pass that compares each value with the two
-/// thresholds. Order statistics are unique values, so the answer does not depend on the
-/// order of the parts.
+/// (each of `size` values, together M).
 std::pair<double, double> orderStatistics(const std::vector<const double*>& parts, std::size_t size,
                                           std::size_t low, std::size_t high)
 {
-    constexpr double kInfinity = std::numeric_limits<double>::infinity();
-    Tail<std::less<double>> smallest(low + 1, kInfinity);
-    Tail<std::greater<double>> largest(parts.size() * size - high, -kInfinity);
-    double below = smallest.threshold(), above = largest.threshold();
-    for (const double* part : parts)
-        for (std::size_t i = 0; i < size; ++i)
-        {
-            const double v = part[i];
-            if (v < below)
-            {
-                smallest.add(v);
-                below = smallest.threshold();
-            }
-            if (v > above)
-            {
-                largest.add(v);
-                above = largest.threshold();
-            }
-        }
-    return {smallest.value(), largest.value()};
+    return {orderStatistic<std::less<double>>(parts, size, low + 1),
+            orderStatistic<std::greater<double>>(parts, size, parts.size() * size - high)};
 }
 
 double spreadOfMeans(const std::vector<double>& values)
@@ -206,13 +190,13 @@ public:
                                                                       : Draw{Draw::Uniform, s.limit});
     }
 
-    /// Trials [h·M, (h+1)·M) as three arrays (x, then y, then z), and their summary.
-    BatchSummary run(std::size_t h, std::vector<double>& values) const
+    /// Trials [h·M, (h+1)·M) as three arrays (x, then y, then z) in `values` (3M doubles),
+    /// and their summary.
+    BatchSummary run(std::size_t h, double* values) const
     {
         constexpr std::size_t kBatch = MeasurementChain::kBatch;
         const std::size_t sources = draws_.size();
-        values.resize(3 * batchSize_);
-        double* x = values.data();
+        double* x = values;
         double* y = x + batchSize_;
         double* z = y + batchSize_;
         std::vector<double> errors(std::max<std::size_t>(1, sources) * kBatch);
@@ -311,7 +295,9 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
         static_cast<std::size_t>(std::max(2LL, settings.maxTrials / static_cast<long long>(batchSize)));
     const BatchRunner runner(chain, settings, stream, batchSize, progress);
 
-    std::vector<std::vector<double>> values(maxBatches);
+    // Each batch's values are written once by the thread that runs it (not zero-filled
+    // first: that doubled the page faults and was a tenth of a one-thread run).
+    std::vector<std::unique_ptr<double[]>> values(maxBatches);
     std::vector<std::optional<BatchSummary>> summaries(maxBatches);
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> last{maxBatches - 1}; // the batch the stopping rule stopped at
@@ -326,8 +312,8 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
         {
             for (std::size_t h = next++; h <= last; h = next++)
             {
-                std::vector<double> batch;
-                const BatchSummary summary = runner.run(h, batch);
+                auto batch = std::make_unique_for_overwrite<double[]>(3 * batchSize);
+                const BatchSummary summary = runner.run(h, batch.get());
                 std::lock_guard lock(mutex);
                 values[h] = std::move(batch);
                 summaries[h] = summary;
@@ -369,15 +355,41 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
         all.merge(summaries[h]->moments);
     result.mean = all.mean;
     result.std = all.std();
+    // The coverage interval over the whole sample: six selections (three axes, two ends),
+    // shared out over the threads as the batches were — run one after the other they were
+    // a sixth of a one-thread run, which capped two threads at 1.7×.
     const auto [lowRank, highRank] = coverageRanks(used * batchSize, settings.coverage);
+    std::array<std::vector<const double*>, 3> parts;
+    for (int a = 0; a < 3; ++a)
+        for (std::size_t h = 0; h < used; ++h)
+            parts[static_cast<std::size_t>(a)].push_back(values[h].get() + a * batchSize);
+    std::array<double, 6> ends{};
+    std::atomic<int> nextEnd{0};
+    runOnThreads(std::min(threads, 6), [&](int) {
+        try
+        {
+            for (int task = nextEnd++; task < 6; task = nextEnd++)
+            {
+                const auto& axis = parts[static_cast<std::size_t>(task / 2)];
+                ends[static_cast<std::size_t>(task)] =
+                    task % 2 == 0 ? orderStatistic<std::less<double>>(axis, batchSize, lowRank + 1)
+                                  : orderStatistic<std::greater<double>>(axis, batchSize, used * batchSize - highRank);
+            }
+        }
+        catch (...)
+        {
+            std::lock_guard lock(mutex);
+            if (!failure)
+                failure = std::current_exception();
+            nextEnd = 6;
+        }
+    }, [&] { nextEnd = 6; });
+    if (failure)
+        std::rethrow_exception(failure);
     for (int a = 0; a < 3; ++a)
     {
-        std::vector<const double*> parts;
-        for (std::size_t h = 0; h < used; ++h)
-            parts.push_back(values[h].data() + a * batchSize);
-        const auto [low, high] = orderStatistics(parts, batchSize, lowRank, highRank);
-        result.low(a) = low;
-        result.high(a) = high;
+        result.low(a) = ends[static_cast<std::size_t>(2 * a)];
+        result.high(a) = ends[static_cast<std::size_t>(2 * a + 1)];
     }
     result.trials = static_cast<long long>(used * batchSize);
     result.batches = static_cast<int>(used);

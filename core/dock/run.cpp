@@ -5,6 +5,7 @@
 #include "common/threads.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -335,31 +336,39 @@ HeatMap heatMap(const Study& study, const HeatMapSettings& settings, int threads
             fixedTerms.add(position, target, angleVar, stationVar);
         stations.push_back(position);
     }
-    auto rowJob = [&, stations](std::size_t first, std::size_t step) mutable {
-        for (std::size_t iy = first; iy < map.y.size(); iy += step)
-            for (std::size_t ix = 0; ix < map.x.size(); ++ix)
-            {
-                const Vec3 moving(map.x[ix], map.y[iy], height);
-                const Vec3 d = target - moving;
-                if (d.x() * d.x() + d.y() * d.y() < 0.01 * 0.01)
-                    continue;
-                stations[movingSlot] = moving;
-                const BestPair best = bestPair(stations, target);
-                if (best.sine < 1e-3) // lines of sight (nearly) parallel
-                    continue;
-                const double angle = best.angle;
-                IntersectionTerms terms = fixedTerms;
-                terms.add(moving, target, angleVar, stationVar);
-                const double e = std::sqrt(std::max(0.0, terms.covarianceTrace()));
-                if (std::isfinite(e))
+    // Rows are handed out a few at a time as threads ask for them (not dealt out in a
+    // fixed pattern), so that a thread the system runs later or slower than the others
+    // does not hold the map back. Each thread moves the station in its own copy of the
+    // list (one copy shared by all threads was a race: a thread could evaluate another
+    // thread's candidate, and the threads fought over the cache line on every cell).
+    constexpr std::size_t kRowsPerTake = 4;
+    std::atomic<std::size_t> nextRow{0};
+    auto rowJob = [&] {
+        std::vector<Vec3> sighting = stations;
+        for (std::size_t first = nextRow.fetch_add(kRowsPerTake); first < map.y.size();
+             first = nextRow.fetch_add(kRowsPerTake))
+            for (std::size_t iy = first; iy < std::min(map.y.size(), first + kRowsPerTake); ++iy)
+                for (std::size_t ix = 0; ix < map.x.size(); ++ix)
                 {
-                    map.error[iy * map.x.size() + ix] = e;
-                    map.angle[iy * map.x.size() + ix] = angle;
+                    const Vec3 moving(map.x[ix], map.y[iy], height);
+                    const Vec3 d = target - moving;
+                    if (d.x() * d.x() + d.y() * d.y() < 0.01 * 0.01)
+                        continue;
+                    sighting[movingSlot] = moving;
+                    const BestPair best = bestPair(sighting, target);
+                    if (best.sine < 1e-3) // lines of sight (nearly) parallel
+                        continue;
+                    IntersectionTerms terms = fixedTerms;
+                    terms.add(moving, target, angleVar, stationVar);
+                    const double e = std::sqrt(std::max(0.0, terms.covarianceTrace()));
+                    if (std::isfinite(e))
+                    {
+                        map.error[iy * map.x.size() + ix] = e;
+                        map.angle[iy * map.x.size() + ix] = best.angle;
+                    }
                 }
-            }
     };
-    const auto count = static_cast<std::size_t>(resolveThreadCount(threads));
-    runOnThreads(static_cast<int>(count), [&](int t) { rowJob(static_cast<std::size_t>(t), count); });
+    runOnThreads(resolveThreadCount(threads), [&](int) { rowJob(); });
     bool found = false;
     for (std::size_t iy = 0; iy < map.y.size(); ++iy)
         for (std::size_t ix = 0; ix < map.x.size(); ++ix)

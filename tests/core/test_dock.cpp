@@ -252,6 +252,33 @@ TEST(DockIntersection, HeatMapIsFiniteWithItsMinimumReported)
     EXPECT_GT(map.bestError, 0.0);
 }
 
+TEST(DockIntersection, HeatMapIdenticalForAnyNumberOfThreads)
+{
+    // Each candidate is evaluated with the moving station at that candidate alone (the
+    // threads once shared the station list, so a cell could get another thread's position).
+    Json json = studyJson("network.json");
+    json["heat_map"]["nx"] = 80;
+    json["heat_map"]["ny"] = 60;
+    const Study study = parseStudy(json, "network.json");
+    const HeatMap one = heatMap(study, *study.heatMap, 1);
+    for (const int threads : {2, 3, 4})
+    {
+        const HeatMap many = heatMap(study, *study.heatMap, threads);
+        ASSERT_EQ(many.error.size(), one.error.size());
+        for (std::size_t i = 0; i < one.error.size(); ++i)
+        {
+            ASSERT_EQ(many.error[i].has_value(), one.error[i].has_value()) << threads << " threads, cell " << i;
+            if (one.error[i])
+            {
+                ASSERT_EQ(*many.error[i], *one.error[i]) << threads << " threads, cell " << i;
+            }
+            ASSERT_EQ(many.angle[i], one.angle[i]) << threads << " threads, cell " << i;
+        }
+        EXPECT_EQ(many.bestError, one.bestError);
+        EXPECT_EQ(many.best, one.best);
+    }
+}
+
 TEST(DockHelmert, ExactCommonPointsRecoverTheTransform)
 {
     Similarity truth;
