@@ -1,9 +1,15 @@
 // bench_dock: Monte Carlo trials per second of the full nonlinear measurement chain (all
-// cores) and the time of the 200 × 200 placement heat map, against the NumPy peer
-// (tests/bench/dock_numpy.py) on the same study in the same run, printed as one table.
+// cores and one thread) and the time of the 200 × 200 placement heat map, against the
+// NumPy peer (tests/bench/dock_numpy.py) on the same study in the same run, printed as one
+// table.
 //
 //   bench_dock [--python-peer tests/bench/dock_numpy.py] [--python /usr/bin/python3]
-//              [--trials N] [--only network|isolated|heat-map]
+//              [--trials N] [--repeats R] [--only network|isolated|heat-map]
+//
+// Timing, the same on both sides: one warm-up call, then the median of R timed calls
+// (R = 7 for the Monte Carlo, 3R for the heat map, which takes milliseconds). The one- and
+// two-thread Monte Carlo runs take the same trials and alternate, so that a slow spell of
+// the machine (another process, the clock ramping) falls on both and not on their ratio.
 //
 // --only runs just that piece once, on one thread, without the peer: the profiling entry
 // (valgrind --tool=callgrind bench_dock --only network --trials 40000).
@@ -24,6 +30,7 @@
 #include <iostream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <unistd.h>
 
@@ -42,6 +49,28 @@ MonteCarloResult fixedTrials(const MeasurementChain& chain, const Study& study, 
     return monteCarlo(chain, settings, 1);
 }
 
+/// Median wall time in seconds of `repeats` calls after one warm-up call.
+template <typename Call>
+double medianSeconds(int repeats, Call&& call)
+{
+    call();
+    std::vector<double> times;
+    for (int r = 0; r < repeats; ++r)
+    {
+        const auto started = std::chrono::steady_clock::now();
+        call();
+        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    }
+    std::sort(times.begin(), times.end());
+    return times[times.size() / 2];
+}
+
+double median(std::vector<double> values)
+{
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+}
+
 std::string fixed(double value, int decimals)
 {
     char buffer[64];
@@ -56,6 +85,7 @@ int main(int argc, char** argv)
     std::string peer = std::string(VERSTAK_SOURCE_DIR) + "/tests/bench/dock_numpy.py";
     std::string python = "/usr/bin/python3";
     long long trials = 400'000;
+    int repeats = 7;
     std::string only;
     for (int i = 1; i + 1 < argc; i += 2)
     {
@@ -66,6 +96,8 @@ int main(int argc, char** argv)
             python = argv[i + 1];
         else if (option == "--trials")
             trials = std::stoll(argv[i + 1]);
+        else if (option == "--repeats")
+            repeats = std::max(1, std::stoi(argv[i + 1]));
         else if (option == "--only")
             only = argv[i + 1];
         else
@@ -102,21 +134,33 @@ int main(int argc, char** argv)
             return 0;
         }
         const MeasurementChain chain(network, point);
-        const MonteCarloResult all = fixedTrials(chain, network, trials, 0);
-        const MonteCarloResult single = fixedTrials(chain, network, trials / 4, 1);
+        // One and all threads alternating on the same trials, after a warm-up of each.
+        MonteCarloResult all = fixedTrials(chain, network, trials, 0);
+        fixedTrials(chain, network, trials, 1);
+        std::vector<double> allTimes, singleTimes;
+        for (int r = 0; r < repeats; ++r)
+        {
+            for (const int threads : {1, 0})
+            {
+                const auto started = std::chrono::steady_clock::now();
+                const MonteCarloResult run = fixedTrials(chain, network, trials, threads);
+                (threads == 0 ? allTimes : singleTimes)
+                    .push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+                if (threads == 0)
+                    all = run;
+            }
+        }
+        const double allSeconds = median(allTimes), singleSeconds = median(singleTimes);
         const MeasurementChain tied(isolated, isolated.heatMap->point);
-        const MonteCarloResult tiedRun = fixedTrials(tied, isolated, trials / 8, 0);
+        long long tiedTrials = 0;
+        const double tiedSeconds =
+            medianSeconds(repeats, [&] { tiedTrials = fixedTrials(tied, isolated, trials / 8, 0).trials; });
 
         HeatMapSettings grid = *network.heatMap;
         grid.nx = grid.ny = 200;
-        heatMap(network, grid, 0); // warm-up
-        double heatSeconds = 1e9;
         HeatMap map;
-        for (int repeat = 0; repeat < 3; ++repeat)
-        {
-            map = heatMap(network, grid, 0);
-            heatSeconds = std::min(heatSeconds, map.seconds);
-        }
+        const int heatRepeats = 3 * repeats;
+        const double heatSeconds = medianSeconds(heatRepeats, [&] { map = heatMap(network, grid, 0); });
 
         // ---- the NumPy peer on the same chain ----
         const CharacteristicPoint& p = network.points[point];
@@ -140,6 +184,8 @@ int main(int argc, char** argv)
                             {"angle", e.angle},
                             {"station", {e.station(0), e.station(1), e.station(2)}}};
         params["trials"] = trials;
+        params["repeats"] = repeats;
+        params["heat_repeats"] = heatRepeats;
         params["grid"] = {{"x_min", network.predockXMin}, {"x_max", network.predockXMax},
                           {"y_min", network.predockYMin}, {"y_max", network.predockYMax},
                           {"nx", grid.nx},                {"ny", grid.ny},
@@ -172,18 +218,22 @@ int main(int argc, char** argv)
             peerError = "cannot start " + python;
         std::filesystem::remove_all(dir);
 
-        const double rate = static_cast<double>(all.trials) / all.seconds;
-        std::cout << "bench_dock — point " << p.name << " of network.json, " << cores << " cores\n\n";
+        const double rate = static_cast<double>(all.trials) / allSeconds;
+        const double singleRate = static_cast<double>(all.trials) / singleSeconds;
+        std::cout << "bench_dock — point " << p.name << " of network.json, " << cores << " cores; median of "
+                  << repeats << " runs of " << trials << " trials (heat map: of " << heatRepeats
+                  << " runs), each after a warm-up, on both sides\n\n";
         std::cout << "| task | verstak (C++) | NumPy | C++ / NumPy |\n|---|---|---|---|\n";
         const bool havePeer = peerError.empty();
-        const double peerRate = havePeer ? peerResult["trials"].get<double>() / peerResult["mc_seconds"].get<double>() : 0;
+        const double peerRate =
+            havePeer ? peerResult["trials"].get<double>() / peerResult["mc_seconds"].get<double>() : 0;
         std::cout << "| Monte Carlo, network chain, trials/s (all cores) | " << fixed(rate, 0) << " | "
                   << (havePeer ? fixed(peerRate, 0) : "—") << " | " << (havePeer ? fixed(rate / peerRate, 2) + "×" : "—")
                   << " |\n";
-        std::cout << "| Monte Carlo, network chain, trials/s (1 thread) | "
-                  << fixed(static_cast<double>(single.trials) / single.seconds, 0) << " | | |\n";
+        std::cout << "| Monte Carlo, network chain, trials/s (1 thread) | " << fixed(singleRate, 0) << " | | |\n";
+        std::cout << "| Monte Carlo, all cores / 1 thread | " << fixed(rate / singleRate, 2) << "× | | |\n";
         std::cout << "| Monte Carlo, isolated chain (Helmert, 8 common points), trials/s | "
-                  << fixed(static_cast<double>(tiedRun.trials) / tiedRun.seconds, 0) << " | | |\n";
+                  << fixed(static_cast<double>(tiedTrials) / tiedSeconds, 0) << " | | |\n";
         const double peerHeat = havePeer ? peerResult["heat_seconds"].get<double>() : 0;
         std::cout << "| heat map 200×200, ms | " << fixed(heatSeconds * 1e3, 2) << " | "
                   << (havePeer ? fixed(peerHeat * 1e3, 2) : "—") << " | "

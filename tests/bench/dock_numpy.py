@@ -7,9 +7,13 @@ from the closed-form first-order covariance and the intersection angle per candi
 
 PARAMS.json (written by bench_dock): pose [a,b,c,psi,theta,gamma] (m, rad), drawing point
 (m), stations [[x,y,z],[x,y,z]], limits {offset(3), attitude(3), drawing(3), angle,
-station(3)}, trials, grid {x_min,x_max,y_min,y_max,nx,ny,moving}.
+station(3)}, trials, repeats, heat_repeats, grid {x_min,x_max,y_min,y_max,nx,ny,moving}.
+
+Timing as in bench_dock: one warm-up call, then the median of `repeats` timed calls
+(`heat_repeats` for the heat map).
 """
 import json
+import statistics
 import sys
 import time
 
@@ -117,14 +121,21 @@ def heat_map(p):
     return error, angle
 
 
+def median_seconds(repeats, call):
+    """Median wall time of `repeats` calls after a warm-up call, and the last result."""
+    result = call()
+    times = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        result = call()
+        times.append(time.perf_counter() - started)
+    return statistics.median(times), result
+
+
 def main():
     p = json.load(open(sys.argv[1]))
-    started = time.perf_counter()
-    errors = monte_carlo(p)
-    mc_seconds = time.perf_counter() - started
-    started = time.perf_counter()
-    error, angle = heat_map(p)
-    heat_seconds = time.perf_counter() - started
+    mc_seconds, errors = median_seconds(p.get("repeats", 1), lambda: monte_carlo(p))
+    heat_seconds, (error, angle) = median_seconds(p.get("heat_repeats", 1), lambda: heat_map(p))
     print(json.dumps({
         "trials": p["trials"],
         "mc_seconds": mc_seconds,
