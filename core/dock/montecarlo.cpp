@@ -22,13 +22,19 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <thread>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace verstak::dock {
 namespace {
@@ -80,18 +86,18 @@ std::pair<std::size_t, std::size_t> coverageRanks(std::size_t values, double cov
 }
 
 /// The keep-th value (1-based) in `Before` order of the values in `parts` (each of `size`
-/// values): one pass that keeps, chunk by chunk, the values before a threshold — the
-/// keep-th of those kept so far, updated when the buffer is cut back to `keep` by
-/// nth_element — written without a branch per value so that the scan runs at memory speed.
-/// A value equal to the threshold can be left out: `keep` values at most as far are kept.
+/// values): one pass that keeps, chunk by chunk, the values not after a threshold — first
+/// `bound`, then the keep-th of those kept so far, updated when the buffer is cut back to
+/// `keep` by nth_element — written without a branch per value so that the scan runs at
+/// memory speed. `bound` must have at least `keep` values at or before it (±∞ always does):
+/// a close one saves the cuts, which were most of the time of a selection.
 /// Order statistics are values, so the answer does not depend on the order of the parts.
 template <typename Before>
-double orderStatistic(const std::vector<const double*>& parts, std::size_t size, std::size_t keep)
+double orderStatistic(const std::vector<const double*>& parts, std::size_t size, std::size_t keep, double bound)
 {
     constexpr std::size_t kChunk = 256;
-    constexpr double kInfinity = std::numeric_limits<double>::infinity();
     const Before before;
-    double threshold = before(0.0, kInfinity) ? kInfinity : -kInfinity; // after every finite value
+    double threshold = bound;
     std::vector<double> buffer(2 * keep + kChunk);
     std::size_t kept = 0;
     auto cut = [&] {
@@ -109,7 +115,7 @@ double orderStatistic(const std::vector<const double*>& parts, std::size_t size,
             {
                 const double v = part[i];
                 out[kept] = v;
-                kept += before(v, threshold) ? 1 : 0;
+                kept += before(threshold, v) ? 0 : 1;
             }
             if (kept >= 2 * keep)
                 cut();
@@ -118,13 +124,12 @@ double orderStatistic(const std::vector<const double*>& parts, std::size_t size,
     return threshold;
 }
 
-/// The order statistics y_(low) and y_(high) (0-based ranks) of the values in `parts`
-/// (each of `size` values, together M).
-std::pair<double, double> orderStatistics(const std::vector<const double*>& parts, std::size_t size,
-                                          std::size_t low, std::size_t high)
+/// The order statistics y_(low) and y_(high) (0-based ranks) of one batch's `size` values.
+std::pair<double, double> orderStatistics(const double* values, std::size_t size, std::size_t low, std::size_t high)
 {
-    return {orderStatistic<std::less<double>>(parts, size, low + 1),
-            orderStatistic<std::greater<double>>(parts, size, parts.size() * size - high)};
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    return {orderStatistic<std::less<double>>({values}, size, low + 1, kInfinity),
+            orderStatistic<std::greater<double>>({values}, size, size - high, -kInfinity)};
 }
 
 double spreadOfMeans(const std::vector<double>& values)
@@ -240,7 +245,7 @@ public:
         const auto [lowRank, highRank] = coverageRanks(batchSize_, coverage_);
         for (int a = 0; a < 3; ++a)
         {
-            const auto [low, high] = orderStatistics({x + a * batchSize_}, batchSize_, lowRank, highRank);
+            const auto [low, high] = orderStatistics(x + a * batchSize_, batchSize_, lowRank, highRank);
             summary.low(a) = low;
             summary.high(a) = high;
         }
@@ -281,6 +286,50 @@ private:
     std::vector<Draw> draws_;
 };
 
+/// Where the batches' values live until the final selection: slabs of whole batches,
+/// 2 MiB-aligned and (on Linux) marked for transparent huge pages. Fresh 4 KiB pages cost
+/// a fault each on first write — 12 000 for 2·10⁶ trials, an eighth of a one-thread run,
+/// and more with two threads faulting into one address space; huge pages make that ~50.
+class SampleStore
+{
+public:
+    SampleStore(std::size_t batches, std::size_t batchValues)
+        : batchValues_(batchValues),
+          perSlab_(std::max<std::size_t>(1, kAlignment / (batchValues * sizeof(double)))),
+          slabBytes_((perSlab_ * batchValues * sizeof(double) + kAlignment - 1) / kAlignment * kAlignment),
+          slabs_((batches + perSlab_ - 1) / perSlab_)
+    {
+    }
+    /// Batch h's values (batchValues doubles, not initialised); thread-safe.
+    double* batch(std::size_t h)
+    {
+        std::unique_ptr<double[], Free>& slab = slabs_[h / perSlab_];
+        {
+            std::lock_guard lock(mutex_);
+            if (!slab)
+            {
+                slab.reset(static_cast<double*>(std::aligned_alloc(kAlignment, slabBytes_)));
+                if (!slab)
+                    throw std::bad_alloc();
+#ifdef __linux__
+                ::madvise(slab.get(), slabBytes_, MADV_HUGEPAGE); // a hint: without it, 4 KiB pages
+#endif
+            }
+        }
+        return slab.get() + (h % perSlab_) * batchValues_;
+    }
+
+private:
+    struct Free
+    {
+        void operator()(double* p) const { std::free(p); }
+    };
+    static constexpr std::size_t kAlignment = std::size_t{2} << 20;
+    std::size_t batchValues_, perSlab_, slabBytes_;
+    std::vector<std::unique_ptr<double[], Free>> slabs_;
+    std::mutex mutex_;
+};
+
 } // namespace
 
 MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSettings& settings, std::uint64_t stream,
@@ -296,8 +345,9 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
     const BatchRunner runner(chain, settings, stream, batchSize, progress);
 
     // Each batch's values are written once by the thread that runs it (not zero-filled
-    // first: that doubled the page faults and was a tenth of a one-thread run).
-    std::vector<std::unique_ptr<double[]>> values(maxBatches);
+    // first, which was a tenth of a one-thread run).
+    SampleStore store(maxBatches, 3 * batchSize);
+    std::vector<const double*> values(maxBatches);
     std::vector<std::optional<BatchSummary>> summaries(maxBatches);
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> last{maxBatches - 1}; // the batch the stopping rule stopped at
@@ -312,10 +362,10 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
         {
             for (std::size_t h = next++; h <= last; h = next++)
             {
-                auto batch = std::make_unique_for_overwrite<double[]>(3 * batchSize);
-                const BatchSummary summary = runner.run(h, batch.get());
+                double* batch = store.batch(h);
+                const BatchSummary summary = runner.run(h, batch);
                 std::lock_guard lock(mutex);
-                values[h] = std::move(batch);
+                values[h] = batch;
                 summaries[h] = summary;
                 while (checked <= last && checked < maxBatches && summaries[checked])
                 {
@@ -357,12 +407,30 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
     result.std = all.std();
     // The coverage interval over the whole sample: six selections (three axes, two ends),
     // shared out over the threads as the batches were — run one after the other they were
-    // a sixth of a one-thread run, which capped two threads at 1.7×.
+    // a sixth of a one-thread run, which capped two threads at 1.7×. Each batch has its
+    // r_b-th value at or below its y_low, so when the batches' r_b add up to the sample's r
+    // the largest batch y_low bounds the sample's (and likewise for y_high).
     const auto [lowRank, highRank] = coverageRanks(used * batchSize, settings.coverage);
+    const auto [batchLowRank, batchHighRank] = coverageRanks(batchSize, settings.coverage);
+    const std::size_t lowKeep = lowRank + 1, highKeep = used * batchSize - highRank;
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    Vec3 lowBound = Vec3::Constant(kInfinity), highBound = Vec3::Constant(-kInfinity);
+    if (used * (batchLowRank + 1) >= lowKeep)
+    {
+        lowBound = summaries[0]->low;
+        for (std::size_t h = 1; h < used; ++h)
+            lowBound = lowBound.cwiseMax(summaries[h]->low);
+    }
+    if (used * (batchSize - batchHighRank) >= highKeep)
+    {
+        highBound = summaries[0]->high;
+        for (std::size_t h = 1; h < used; ++h)
+            highBound = highBound.cwiseMin(summaries[h]->high);
+    }
     std::array<std::vector<const double*>, 3> parts;
     for (int a = 0; a < 3; ++a)
         for (std::size_t h = 0; h < used; ++h)
-            parts[static_cast<std::size_t>(a)].push_back(values[h].get() + a * batchSize);
+            parts[static_cast<std::size_t>(a)].push_back(values[h] + a * batchSize);
     std::array<double, 6> ends{};
     std::atomic<int> nextEnd{0};
     runOnThreads(std::min(threads, 6), [&](int) {
@@ -370,10 +438,11 @@ MonteCarloResult monteCarlo(const MeasurementChain& chain, const MonteCarloSetti
         {
             for (int task = nextEnd++; task < 6; task = nextEnd++)
             {
-                const auto& axis = parts[static_cast<std::size_t>(task / 2)];
+                const int a = task / 2;
+                const auto& axis = parts[static_cast<std::size_t>(a)];
                 ends[static_cast<std::size_t>(task)] =
-                    task % 2 == 0 ? orderStatistic<std::less<double>>(axis, batchSize, lowRank + 1)
-                                  : orderStatistic<std::greater<double>>(axis, batchSize, used * batchSize - highRank);
+                    task % 2 == 0 ? orderStatistic<std::less<double>>(axis, batchSize, lowKeep, lowBound(a))
+                                  : orderStatistic<std::greater<double>>(axis, batchSize, highKeep, highBound(a));
             }
         }
         catch (...)

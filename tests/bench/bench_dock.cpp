@@ -4,14 +4,14 @@
 // table.
 //
 //   bench_dock [--python-peer tests/bench/dock_numpy.py] [--python /usr/bin/python3]
-//              [--trials N] [--repeats R] [--only network|isolated|heat-map]
+//              [--trials N] [--repeats R] [--only network|isolated|heat-map [--threads T]]
 //
 // Timing, the same on both sides: one warm-up call, then the median of R timed calls
 // (R = 7 for the Monte Carlo, 3R for the heat map, which takes milliseconds). The one- and
 // two-thread Monte Carlo runs take the same trials and alternate, so that a slow spell of
 // the machine (another process, the clock ramping) falls on both and not on their ratio.
 //
-// --only runs just that piece once, on one thread, without the peer: the profiling entry
+// --only runs just that piece once, on T threads (default 1), without the peer: the profiling entry
 // (valgrind --tool=callgrind bench_dock --only network --trials 40000).
 //
 // The chain is point P3 of resources/studies/dock/network.json (two network stations,
@@ -87,6 +87,7 @@ int main(int argc, char** argv)
     long long trials = 400'000;
     int repeats = 7;
     std::string only;
+    int onlyThreads = 1;
     for (int i = 1; i + 1 < argc; i += 2)
     {
         const std::string option = argv[i];
@@ -98,6 +99,8 @@ int main(int argc, char** argv)
             trials = std::stoll(argv[i + 1]);
         else if (option == "--repeats")
             repeats = std::max(1, std::stoi(argv[i + 1]));
+        else if (option == "--threads")
+            onlyThreads = std::stoi(argv[i + 1]);
         else if (option == "--only")
             only = argv[i + 1];
         else
@@ -120,14 +123,15 @@ int main(int argc, char** argv)
             {
                 const Study& study = only == "network" ? network : isolated;
                 const MonteCarloResult run =
-                    fixedTrials(MeasurementChain(study, study.heatMap->point), study, trials, 1);
+                    fixedTrials(MeasurementChain(study, study.heatMap->point), study, trials, onlyThreads);
                 std::cout << only << ": " << run.trials << " trials in " << fixed(run.seconds, 3) << " s\n";
             }
             else if (only == "heat-map")
             {
                 HeatMapSettings grid = *network.heatMap;
                 grid.nx = grid.ny = 200;
-                std::cout << "heat map 200×200: " << fixed(heatMap(network, grid, 1).seconds * 1e3, 2) << " ms\n";
+                std::cout << "heat map 200×200: " << fixed(heatMap(network, grid, onlyThreads).seconds * 1e3, 2)
+                          << " ms\n";
             }
             else
                 throw std::runtime_error("--only: expected network, isolated or heat-map, found '" + only + "'");
