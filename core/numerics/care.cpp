@@ -1,6 +1,7 @@
 #include "numerics/care.h"
 
 #include "common/error.h"
+#include "numerics/francis.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +14,6 @@
 // LAPACK (Fortran) routines. The trailing size_t arguments are the hidden lengths of the
 // CHARACTER arguments that gfortran-built LAPACK expects.
 extern "C" {
-void dlahqr_(const int* wantt, const int* wantz, const int* n, const int* ilo, const int* ihi, double* h,
-             const int* ldh, double* wr, double* wi, const int* iloz, const int* ihiz, double* z, const int* ldz,
-             int* info);
 void dhseqr_(const char* job, const char* compz, const int* n, const int* ilo, const int* ihi, double* h,
              const int* ldh, double* wr, double* wi, double* z, const int* ldz, double* work, const int* lwork,
              int* info, std::size_t jobLength, std::size_t compzLength);
@@ -89,9 +87,10 @@ struct RealSchur
 /// The steps of LAPACK dgees, chosen for the sizes a CARE has here (N = 2n ≤ a few hundred)
 /// with Debian's reference BLAS: Eigen's Hessenberg reduction and accumulation (vectorised
 /// Householder updates, 3× faster than the unblocked dgehd2/dorg2r that dgehrd/dorghr run
-/// below N = 128), the double-shift QR dlahqr (1.5× faster than dhseqr's multishift dlaqr0,
-/// which dhseqr picks above N = 75, on reference BLAS), dhseqr only if dlahqr does not
-/// converge, and dtrsen for the reordering. dgees' permutation step is left out (the
+/// below N = 128), the double-shift QR of numerics/francis.h (dlahqr's algorithm without
+/// its helper-call overhead: 1.7× faster than dlahqr at N = 10, 1.6× at N = 100, where
+/// dlahqr was itself 1.5× faster than dhseqr's multishift dlaqr0), dhseqr only if that does
+/// not converge, and dtrsen for the reordering. dgees' permutation step is left out (the
 /// Hamiltonian is balanced by its caller) and so is its overflow scaling (inputs are finite
 /// and the balanced Hamiltonian is far from overflow).
 RealSchur realSchur(const MatrixXd& M, bool orderStableFirst)
@@ -105,12 +104,9 @@ RealSchur realSchur(const MatrixXd& M, bool orderStableFirst)
     s.U = hessenberg.matrixQ();
     const int one = 1;
     const int ld = std::max(1, n);
-    const int wantAll = 1;
-    int info = 0;
-    dlahqr_(&wantAll, &wantAll, &n, &one, &n, s.T.data(), &ld, s.realParts.data(), s.imagParts.data(), &one, &n,
-            s.U.data(), &ld, &info);
+    int info = hessenbergToSchur(s.T, s.U, s.realParts, s.imagParts) ? 0 : 1;
     if (info > 0) {
-        // dhseqr's own fallback for this case: start again with the multishift code.
+        // Not converged (never seen): start again with LAPACK's multishift code.
         s.T = hessenberg.matrixH();
         s.U = hessenberg.matrixQ();
         const char schurForm = 'S';

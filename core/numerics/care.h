@@ -2,8 +2,9 @@
 //     Aᵀ X + X A − X B R⁻¹ Bᵀ X + Q = 0
 // solved for the stabilising solution by the Schur-vector method (Laub 1979) on the
 // Hamiltonian matrix [A, −G; −Q, −Aᵀ], G = B R⁻¹ Bᵀ, after a symplectic diagonal balancing,
-// with the ordered real Schur form (Eigen's Hessenberg reduction, LAPACK dlahqr, dtrsen
-// moving the stable eigenvalues first), followed — when the relative residual exceeds
+// with the ordered real Schur form (Eigen's Hessenberg reduction, the double-shift Francis
+// QR of numerics/francis.h, LAPACK dtrsen moving the stable eigenvalues first), followed —
+// when the relative residual exceeds
 // 2.5e-13 — by Newton–Kleinman refinement steps (correction form, kept while the residual
 // falls) whose Lyapunov equations are solved by Bartels–Stewart (LAPACK dtrsyl).
 #pragma once

@@ -242,7 +242,7 @@ int main(int argc, char** argv)
         if (!options.pythonPeer.empty())
             peer = runPeer(options, cases, scipyVersion);
 
-        std::printf("# CARE: verstak::solveCare (balancing, ordered Schur by Eigen Hessenberg + LAPACK dlahqr/dtrsen, Newton refinement when the residual asks)%s\n",
+        std::printf("# CARE: verstak::solveCare (balancing, ordered Schur by Eigen Hessenberg + Francis QR + LAPACK dtrsen, Newton refinement when the residual asks)%s\n",
                     peer.empty() ? "" : (" vs scipy " + scipyVersion + " solve_continuous_are").c_str());
         std::printf("# median wall time per solve; rel.res = |AtX+XA-XGX+Q|_F / (|AtX|+|XA|+|XGX|+|Q|), "
                     "both computed here; ratio = verstak/scipy; m = 1 + n/5 inputs, seed %llu\n",
