@@ -84,7 +84,9 @@ int main(int argc, char** argv)
 {
     std::string peer = std::string(VERSTAK_SOURCE_DIR) + "/tests/bench/dock_numpy.py";
     std::string python = "/usr/bin/python3";
-    long long trials = 400'000;
+    // 2·10⁶ trials (0.15 s on two threads): with 4·10⁵ the threads' start and the final
+    // selections weighed enough that two runs a minute apart gave 1.92× and 1.65×.
+    long long trials = 2'000'000;
     int repeats = 7;
     std::string only;
     int onlyThreads = 1;
