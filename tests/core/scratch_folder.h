@@ -13,10 +13,16 @@
 
 namespace verstak::test {
 
+/// Where this program's scratch folder is (it may not exist yet).
+inline std::filesystem::path scratchFolderPath()
+{
+    return std::filesystem::temp_directory_path() / ("verstak-test-" + std::to_string(::getpid()));
+}
+
+/// The scratch folder, created if it is not there (a test may have removed part of it).
 inline std::filesystem::path scratchFolder()
 {
-    static const std::filesystem::path folder =
-        std::filesystem::temp_directory_path() / ("verstak-test-" + std::to_string(::getpid()));
+    const std::filesystem::path folder = scratchFolderPath();
     std::filesystem::create_directories(folder);
     return folder;
 }
@@ -34,9 +40,7 @@ class RemoveScratchFolder : public ::testing::Environment
     void TearDown() override
     {
         std::error_code ignored;
-        std::filesystem::remove_all(std::filesystem::temp_directory_path() /
-                                        ("verstak-test-" + std::to_string(::getpid())),
-                                    ignored);
+        std::filesystem::remove_all(scratchFolderPath(), ignored);
     }
 };
 

@@ -234,12 +234,18 @@ TEST(DockIntersection, TextbookFormulaAndOptimalAngles)
     EXPECT_NEAR(bestAngle, 109.47, 0.1);
 }
 
-TEST(DockIntersection, HeatMapIsFiniteWithItsMinimumReported)
+/// The network example with its heat map on an nx × ny grid.
+static Study networkWithHeatMap(int nx, int ny)
 {
     Json json = studyJson("network.json");
-    json["heat_map"]["nx"] = 60;
-    json["heat_map"]["ny"] = 40;
-    const Study study = parseStudy(json, "network.json");
+    json["heat_map"]["nx"] = nx;
+    json["heat_map"]["ny"] = ny;
+    return parseStudy(json, "network.json");
+}
+
+TEST(DockIntersection, HeatMapIsFiniteWithItsMinimumReported)
+{
+    const Study study = networkWithHeatMap(60, 40);
     const HeatMap map = heatMap(study, *study.heatMap, 2);
     EXPECT_EQ(map.error.size(), 60u * 40u);
     std::size_t valid = 0;
@@ -258,10 +264,7 @@ TEST(DockIntersection, HeatMapIdenticalForAnyNumberOfThreads)
 {
     // Each candidate is evaluated with the moving station at that candidate alone (the
     // threads once shared the station list, so a cell could get another thread's position).
-    Json json = studyJson("network.json");
-    json["heat_map"]["nx"] = 80;
-    json["heat_map"]["ny"] = 60;
-    const Study study = parseStudy(json, "network.json");
+    const Study study = networkWithHeatMap(80, 60);
     const HeatMap one = heatMap(study, *study.heatMap, 1);
     for (const int threads : {2, 3, 4})
     {
