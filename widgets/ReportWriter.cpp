@@ -17,6 +17,7 @@
 #include <QTextBlock>
 #include <QTextCursor>
 #include <QTextDocument>
+#include <QTextOption>
 #include <QTextFrame>
 #include <QTextLayout>
 #include <QTextTable>
@@ -334,6 +335,13 @@ bool ReportWriter::write(const QString& path, QString* error) const
                              .toString(QStringLiteral("yyyy-MM-dd HH:mm"));
 
     QTextDocument document;
+    // QTextDocument wraps "at word boundary or anywhere" by default, so a table column's
+    // minimum width is one character and Qt shares the width out by the cells' full
+    // lengths, breaking "130000" as "13000/0". At word boundaries only, a column is never
+    // narrower than its widest word, which fitTable has made fit the page.
+    QTextOption wrapAtWords = document.defaultTextOption();
+    wrapAtWords.setWrapMode(QTextOption::WordWrap);
+    document.setDefaultTextOption(wrapAtWords);
     int figureNumber = 0;
     int tableNumber = 0;
     int imageResources = 0;

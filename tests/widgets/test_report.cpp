@@ -95,6 +95,18 @@ QString pdfInfo(const QString& path)
     return QString::fromUtf8(process.readAllStandardOutput());
 }
 
+/// The PDF's text as pdftotext reads it ("" if pdftotext is not installed).
+QString pdfText(const QString& path)
+{
+    const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
+    if (pdftotext.isEmpty())
+        return {};
+    QProcess process;
+    process.start(pdftotext, {path, QStringLiteral("-")});
+    process.waitForFinished(20000);
+    return QString::fromUtf8(process.readAllStandardOutput());
+}
+
 int pageCount(const QString& info)
 {
     const QRegularExpressionMatch match = QRegularExpression(QStringLiteral("Pages:\\s+(\\d+)")).match(info);
@@ -121,6 +133,7 @@ class TestReport : public QObject
 private slots:
     void reportWithTableAndFigure();
     void longTableSpansPages();
+    void wideTableKeepsWordsWhole();
     void runReport();
     void unwritablePathFails();
     void figureWithNanFails();
@@ -166,6 +179,36 @@ void TestReport::longTableSpansPages()
     if (info.isEmpty())
         QSKIP("pdfinfo is not installed");
     QVERIFY2(pageCount(info) >= 3, qPrintable(info));
+}
+
+void TestReport::wideTableKeepsWordsWhole()
+{
+    // The Dock's expected-errors table: eight columns whose intervals and σ triples wrap at
+    // their spaces. Qt's default wrapping ("anywhere") had squeezed the trials column and
+    // printed 130000 as "13000" over "0".
+    Table table;
+    table.id = "errors";
+    table.title = "Expected errors";
+    table.columns = {"point", "worst x, mm", "worst y, mm", "worst z, mm", "σ x/y/z lin, mm", "σ x/y/z MC, mm",
+                     "MC 95% z, mm", "trials"};
+    const std::vector<std::string> trials = {"130000", "140000", "110000", "170000", "140000", "110000"};
+    for (std::size_t i = 0; i < trials.size(); ++i)
+        table.rows.push_back({"P" + std::to_string(i + 1), "[-12.5, 12.5]", "[-17.7, 17.7]", "[-8.29, 8.29]",
+                              "2.89 / 3.89 / 1.85", "2.88 / 3.9 / 1.85", "[-3.59, 3.57]", trials[i]});
+    QTemporaryDir directory;
+    const QString path = directory.filePath(QStringLiteral("wide.pdf"));
+    ReportWriter report;
+    report.setTitle(QStringLiteral("Wide table"));
+    report.addTable(table);
+    QString error;
+    QVERIFY2(report.write(path, &error), qPrintable(error));
+    keepForInspection(path);
+    const QString text = pdfText(path);
+    if (text.isEmpty())
+        QSKIP("pdftotext is not installed");
+    for (const QString& word : {QStringLiteral("130000"), QStringLiteral("170000"), QStringLiteral("[-12.5,"),
+                               QStringLiteral("trials"), QStringLiteral("point")})
+        QVERIFY2(text.contains(word), qPrintable(QStringLiteral("'%1' is broken in:\n%2").arg(word, text)));
 }
 
 void TestReport::runReport()
